@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(softgra_raca VERSION 0.1.0 LANGUAGES CXX)
+
+# SOFTGRA and RACA: the 1987 KAIST scan-line and ray-casting simulators, rebuilt.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SR_BUILD_TESTS "Build the test suite" ON)
+
+# -ffp-contract=off: no fused multiply-adds behind our back, so that an expression
+# evaluated for two neighbouring polygons rounds the same way (watertight edges) and
+# images are bit-identical across compilers' contraction choices.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(SR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's own CMake package is broken on Debian 12 (it names /usr/include/opencv4).
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# The scene library: lexer, parser, object library, flattening, user file, camera,
+# illumination, image output.
+add_library(srscene
+  src/scene/error.cpp
+  src/scene/lexer.cpp
+  src/scene/parser.cpp
+  src/scene/library.cpp
+  src/scene/flatten.cpp
+  src/scene/user_file.cpp
+  src/scene/camera.cpp
+  src/scene/image.cpp
+  src/scene/load.cpp)
+target_include_directories(srscene PUBLIC include)
+target_link_libraries(srscene PUBLIC glm::glm PkgConfig::OIIO Threads::Threads)
+target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
+
+add_library(srsoftgra src/softgra/scanline.cpp)
+target_link_libraries(srsoftgra PUBLIC srscene)
+add_library(srraca src/raca/raycast.cpp)
+target_link_libraries(srraca PUBLIC srscene)
+
+add_library(srcli src/render/cli.cpp)
+target_link_libraries(srcli PUBLIC srscene CLI11::CLI11)
+
+add_executable(softgra src/softgra/main.cpp)
+target_link_libraries(softgra PRIVATE srsoftgra srcli)
+add_executable(raca src/raca/main.cpp)
+target_link_libraries(raca PRIVATE srraca srcli)
+
+add_subdirectory(src/tools)
+
+if(SR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,45 @@
+#pragma once
+/// Option parsing and error handling shared by softgra and raca: the common options,
+/// loading, the write, --stats, and the mapping of failures to exit codes
+/// (0 success, 2 bad input or usage, 1 any other failure).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sr/render/stats.h"
+#include "sr/scene/image.h"
+#include "sr/scene/load.h"
+
+namespace sr {
+
+struct RenderOptions {
+    std::string scene_path, user_path, output;
+    std::vector<int> size;  ///< --size W H, overriding the user file
+    int threads = 0;        ///< 0: all cores
+    bool quiet = false, stats = false, mono = false;
+    double gamma = 1.0;
+    Limits limits;
+};
+
+/// What a renderer gets: the loaded scene, the resolved options and image size.
+struct RenderJob {
+    SceneInput input;
+    RenderOptions options;
+    int width = 0, height = 0;
+    int threads = 1;
+    bool progress = false;  ///< show a progress line (stderr is a terminal and not --quiet)
+};
+
+using RenderFn = std::function<Image(const RenderJob&, Stats&)>;
+
+/// Adds the options both renderers take to `app`.
+void add_common_options(CLI::App& app, RenderOptions& opt);
+
+/// Parses argv, loads, renders with `render`, writes OUT; returns the exit status.
+/// `settings` lists the renderer's own options for the image's metadata.
+int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
+                 const std::function<std::string()>& settings);
+
+}  // namespace sr

@@ -1,0 +1,41 @@
+#pragma once
+/// The linear float RGB image both renderers fill, and its one writer (OpenImageIO).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace sr {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<glm::vec3> pixels;  ///< row-major, row 0 at the top; clamped intensities 0..1
+
+    Image() = default;
+    Image(int w, int h, glm::vec3 fill = glm::vec3(0.0f))
+        : width(w), height(h), pixels(static_cast<std::size_t>(w) * h, fill) {}
+    glm::vec3& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
+    const glm::vec3& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+};
+
+struct WriteOptions {
+    bool mono = false;   ///< one grey channel: 0.2126 R + 0.7152 G + 0.0722 B
+    double gamma = 1.0;  ///< 8- and 16-bit output stores round(255 · I^(1/gamma))
+    /// Extra image attributes (name, value), e.g. the renderer and its options.
+    std::vector<std::pair<std::string, std::string>> attributes;
+};
+
+/// Whether OUT names a format this writer can produce; a message says why not. Call it
+/// before rendering so that a bad name fails fast.
+bool check_output_name(const std::string& path, std::string& why);
+
+/// Writes `img` to `path`, format by extension (`.img`: binary PNM; `.pgm`: mono), through a
+/// temporary file in the same folder renamed on success: a failure leaves `path` as it was.
+/// Throws RuntimeFailure on failure.
+void write_image(const std::string& path, const Image& img, const WriteOptions& opt);
+
+/// Luminance of spec §4.
+inline float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+}  // namespace sr

@@ -1,0 +1,180 @@
+#include "sr/render/cli.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <new>
+#include <sstream>
+
+#include "sr/render/parallel.h"
+#include "sr/render/progress.h"
+
+namespace sr {
+
+void Stats::set_seconds(const std::string& key, double s) {
+    std::ostringstream ss;
+    ss << std::fixed << std::setprecision(6) << s;
+    entries_.emplace_back(key, ss.str());
+}
+
+std::string Stats::get(const std::string& key) const {
+    for (const auto& [k, v] : entries_)
+        if (k == key) return v;
+    return {};
+}
+
+void Stats::print(std::ostream& out) const {
+    for (const auto& [k, v] : entries_) out << k << ": " << v << "\n";
+}
+
+Progress::Progress(std::string label, std::uint64_t total, bool enabled)
+    : label_(std::move(label)), total_(total ? total : 1), active_(enabled && ::isatty(2)),
+      start_(std::chrono::steady_clock::now()) {
+    if (active_) thread_ = std::thread([this] { run(); });
+}
+
+Progress::~Progress() {
+    if (!active_) return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+}
+
+void Progress::run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!cv_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) {
+        double f = static_cast<double>(done_.load(std::memory_order_relaxed)) / static_cast<double>(total_);
+        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        double left = f > 0 ? elapsed * (1 - f) / f : 0;
+        std::fprintf(stderr, "\r%s: %5.1f%%  elapsed %.1f s  left %.1f s\033[K", label_.c_str(), 100 * f, elapsed, left);
+        std::fflush(stderr);
+    }
+}
+
+void add_common_options(CLI::App& app, RenderOptions& opt) {
+    app.add_option("scene", opt.scene_path, "Object file (the paper's hierarchical format)")->required();
+    app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();
+    app.add_option("-o,--output", opt.output, "Output image; the format follows the extension "
+                                              "(.png .tif .exr .ppm .pgm .jpg; .img: binary PNM)")
+        ->required();
+    app.add_option("--size", opt.size, "Image width and height in pixels (overrides the user file)")
+        ->expected(2)
+        ->check(CLI::PositiveNumber);
+    app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_flag("--mono", opt.mono, "Write one grey channel (luminance 0.2126 R + 0.7152 G + 0.0722 B)");
+    app.add_option("--gamma", opt.gamma, "Encode 8-bit output as I^(1/G) (1: the paper's linear intensities)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_flag("--quiet", opt.quiet, "No progress line");
+    app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)");
+    app.add_option("--max-depth", opt.limits.max_depth, "Largest instance nesting depth")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
+        ->capture_default_str();
+    app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION);
+    app.allow_windows_style_options(false);
+    app.positionals_at_end(false);
+}
+
+namespace {
+
+std::uint64_t physical_memory() {
+    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                                 : (std::uint64_t(1) << 34);
+}
+
+}  // namespace
+
+int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
+                 const std::function<std::string()>& settings) {
+    const std::string name = app.get_name();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << name << ": error: " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
+        return 2;
+    }
+    try {
+        std::string why;
+        if (!check_output_name(opt.output, why)) {
+            std::cerr << name << ": error: " << why << "\n";
+            return 1;
+        }
+        auto t0 = std::chrono::steady_clock::now();
+        RenderJob job;
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
+        job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
+        job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
+        // Refuse a size the machine cannot hold before spending anything on it.
+        const std::uint64_t pixels = static_cast<std::uint64_t>(job.width) * static_cast<std::uint64_t>(job.height);
+        if (pixels > (std::uint64_t(1) << 31) || pixels * 48 > physical_memory()) {
+            std::string what = "image size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
+                               " is too large for this machine's memory";
+            if (opt.size.empty()) throw InputError(job.input.user.size_loc, what);
+            std::cerr << name << ": error: " << what << "\n";
+            return 2;
+        }
+        job.options = opt;
+        job.threads = resolve_threads(opt.threads);
+        job.progress = !opt.quiet;
+        Stats stats;
+        stats.set_seconds("time.parse", job.input.parse_seconds);
+        stats.set_seconds("time.flatten", job.input.flatten_seconds);
+        stats.set("polygons", static_cast<std::uint64_t>(job.input.scene.polygons.size()));
+        stats.set("polygons.degenerate", job.input.scene.degenerate_polygons);
+        stats.set("objects", static_cast<std::uint64_t>(job.input.scene.nodes.size()));
+        stats.set("width", job.width);
+        stats.set("height", job.height);
+        stats.set("threads", job.threads);
+        auto t1 = std::chrono::steady_clock::now();
+        Image img = render(job, stats);
+        auto t2 = std::chrono::steady_clock::now();
+        stats.set_seconds("time.render", std::chrono::duration<double>(t2 - t1).count());
+
+        WriteOptions w;
+        w.mono = opt.mono;
+        w.gamma = opt.gamma;
+        std::ostringstream secs;
+        secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
+        w.attributes = {{"Software", name + " " SR_VERSION},
+                        {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + settings()},
+                        {"sr:RenderSeconds", secs.str()}};
+        write_image(opt.output, img, w);
+        auto t3 = std::chrono::steady_clock::now();
+        stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());
+        stats.set_seconds("time.total", std::chrono::duration<double>(t3 - t0).count());
+        if (opt.stats) stats.print(std::cout);
+        return 0;
+    } catch (const InputError& e) {
+        std::cerr << e.report() << "\n";
+        return 2;
+    } catch (const RuntimeFailure& e) {
+        std::cerr << name << ": error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << name << ": error: out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << name << ": error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace sr

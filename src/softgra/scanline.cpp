@@ -1,0 +1,396 @@
+#include "sr/softgra/scanline.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "sr/render/parallel.h"
+#include "sr/render/progress.h"
+#include "sr/scene/camera.h"
+
+namespace sr::softgra {
+
+namespace {
+
+/// A polygon corner in camera space, with what is interpolated across the polygon.
+struct CamVertex {
+    glm::dvec3 cam;   ///< (right, up, depth)
+    glm::dvec3 attr;  ///< Gouraud: intensity; Phong: normal turned toward the eye
+};
+
+/// A polygon edge on the sample grid. Each quantity q at sample row centre yc is
+/// q0 + (yc - y0)·dq, evaluated from the edge's top each row rather than accumulated, so a
+/// band that starts mid-edge computes the same bits as one that started at its top.
+struct Edge {
+    int row0, row1;     ///< sample rows whose centres it crosses: [row0, row1)
+    double y0, x0, dx;  ///< top vertex; dx/dy
+    double iz0, diz;    ///< 1/depth, linear in screen space
+    glm::dvec3 a0, da;  ///< attribute (screen-space linear, as the paper interpolates)
+};
+
+/// A polygon ready for scanning.
+struct ScreenPolygon {
+    int top, bottom;  ///< sample rows [top, bottom)
+    std::uint32_t first_edge, edge_count;
+    std::uint32_t polygon;  ///< index in the scene (tie rule: the lower index wins)
+    glm::vec3 flat;         ///< flat intensity, or the polygon's colour for wireframe
+    double facing;          ///< +1 if the eye sees the front, -1 the back
+};
+
+struct Crossing {
+    double x, iz;
+    glm::dvec3 a;
+};
+
+/// Per-thread scratch: one sample row of depth, polygon and attribute, and a pixel row sum.
+struct Scratch {
+    std::vector<double> iz;
+    std::vector<std::int32_t> id;
+    std::vector<glm::dvec3> attr;
+    std::vector<std::vector<std::int32_t>> history;  // wireframe: the previous rows' ids
+    std::vector<glm::vec3> sum;
+    std::vector<std::uint32_t> active;  // the active polygon list
+    std::vector<Crossing> crossings;    // the active edges of one polygon on this row
+    Counts counts;
+};
+
+constexpr int kBandRows = 8;  // pixel rows per unit of parallel work
+
+class Renderer {
+public:
+    Renderer(const Scene& s, const UserSettings& u, int w, int h, const Options& o)
+        : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), ss_(std::max(1, o.supersample)),
+          w_(w), h_(h), sw_(w * ss_), sh_(h * ss_) {
+        const Sphere& world = s.nodes.empty() ? Sphere{} : s.nodes[0].sphere;
+        // Near plane: a tiny fraction of the scene's extent seen from the eye, so it scales
+        // with the scene and clips only what is practically at the eye.
+        near_ = 1e-7 * (glm::length(u.eye - world.center) + world.radius);
+        if (!(near_ > 0)) near_ = 1e-300;
+    }
+
+    Image run(Counts* out) {
+        Counts prep;
+        prepare(prep);
+        index_of_.assign(scene_.polygons.size(), 0);
+        for (std::uint32_t i = 0; i < screen_.size(); ++i) index_of_[screen_[i].polygon] = i;
+        const int bands = (h_ + kBandRows - 1) / kBandRows;
+        bucket(bands);
+        Image img(w_, h_, user_.background);
+        std::vector<Scratch> scratch(static_cast<std::size_t>(std::min(opt_.threads, bands)));
+        Progress progress("softgra", static_cast<std::uint64_t>(bands), opt_.progress);
+        parallel_for(bands, opt_.threads, [&](int band, int worker) {
+            scan_band(band, scratch[worker], img);
+            progress.advance();
+        });
+        if (out) {
+            *out = prep;
+            for (const Scratch& sc : scratch) {
+                out->sub_lines += sc.counts.sub_lines;
+                out->spans += sc.counts.spans;
+                out->samples_tested += sc.counts.samples_tested;
+                out->samples_shaded += sc.counts.samples_shaded;
+                out->shade.add(sc.counts.shade);
+            }
+        }
+        return img;
+    }
+
+private:
+    glm::vec3 shade_point(const glm::dvec3& p, const glm::dvec3& n, const glm::vec3& color, ShadeCounts& c) const {
+        return illuminate(lighting_, p, n, glm::normalize(user_.eye - p), color, NoShadows{}, c);
+    }
+
+    // Projection, culling, near clipping and edge set-up, in scene order.
+    void prepare(Counts& c) {
+        c.polygons_in = scene_.polygons.size();
+        const double th = 0.5 * w_ / cam_.scale(), tv = 0.5 * h_ / cam_.scale();
+        std::vector<CamVertex> in, clipped;
+        for (std::uint32_t pi = 0; pi < scene_.polygons.size(); ++pi) {
+            const Polygon& p = scene_.polygons[pi];
+            if (p.degenerate() || p.count < 3) {
+                ++c.culled_degenerate;
+                continue;
+            }
+            in.clear();
+            bool any_front = false, any_behind = false;
+            bool out_l = true, out_r = true, out_t = true, out_b = true;
+            for (std::uint32_t k = 0; k < p.count; ++k) {
+                glm::dvec3 q = cam_.to_camera(scene_.corner_position(p, k));
+                (q.z >= near_ ? any_front : any_behind) = true;
+                out_r = out_r && q.x > th * q.z;
+                out_l = out_l && q.x < -th * q.z;
+                out_t = out_t && q.y > tv * q.z;
+                out_b = out_b && q.y < -tv * q.z;
+                in.push_back({q, glm::dvec3(0.0)});
+            }
+            if (!any_front) {
+                ++c.culled_behind;
+                continue;
+            }
+            if (out_l || out_r || out_t || out_b) {
+                ++c.culled_outside;
+                continue;
+            }
+            // Two-sided lighting: the side the eye sees decides which way normals turn.
+            const double facing = glm::dot(p.normal, user_.eye) - p.offset >= 0 ? 1.0 : -1.0;
+            ScreenPolygon sp{0, 0, 0, 0, pi, p.color, facing};
+            if (opt_.wireframe) {
+                sp.flat = p.color;
+            } else if (opt_.shading == Shading::Flat) {
+                sp.flat = shade_point(p.sphere.center, facing * p.normal, p.color, c.shade);
+            } else {
+                for (std::uint32_t k = 0; k < p.count; ++k) {
+                    glm::dvec3 n = facing * scene_.corner_normal(p, k);
+                    in[k].attr = opt_.shading == Shading::Gouraud
+                                     ? glm::dvec3(shade_point(scene_.corner_position(p, k), n, p.color, c.shade))
+                                     : n;
+                }
+            }
+            const std::vector<CamVertex>* poly = &in;
+            if (any_behind) {
+                clip_near(in, clipped);
+                poly = &clipped;
+                ++c.clipped;
+            }
+            if (add_edges(*poly, sp)) {
+                screen_.push_back(sp);
+                ++c.drawn;
+            }
+        }
+        // The paper's sort: by the polygon's top row (its maximum y), ties in scene order.
+        std::sort(screen_.begin(), screen_.end(), [](const ScreenPolygon& a, const ScreenPolygon& b) {
+            return a.top != b.top ? a.top < b.top : a.polygon < b.polygon;
+        });
+    }
+
+    // Sutherland–Hodgman against depth = near. The crossing point of an edge is computed
+    // from its inside end, so two polygons sharing the edge get the same point.
+    void clip_near(const std::vector<CamVertex>& in, std::vector<CamVertex>& out) const {
+        out.clear();
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            const CamVertex& a = in[i];
+            const CamVertex& b = in[(i + 1) % in.size()];
+            const bool ia = a.cam.z >= near_, ib = b.cam.z >= near_;
+            if (ia) out.push_back(a);
+            if (ia != ib) {
+                const CamVertex& inside = ia ? a : b;
+                const CamVertex& outside = ia ? b : a;
+                double t = (inside.cam.z - near_) / (inside.cam.z - outside.cam.z);
+                CamVertex v{inside.cam + t * (outside.cam - inside.cam), inside.attr + t * (outside.attr - inside.attr)};
+                v.cam.z = near_;
+                out.push_back(v);
+            }
+        }
+    }
+
+    bool add_edges(const std::vector<CamVertex>& poly, ScreenPolygon& sp) {
+        sv_.clear();
+        for (const CamVertex& v : poly) {
+            glm::dvec2 s = cam_.to_image(v.cam) * static_cast<double>(ss_);
+            sv_.push_back({s.x, s.y, 1.0 / v.cam.z, v.attr});
+        }
+        sp.first_edge = static_cast<std::uint32_t>(edges_.size());
+        int top = sh_, bottom = 0;
+        for (std::size_t i = 0; i < sv_.size(); ++i) {
+            const auto* a = &sv_[i];
+            const auto* b = &sv_[(i + 1) % sv_.size()];
+            if (a->y == b->y) continue;  // horizontal: crosses no row centre
+            if (a->y > b->y) std::swap(a, b);
+            // Rows whose centre yc satisfies a.y <= yc < b.y: the top-left fill rule.
+            const int r0 = static_cast<int>(std::clamp(std::ceil(a->y - 0.5), 0.0, static_cast<double>(sh_)));
+            const int r1 = static_cast<int>(std::clamp(std::ceil(b->y - 0.5), 0.0, static_cast<double>(sh_)));
+            if (r0 >= r1) continue;
+            const double inv = 1.0 / (b->y - a->y);
+            edges_.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, a->a,
+                              (b->a - a->a) * inv});
+            top = std::min(top, r0);
+            bottom = std::max(bottom, r1);
+        }
+        sp.edge_count = static_cast<std::uint32_t>(edges_.size()) - sp.first_edge;
+        sp.top = top;
+        sp.bottom = bottom;
+        if (sp.edge_count < 2 || top >= bottom) {
+            edges_.resize(sp.first_edge);
+            return false;
+        }
+        return true;
+    }
+
+    // Each band lists the polygons that reach into it, still in sorted order.
+    void bucket(int bands) {
+        buckets_.assign(static_cast<std::size_t>(bands), {});
+        const int rows = kBandRows * ss_;
+        for (std::uint32_t i = 0; i < screen_.size(); ++i) {
+            int first = screen_[i].top / rows;
+            int last = (screen_[i].bottom - 1 + (opt_.wireframe ? ss_ : 0)) / rows;
+            for (int b = first; b <= std::min(last, bands - 1); ++b) buckets_[b].push_back(i);
+        }
+    }
+
+    void scan_band(int band, Scratch& sc, Image& img) const {
+        const int row_begin = band * kBandRows * ss_;
+        const int row_end = std::min(sh_, row_begin + kBandRows * ss_);
+        // Wireframe compares each sample with the ss rows above: scan those first.
+        const int pre = opt_.wireframe ? std::min(ss_, row_begin) : 0;
+        sc.iz.resize(sw_);
+        sc.id.resize(sw_);
+        sc.attr.resize(sw_);
+        sc.sum.assign(w_, glm::vec3(0.0f));
+        sc.active.clear();
+        if (opt_.wireframe) sc.history.assign(ss_, std::vector<std::int32_t>(sw_, -1));
+        const std::vector<std::uint32_t>& list = buckets_[band];
+        std::size_t next = 0;
+        for (int row = row_begin - pre; row < row_end; ++row) {
+            ++sc.counts.sub_lines;
+            // Active polygon list: enter at the top row, leave after the bottom row.
+            while (next < list.size() && screen_[list[next]].top <= row) sc.active.push_back(list[next++]);
+            std::erase_if(sc.active, [&](std::uint32_t i) { return screen_[i].bottom <= row; });
+            std::fill(sc.iz.begin(), sc.iz.end(), 0.0);  // 1/depth 0: infinitely far
+            std::fill(sc.id.begin(), sc.id.end(), -1);
+            for (std::uint32_t i : sc.active) fill_spans(screen_[i], row, sc);
+            if (opt_.wireframe) {
+                if (row >= row_begin) resolve_wireframe(row, sc);
+                std::rotate(sc.history.rbegin(), sc.history.rbegin() + 1, sc.history.rend());
+                sc.history[0] = sc.id;
+            } else {
+                resolve(row, sc);
+            }
+            if ((row + 1) % ss_ == 0 && row >= row_begin) {
+                const float norm = 1.0f / static_cast<float>(ss_ * ss_);
+                const int y = row / ss_;
+                for (int x = 0; x < w_; ++x) img.at(x, y) = sc.sum[x] * norm;
+                std::fill(sc.sum.begin(), sc.sum.end(), glm::vec3(0.0f));
+            }
+        }
+    }
+
+    // The active edges of one polygon on this row, paired left to right into spans
+    // (even–odd, so concave polygons and notches are right).
+    void fill_spans(const ScreenPolygon& sp, int row, Scratch& sc) const {
+        const double yc = row + 0.5;
+        sc.crossings.clear();
+        for (std::uint32_t e = sp.first_edge; e < sp.first_edge + sp.edge_count; ++e) {
+            const Edge& ed = edges_[e];
+            if (row < ed.row0 || row >= ed.row1) continue;
+            const double t = yc - ed.y0;
+            sc.crossings.push_back({ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, ed.a0 + t * ed.da});
+        }
+        std::sort(sc.crossings.begin(), sc.crossings.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
+        const bool interpolate = !opt_.wireframe && opt_.shading != Shading::Flat;
+        const std::int32_t pid = static_cast<std::int32_t>(sp.polygon);
+        for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2) {
+            const Crossing& l = sc.crossings[k];
+            const Crossing& r = sc.crossings[k + 1];
+            if (!(r.x > l.x)) continue;
+            // Samples whose centre xc satisfies l.x <= xc < r.x.
+            const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), 0.0, static_cast<double>(sw_)));
+            const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), 0.0, static_cast<double>(sw_)));
+            if (c0 >= c1) continue;
+            ++sc.counts.spans;
+            const double inv = 1.0 / (r.x - l.x);
+            const double diz = (r.iz - l.iz) * inv;
+            const glm::dvec3 da = (r.a - l.a) * inv;
+            for (int c = c0; c < c1; ++c) {
+                const double t = (c + 0.5) - l.x;
+                const double iz = l.iz + t * diz;
+                const double cur = sc.iz[c];
+                const double tol = 1e-9 * cur;  // coplanar within rounding: the lower index wins
+                if (iz > cur + tol || (iz >= cur - tol && pid < sc.id[c])) {
+                    sc.iz[c] = iz;
+                    sc.id[c] = pid;
+                    if (interpolate) sc.attr[c] = l.a + t * da;
+                }
+            }
+            sc.counts.samples_tested += static_cast<std::uint64_t>(c1 - c0);
+        }
+    }
+
+    const ScreenPolygon& by_scene_index(std::int32_t id) const { return screen_[index_of_[id]]; }
+
+    void resolve(int row, Scratch& sc) const {
+        const double yc = row + 0.5;
+        for (int c = 0; c < sw_; ++c) {
+            glm::vec3 color = user_.background;
+            const std::int32_t id = sc.id[c];
+            if (id >= 0) {
+                const Polygon& p = scene_.polygons[id];
+                switch (opt_.shading) {
+                    case Shading::Flat: color = flat_of(id); break;
+                    case Shading::Gouraud: color = glm::vec3(sc.attr[c]); break;
+                    case Shading::Phong: {
+                        // The world point on this sample's ray at the interpolated depth.
+                        Ray ray = cam_.ray((c + 0.5) / ss_, yc / ss_);
+                        glm::dvec3 pos = ray.origin + ray.direction / sc.iz[c];
+                        double len = glm::length(sc.attr[c]);
+                        glm::dvec3 n = len > 0 ? sc.attr[c] / len : p.normal;
+                        color = shade_point(pos, n, p.color, sc.counts.shade);
+                        ++sc.counts.samples_shaded;
+                        break;
+                    }
+                }
+            }
+            sc.sum[c / ss_] += color;
+        }
+    }
+
+    // A sample is on a visible edge where the visible polygon changes within one pixel's
+    // width to its left or above: edges come out about one pixel wide at any --aa.
+    void resolve_wireframe(int, Scratch& sc) const {
+        for (int c = 0; c < sw_; ++c) {
+            std::int32_t id = sc.id[c], other = id;
+            for (int k = 1; k <= ss_ && other == id; ++k) {
+                if (c - k >= 0 && sc.id[c - k] != id) other = sc.id[c - k];
+                else if (sc.history[k - 1][c] != id) other = sc.history[k - 1][c];
+            }
+            glm::vec3 color = user_.background;
+            if (other != id) color = scene_.polygons[id >= 0 ? id : other].color;
+            sc.sum[c / ss_] += color;
+        }
+    }
+
+    glm::vec3 flat_of(std::int32_t id) const { return by_scene_index(id).flat; }
+
+    const Scene& scene_;
+    const UserSettings& user_;
+    Options opt_;
+    Camera cam_;
+    Lighting lighting_;
+    int ss_, w_, h_, sw_, sh_;
+    double near_;
+    std::vector<ScreenPolygon> screen_;
+    std::vector<Edge> edges_;
+    std::vector<std::vector<std::uint32_t>> buckets_;
+    std::vector<std::uint32_t> index_of_;  // scene polygon -> its entry in screen_
+    struct SVtx {
+        double x, y, iz;
+        glm::dvec3 a;
+    };
+    std::vector<SVtx> sv_;
+};
+
+}  // namespace
+
+Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
+             Counts* counts) {
+    Renderer r(scene, user, width, height, opt);
+    return r.run(counts);
+}
+
+void report(const Counts& c, Stats& s) {
+    s.set("softgra.polygons.in", c.polygons_in);
+    s.set("softgra.polygons.degenerate", c.culled_degenerate);
+    s.set("softgra.polygons.behind_eye", c.culled_behind);
+    s.set("softgra.polygons.outside_view", c.culled_outside);
+    s.set("softgra.polygons.clipped", c.clipped);
+    s.set("softgra.polygons.drawn", c.drawn);
+    s.set("softgra.sub_lines", c.sub_lines);
+    s.set("softgra.spans", c.spans);
+    s.set("softgra.samples.depth_tested", c.samples_tested);
+    s.set("softgra.samples.shaded", c.samples_shaded);
+    s.set("shade.evaluations", c.shade.evaluations);
+    s.set("shade.diffuse_terms", c.shade.diffuse);
+    s.set("shade.specular_terms", c.shade.specular);
+}
+
+}  // namespace sr::softgra

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared helpers for tests: temporary files, running the programs, scenes from strings.
+add_library(srtestsupport STATIC support/test_support.cpp)
+target_include_directories(srtestsupport PUBLIC support)
+target_link_libraries(srtestsupport PUBLIC srsoftgra srraca GTest::gtest)
+target_compile_definitions(srtestsupport PUBLIC SR_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                                SR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# sr_test(NAME source...): one GoogleTest executable, each TEST registered with CTest.
+function(sr_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE srtestsupport GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(part scene softgra raca tools stiff)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

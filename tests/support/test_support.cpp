@@ -1,0 +1,87 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+
+#include "sr/scene/library.h"
+#include "sr/scene/parser.h"
+
+namespace srtest {
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "srtest-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+    std::string p = file(name);
+    fs::create_directories(fs::path(p).parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+std::string program_path(const std::string& program) { return std::string(SR_BIN_DIR) + "/" + program; }
+
+RunResult run_program(const std::string& program, const std::string& args, const std::string& stdin_text) {
+    TempDir io;
+    std::string in = io.write("stdin", stdin_text);
+    std::string cmd = program_path(program) + " " + args + " <" + in + " >" + io.file("stdout") + " 2>" +
+                      io.file("stderr");
+    int raw = std::system(cmd.c_str());
+    RunResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.out = read_text(io.file("stdout"));
+    r.err = read_text(io.file("stderr"));
+    return r;
+}
+
+sr::Scene scene_from_text(const std::string& object_text) {
+    sr::ObjectLibrary lib;
+    sr::parse_object_text(object_text, "test.obj", lib);
+    return sr::flatten(lib);
+}
+
+sr::UserSettings user_from_text(const std::string& user_text) { return sr::parse_user_text(user_text, "user.txt"); }
+
+sr::Image read_image(const std::string& path, int* channels) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw std::runtime_error("cannot read image " + path + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+        throw std::runtime_error("cannot read pixels of " + path);
+    sr::Image img(spec.width, spec.height);
+    for (int i = 0; i < spec.width * spec.height; ++i) {
+        const float* p = &data[static_cast<std::size_t>(i) * spec.nchannels];
+        img.pixels[i] = spec.nchannels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
+    }
+    if (channels) *channels = spec.nchannels;
+    return img;
+}
+
+bool file_exists(const std::string& path) { return fs::exists(path); }
+
+std::string read_text(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+}  // namespace srtest
