@@ -47,7 +47,7 @@ target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
 
 add_library(srsoftgra src/softgra/scanline.cpp)
 target_link_libraries(srsoftgra PUBLIC srscene)
-add_library(srraca src/raca/raycast.cpp)
+add_library(srraca src/raca/tracer.cpp src/raca/raycast.cpp)
 target_link_libraries(srraca PUBLIC srscene)
 
 add_library(srcli src/render/cli.cpp)

@@ -1,0 +1,196 @@
+#include "sr/raca/raycast.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "sr/render/parallel.h"
+#include "sr/render/progress.h"
+
+namespace sr::raca {
+
+namespace {
+
+struct Worker {
+    Counts counts;
+    std::unordered_map<std::uint64_t, glm::vec3> cache;  // sub-pixel samples of one row
+};
+
+class Caster {
+public:
+    Caster(const Scene& s, const UserSettings& u, int w, int h, const Options& o)
+        : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), tracer_(s, o.accel), w_(w), h_(h) {
+        const Sphere& world = s.nodes[0].sphere;
+        scene_size_ = world.radius + glm::length(world.center - u.eye);
+    }
+
+    /// The colour seen along the ray through image point (x, y).
+    glm::vec3 sample(double x, double y, Counts& c) const {
+        ++c.primary_rays;
+        const Ray ray = cam_.ray(x, y);
+        const Hit hit = tracer_.nearest(ray, 0.0, c.trace);
+        if (hit.polygon < 0) return user_.background;
+        const Polygon& p = scene_.polygons[static_cast<std::size_t>(hit.polygon)];
+        const glm::dvec3 point = ray.origin + hit.t * ray.direction;
+        // Two-sided lighting: the normal turned toward the eye.
+        const glm::dvec3 n = glm::dot(p.normal, ray.direction) < 0 ? p.normal : -p.normal;
+        const glm::dvec3 v = glm::normalize(-ray.direction);
+        if (!opt_.shadows || lighting_.lights.empty())
+            return illuminate(lighting_, point, n, v, p.color, NoShadows{}, c.shade);
+        // Shadow rays start a little off the surface, on the lit side, by an amount that
+        // grows with the point's magnitude (its rounding error) and the scene's size.
+        const double mag = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z)});
+        const double offset = 1e-9 * scene_size_ + 1024 * std::numeric_limits<double>::epsilon() * mag;
+        const glm::dvec3 origin = point + offset * n;
+        auto shadow = [&](std::size_t i, const glm::dvec3&) {
+            const Light& light = lighting_.lights[i];
+            ++c.shadow_rays;
+            // The segment to the light, stopping just short of it (a light on a surface
+            // is not shadowed by that surface).
+            const Ray sray{origin, light.position - origin};
+            if (tracer_.blocked(sray, 0.0, 1.0 - 1e-9, hit.polygon, c.trace)) {
+                ++c.shadow_rays_blocked;
+                return user_.shadow;
+            }
+            return 1.0;
+        };
+        glm::vec3 col = illuminate(lighting_, point, n, v, p.color, shadow, c.shade);
+        return col;
+    }
+
+    Image run(Counts* out, std::vector<int>* depth_map) {
+        const int threads = opt_.threads;
+        std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, threads)));
+        Image img(w_, h_);
+        if (depth_map) depth_map->assign(static_cast<std::size_t>(w_) * h_, 0);
+        if (opt_.aa == Antialias::None) {
+            Progress progress("raca", static_cast<std::uint64_t>(h_), opt_.progress);
+            parallel_for(h_, threads, [&](int y, int wk) {
+                for (int x = 0; x < w_; ++x) img.at(x, y) = sample(x + 0.5, y + 0.5, workers[wk].counts);
+                progress.advance();
+            });
+        } else {
+            // §5: one ray through each of the (w+1)×(h+1) pixel corners, computed once.
+            Progress progress("raca", static_cast<std::uint64_t>(2 * h_ + 1), opt_.progress);
+            const int cw = w_ + 1;
+            std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h_ + 1));
+            parallel_for(h_ + 1, threads, [&](int y, int wk) {
+                for (int x = 0; x <= w_; ++x) corners[static_cast<std::size_t>(y) * cw + x] = sample(x, y, workers[wk].counts);
+                progress.advance();
+            });
+            parallel_for(h_, threads, [&](int y, int wk) {
+                Worker& wr = workers[wk];
+                wr.cache.clear();
+                for (int x = 0; x < w_; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * cw + x;
+                    const glm::vec3 c00 = corners[i], c10 = corners[i + 1], c01 = corners[i + cw], c11 = corners[i + cw + 1];
+                    int reached = 0;
+                    if (opt_.aa == Antialias::Corners) {
+                        img.at(x, y) = (c00 + c10 + c01 + c11) * 0.25f;
+                    } else {
+                        img.at(x, y) = refine(x, y, 1u << opt_.depth, 0, c00, c10, c01, c11, 0, reached, wr);
+                        if (reached > 0) ++wr.counts.pixels_subdivided;
+                    }
+                    if (depth_map) (*depth_map)[static_cast<std::size_t>(y) * w_ + x] = reached;
+                }
+                progress.advance();
+            });
+        }
+        if (out) {
+            *out = {};
+            for (const Worker& wr : workers) {
+                out->primary_rays += wr.counts.primary_rays;
+                out->shadow_rays += wr.counts.shadow_rays;
+                out->shadow_rays_blocked += wr.counts.shadow_rays_blocked;
+                out->pixels_subdivided += wr.counts.pixels_subdivided;
+                out->trace.add(wr.counts.trace);
+                out->shade.add(wr.counts.shade);
+            }
+            out->shadow_rays_skipped = out->shade.evaluations * lighting_.lights.size() - out->shadow_rays;
+            if (!opt_.shadows) out->shadow_rays_skipped = 0;
+        }
+        return img;
+    }
+
+private:
+    static float spread(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d) {
+        const glm::vec3 hi = glm::max(glm::max(a, b), glm::max(c, d)), lo = glm::min(glm::min(a, b), glm::min(c, d));
+        return std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    }
+
+    /// A sample at fine-grid point (X, Y) of pixel row y, fine grid of `n` steps per pixel:
+    /// computed once per row and shared by the neighbouring sub-pixels and pixels.
+    glm::vec3 fine_sample(int x, int y, unsigned n, unsigned fx, unsigned fy, Worker& wr) const {
+        const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx) << 32 | fy;
+        auto it = wr.cache.find(key);
+        if (it != wr.cache.end()) return it->second;
+        const glm::vec3 v = sample(x + static_cast<double>(fx) / n, y + static_cast<double>(fy) / n, wr.counts);
+        wr.cache.emplace(key, v);
+        return v;
+    }
+
+    /// The value of the square at fine-grid offset (fx, fy) of side `side` fine steps, with
+    /// corner values c00 c10 c01 c11. Where the corners agree, their mean; else (§5) split it
+    /// into 4 and take the mean of 8 values: the 4 corners and the 4 sub-squares' values.
+    glm::vec3 refine(int x, int y, unsigned n, unsigned fx, const glm::vec3& c00, const glm::vec3& c10,
+                     const glm::vec3& c01, const glm::vec3& c11, int level, int& reached, Worker& wr,
+                     unsigned fy = 0, unsigned side = 0) const {
+        if (side == 0) side = n;
+        if (level >= opt_.depth || spread(c00, c10, c01, c11) <= opt_.threshold)
+            return (c00 + c10 + c01 + c11) * 0.25f;
+        reached = std::max(reached, level + 1);
+        const unsigned h = side / 2;
+        const glm::vec3 top = fine_sample(x, y, n, fx + h, fy, wr);
+        const glm::vec3 bottom = fine_sample(x, y, n, fx + h, fy + side, wr);
+        const glm::vec3 left = fine_sample(x, y, n, fx, fy + h, wr);
+        const glm::vec3 right = fine_sample(x, y, n, fx + side, fy + h, wr);
+        const glm::vec3 centre = fine_sample(x, y, n, fx + h, fy + h, wr);
+        const glm::vec3 s00 = refine(x, y, n, fx, c00, top, left, centre, level + 1, reached, wr, fy, h);
+        const glm::vec3 s10 = refine(x, y, n, fx + h, top, c10, centre, right, level + 1, reached, wr, fy, h);
+        const glm::vec3 s01 = refine(x, y, n, fx, left, centre, c01, bottom, level + 1, reached, wr, fy + h, h);
+        const glm::vec3 s11 = refine(x, y, n, fx + h, centre, right, bottom, c11, level + 1, reached, wr, fy + h, h);
+        return (c00 + c10 + c01 + c11 + s00 + s10 + s01 + s11) * 0.125f;
+    }
+
+    const Scene& scene_;
+    const UserSettings& user_;
+    Options opt_;
+    Camera cam_;
+    Lighting lighting_;
+    Tracer tracer_;
+    int w_, h_;
+    double scene_size_;
+};
+
+}  // namespace
+
+Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
+             Counts* counts, std::vector<int>* depth_map) {
+    Caster caster(scene, user, width, height, opt);
+    return caster.run(counts, depth_map);
+}
+
+void report(const Counts& c, std::uint64_t polygons, Stats& s) {
+    s.set("raca.rays.primary", c.primary_rays);
+    s.set("raca.rays.shadow", c.shadow_rays);
+    s.set("raca.rays.shadow_blocked", c.shadow_rays_blocked);
+    s.set("raca.rays.shadow_skipped", c.shadow_rays_skipped);
+    s.set("raca.pixels.subdivided", c.pixels_subdivided);
+    s.set("raca.tests.object_sphere", c.trace.object_sphere_tests);
+    s.set("raca.tests.polygon_sphere", c.trace.polygon_sphere_tests);
+    s.set("raca.tests.box", c.trace.box_tests);
+    s.set("raca.tests.polygon", c.trace.polygon_tests);
+    // What culling saved against testing every polygon with every ray.
+    const std::uint64_t rays = c.primary_rays + c.shadow_rays;
+    const std::uint64_t brute = rays * polygons;
+    s.set("raca.tests.polygon_saved", brute > c.trace.polygon_tests ? brute - c.trace.polygon_tests : 0);
+    s.set("shade.evaluations", c.shade.evaluations);
+    s.set("shade.diffuse_terms", c.shade.diffuse);
+    s.set("shade.specular_terms", c.shade.specular);
+}
+
+}  // namespace sr::raca

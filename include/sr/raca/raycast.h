@@ -1,0 +1,45 @@
+#pragma once
+/// raca: the paper's ray caster (ray tracing of depth 1). Rays go through the pixel
+/// corners, (m+1)×(n+1) of them, each shared by the pixels that touch it; a pixel is the
+/// mean of its 4 corners, refined adaptively where they differ (paper §5).
+#include <cstdint>
+
+#include "sr/raca/tracer.h"
+#include "sr/render/stats.h"
+#include "sr/scene/image.h"
+#include "sr/scene/shading.h"
+#include "sr/scene/user_file.h"
+
+namespace sr::raca {
+
+enum class Antialias { None, Corners, Adaptive };
+
+struct Options {
+    Antialias aa = Antialias::Adaptive;
+    double threshold = 0.1;  ///< subdivide where two corners differ by more, in any channel (0..1)
+    int depth = 1;           ///< subdivision levels (1: the paper's single split into 4)
+    bool shadows = true;
+    Accel accel = Accel::Bvh;
+    int threads = 1;
+    bool progress = false;
+};
+
+struct Counts {
+    std::uint64_t primary_rays = 0;
+    std::uint64_t shadow_rays = 0;          ///< cast
+    std::uint64_t shadow_rays_blocked = 0;  ///< of those, that found an occluder
+    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface or contributing nothing
+    std::uint64_t pixels_subdivided = 0;
+    TraceCounts trace;
+    ShadeCounts shade;
+};
+
+/// Renders `scene` into a width×height image. `depth_map`, if given, receives how many
+/// levels each pixel was subdivided (0 .. opt.depth).
+Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
+             Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
+
+/// Adds the counts to `stats` under `raca.` keys.
+void report(const Counts& c, std::uint64_t polygons, Stats& stats);
+
+}  // namespace sr::raca

@@ -1,0 +1,70 @@
+#pragma once
+/// raca's geometric core: the nearest polygon a ray hits, and whether a segment is blocked.
+/// Two ways to find candidates, with identical results: the paper's tree of bounding
+/// spheres (objects, then their polygons), or a bounding-volume hierarchy over polygons.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sr/scene/camera.h"
+#include "sr/scene/scene.h"
+
+namespace sr::raca {
+
+enum class Accel { Spheres, Bvh };
+
+/// Work counters (per thread, then summed).
+struct TraceCounts {
+    std::uint64_t object_sphere_tests = 0;   ///< ray–sphere tests of placed objects
+    std::uint64_t polygon_sphere_tests = 0;  ///< ray–sphere tests of polygons
+    std::uint64_t box_tests = 0;             ///< ray–box tests (BVH)
+    std::uint64_t polygon_tests = 0;         ///< exact plane + inside-polygon tests
+    void add(const TraceCounts& o) {
+        object_sphere_tests += o.object_sphere_tests;
+        polygon_sphere_tests += o.polygon_sphere_tests;
+        box_tests += o.box_tests;
+        polygon_tests += o.polygon_tests;
+    }
+};
+
+struct Hit {
+    double t = 0;                ///< ray parameter: point = origin + t · direction
+    std::int64_t polygon = -1;   ///< -1: nothing hit
+};
+
+class Tracer {
+public:
+    Tracer(const Scene& scene, Accel accel);
+
+    /// The nearest hit with t in (tmin, ∞). Ties within a relative 1e-9 go to the lower
+    /// polygon index, the same rule softgra's depth test uses.
+    Hit nearest(const Ray& ray, double tmin, TraceCounts& c) const;
+    /// Whether any polygon other than `skip` is hit with t in (tmin, tmax).
+    bool blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const;
+
+    const Scene& scene() const { return scene_; }
+
+private:
+    struct RaySpace;  // the ray's frame for the watertight inside test
+    bool hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, TraceCounts& c) const;
+    template <class Visit>
+    void walk_spheres(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
+    template <class Visit>
+    void walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, TraceCounts& c) const;
+    void build_bvh();
+    std::uint32_t build_node(std::uint32_t begin, std::uint32_t end);
+
+    struct BvhNode {
+        glm::dvec3 lo, hi;
+        std::uint32_t first;  ///< leaf: first index in order_; inner: right child (left is next)
+        std::uint32_t count;  ///< leaf: polygon count; inner: 0
+    };
+    const Scene& scene_;
+    Accel accel_;
+    std::vector<BvhNode> bvh_;
+    std::vector<std::uint32_t> order_;  ///< polygon indices in BVH leaf order
+    std::vector<glm::dvec3> box_lo_, box_hi_;  ///< polygon boxes, during the build only
+};
+
+}  // namespace sr::raca

@@ -1,0 +1,238 @@
+#include "sr/raca/tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+namespace sr::raca {
+
+/// A ray with a frame (u, v) perpendicular to its direction. A polygon is hit where the
+/// origin lies inside the polygon's corners projected onto (u, v) — the same projection
+/// for every polygon, so two polygons that share an edge see exactly the same edge and no
+/// ray slips between them (a watertight test, after Woop, Benthin and Wald 2013).
+struct Tracer::RaySpace {
+    Ray ray;
+    glm::dvec3 u, v;
+    glm::dvec3 inv_dir;
+    explicit RaySpace(const Ray& r) : ray(r) {
+        const glm::dvec3& d = r.direction;
+        glm::dvec3 a = std::abs(d.x) < std::abs(d.y) ? (std::abs(d.x) < std::abs(d.z) ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 0, 1))
+                                                     : (std::abs(d.y) < std::abs(d.z) ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+        u = glm::normalize(glm::cross(d, a));
+        v = glm::normalize(glm::cross(d, u));
+        inv_dir = 1.0 / d;
+    }
+};
+
+namespace {
+
+/// Whether the ray meets the sphere somewhere with t in (tmin, tmax).
+bool hits_sphere(const Ray& r, const Sphere& s, double tmin, double tmax) {
+    const glm::dvec3 oc = s.center - r.origin;
+    const double dd = glm::dot(r.direction, r.direction);
+    const double b = glm::dot(oc, r.direction) / dd;  // t of the closest approach
+    const glm::dvec3 off = oc - b * r.direction;      // computed this way to avoid cancellation
+    const double d2 = glm::dot(off, off), r2 = s.radius * s.radius;
+    if (d2 > r2) return false;
+    const double half = std::sqrt((r2 - d2) / dd);
+    return b + half > tmin && b - half < tmax;
+}
+
+}  // namespace
+
+Tracer::Tracer(const Scene& scene, Accel accel) : scene_(scene), accel_(accel) {
+    if (accel_ == Accel::Bvh) build_bvh();
+}
+
+bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, TraceCounts& c) const {
+    const Polygon& p = scene_.polygons[index];
+    if (p.degenerate()) return false;
+    ++c.polygon_tests;
+    const double denom = glm::dot(p.normal, rs.ray.direction);
+    if (denom == 0) return false;  // parallel to the plane (edge-on): never hit
+    const double tt = (p.offset - glm::dot(p.normal, rs.ray.origin)) / denom;
+    if (!(tt > tmin)) return false;
+    // Crossing number of the origin in ray space, half-open in v: an edge counts when it
+    // crosses v = 0 at u > 0. The sign is computed from the edge's two ends symmetrically
+    // (a×b and (b.v - a.v) both flip for the reversed edge), so neighbours agree exactly.
+    bool inside = false;
+    const glm::dvec3& last = scene_.corner_position(p, p.count - 1);
+    double au = glm::dot(last - rs.ray.origin, rs.u), av = glm::dot(last - rs.ray.origin, rs.v);
+    for (std::uint32_t k = 0; k < p.count; ++k) {
+        const glm::dvec3 q = scene_.corner_position(p, k) - rs.ray.origin;
+        const double bu = glm::dot(q, rs.u), bv = glm::dot(q, rs.v);
+        if ((av > 0) != (bv > 0)) {
+            const double cross = au * bv - bu * av;
+            if ((cross > 0) == (bv > av) && cross != 0) inside = !inside;
+        }
+        au = bu;
+        av = bv;
+    }
+    if (!inside) return false;
+    t = tt;
+    return true;
+}
+
+template <class Visit>
+void Tracer::walk_spheres(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const {
+    // The paper's two-level culling, following the object hierarchy: a placed object's
+    // sphere first, then its polygons' spheres, and only then the exact test.
+    std::uint32_t stack[256];
+    std::vector<std::uint32_t> overflow;
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0 || !overflow.empty()) {
+        std::uint32_t ni;
+        if (!overflow.empty()) {
+            ni = overflow.back();
+            overflow.pop_back();
+        } else {
+            ni = stack[--top];
+        }
+        const Node& n = scene_.nodes[ni];
+        ++c.object_sphere_tests;
+        if (!hits_sphere(rs.ray, n.sphere, tmin, tmax)) continue;
+        for (std::uint32_t i = n.first_polygon; i < n.first_polygon + n.polygon_count; ++i) {
+            ++c.polygon_sphere_tests;
+            if (hits_sphere(rs.ray, scene_.polygons[i].sphere, tmin, tmax))
+                if (!visit(i)) return;
+        }
+        for (std::uint32_t k = 0; k < n.child_count; ++k) {
+            if (top < 256) stack[top++] = n.first_child + k;
+            else overflow.push_back(n.first_child + k);
+        }
+    }
+}
+
+template <class Visit>
+void Tracer::walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, TraceCounts& c) const {
+    if (bvh_.empty()) return;
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    const glm::dvec3& o = rs.ray.origin;
+    const glm::dvec3& inv = rs.inv_dir;
+    while (top > 0) {
+        const BvhNode& n = bvh_[stack[--top]];
+        ++c.box_tests;
+        // Slab test; the far bound is widened by a few ulps so rounding never culls a hit.
+        double t0 = 0, t1 = tmax;
+        for (int a = 0; a < 3; ++a) {
+            double lo = (n.lo[a] - o[a]) * inv[a], hi = (n.hi[a] - o[a]) * inv[a];
+            if (lo > hi) std::swap(lo, hi);
+            if (std::isnan(lo)) lo = -std::numeric_limits<double>::infinity();
+            if (std::isnan(hi)) hi = std::numeric_limits<double>::infinity();
+            t0 = std::max(t0, lo);
+            t1 = std::min(t1, hi * (1 + 4 * std::numeric_limits<double>::epsilon()));
+        }
+        if (t0 > t1) continue;
+        if (n.count > 0) {
+            for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+                if (!visit(order_[i])) return;
+        } else {
+            const std::uint32_t left = static_cast<std::uint32_t>(&n - bvh_.data()) + 1;
+            stack[top++] = n.first;  // right, visited after the left subtree
+            stack[top++] = left;
+        }
+    }
+}
+
+Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
+    RaySpace rs(ray);
+    Hit best;
+    double tmax = std::numeric_limits<double>::infinity();
+    auto visit = [&](std::uint32_t i) {
+        double t;
+        if (hit_polygon(rs, i, tmin, t, c)) {
+            const double tol = 1e-9 * best.t;
+            if (best.polygon < 0 || t < best.t - tol || (t <= best.t + tol && i < best.polygon)) {
+                best.t = t;
+                best.polygon = i;
+                tmax = t * (1 + 1e-9);  // still admits ties within the tolerance
+            }
+        }
+        return true;
+    };
+    if (accel_ == Accel::Spheres) walk_spheres(rs, tmin, tmax, visit, c);
+    else walk_bvh(rs, tmax, visit, c);
+    return best;
+}
+
+bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const {
+    RaySpace rs(ray);
+    bool found = false;
+    auto visit = [&](std::uint32_t i) {
+        double t;
+        if (static_cast<std::int64_t>(i) != skip && hit_polygon(rs, i, tmin, t, c) && t < tmax) found = true;
+        return !found;
+    };
+    if (accel_ == Accel::Spheres) walk_spheres(rs, tmin, tmax, visit, c);
+    else walk_bvh(rs, tmax, visit, c);
+    return found;
+}
+
+void Tracer::build_bvh() {
+    // Median split on the widest axis of the polygons' box centres; leaves of up to 4.
+    // Depth stays below log2(polygons) + 1, so traversal stacks are small.
+    const std::size_t n = scene_.polygons.size();
+    order_.clear();
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (!scene_.polygons[i].degenerate()) order_.push_back(i);
+    if (order_.empty()) return;
+    box_lo_.assign(n, glm::dvec3(0.0));
+    box_hi_.assign(n, glm::dvec3(0.0));
+    for (std::uint32_t i : order_) {
+        const Polygon& p = scene_.polygons[i];
+        box_lo_[i] = box_hi_[i] = scene_.corner_position(p, 0);
+        for (std::uint32_t k = 1; k < p.count; ++k) {
+            box_lo_[i] = glm::min(box_lo_[i], scene_.corner_position(p, k));
+            box_hi_[i] = glm::max(box_hi_[i], scene_.corner_position(p, k));
+        }
+    }
+    bvh_.reserve(order_.size());
+    build_node(0, static_cast<std::uint32_t>(order_.size()));
+    box_lo_.clear();
+    box_lo_.shrink_to_fit();
+    box_hi_.clear();
+    box_hi_.shrink_to_fit();
+}
+
+std::uint32_t Tracer::build_node(std::uint32_t begin, std::uint32_t end) {
+    const std::uint32_t index = static_cast<std::uint32_t>(bvh_.size());
+    bvh_.push_back({});
+    glm::dvec3 blo(std::numeric_limits<double>::max()), bhi(-std::numeric_limits<double>::max());
+    glm::dvec3 clo = blo, chi = bhi;
+    for (std::uint32_t k = begin; k < end; ++k) {
+        const std::uint32_t i = order_[k];
+        blo = glm::min(blo, box_lo_[i]);
+        bhi = glm::max(bhi, box_hi_[i]);
+        const glm::dvec3 c = box_lo_[i] + box_hi_[i];
+        clo = glm::min(clo, c);
+        chi = glm::max(chi, c);
+    }
+    bvh_[index].lo = blo;
+    bvh_[index].hi = bhi;
+    const glm::dvec3 ext = chi - clo;
+    const int axis = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
+    if (end - begin <= 4 || !(ext[axis] > 0)) {
+        bvh_[index].first = begin;
+        bvh_[index].count = end - begin;
+        return index;
+    }
+    const std::uint32_t mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) {
+                         const double ca = box_lo_[a][axis] + box_hi_[a][axis];
+                         const double cb = box_lo_[b][axis] + box_hi_[b][axis];
+                         return ca != cb ? ca < cb : a < b;
+                     });
+    build_node(begin, mid);  // the left child follows its parent directly
+    const std::uint32_t right = build_node(mid, end);
+    bvh_[index].first = right;
+    bvh_[index].count = 0;
+    return index;
+}
+
+}  // namespace sr::raca
