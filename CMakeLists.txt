@@ -22,6 +22,7 @@ if(SR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
@@ -40,8 +41,11 @@ add_library(srscene
   src/scene/user_file.cpp
   src/scene/camera.cpp
   src/scene/image.cpp
-  src/scene/load.cpp)
-target_include_directories(srscene PUBLIC include)
+  src/scene/load.cpp
+  src/render/stats.cpp
+  src/render/progress.cpp)
+target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(srscene PUBLIC glm::glm PkgConfig::OIIO Threads::Threads)
 target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
 
@@ -59,6 +63,23 @@ add_executable(raca src/raca/main.cpp)
 target_link_libraries(raca PRIVATE srraca srcli)
 
 add_subdirectory(src/tools)
+
+# cmake --install: the programs, the libraries and headers with a CMake package
+# (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
+install(TARGETS softgra raca check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/softgra_raca/scenes)
+install(EXPORT softgra_raca_targets NAMESPACE softgra_raca::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgra_raca)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/softgra_racaConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/softgra_racaConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgra_raca)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/softgra_racaConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/softgra_racaConfig.cmake ${CMAKE_BINARY_DIR}/softgra_racaConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgra_raca)
 
 if(SR_BUILD_TESTS)
   enable_testing()

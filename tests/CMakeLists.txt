@@ -20,3 +20,8 @@ foreach(part scene softgra raca tools stiff)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# cmake --install and find_package(softgra_raca) from another project.
+add_test(NAME Install.FindPackageAndRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.FindPackageAndRun PROPERTIES TIMEOUT 300)

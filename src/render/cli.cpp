@@ -14,51 +14,6 @@
 
 namespace sr {
 
-void Stats::set_seconds(const std::string& key, double s) {
-    std::ostringstream ss;
-    ss << std::fixed << std::setprecision(6) << s;
-    entries_.emplace_back(key, ss.str());
-}
-
-std::string Stats::get(const std::string& key) const {
-    for (const auto& [k, v] : entries_)
-        if (k == key) return v;
-    return {};
-}
-
-void Stats::print(std::ostream& out) const {
-    for (const auto& [k, v] : entries_) out << k << ": " << v << "\n";
-}
-
-Progress::Progress(std::string label, std::uint64_t total, bool enabled)
-    : label_(std::move(label)), total_(total ? total : 1), active_(enabled && ::isatty(2)),
-      start_(std::chrono::steady_clock::now()) {
-    if (active_) thread_ = std::thread([this] { run(); });
-}
-
-Progress::~Progress() {
-    if (!active_) return;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-}
-
-void Progress::run() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) {
-        double f = static_cast<double>(done_.load(std::memory_order_relaxed)) / static_cast<double>(total_);
-        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        double left = f > 0 ? elapsed * (1 - f) / f : 0;
-        std::fprintf(stderr, "\r%s: %5.1f%%  elapsed %.1f s  left %.1f s\033[K", label_.c_str(), 100 * f, elapsed, left);
-        std::fflush(stderr);
-    }
-}
-
 void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.add_option("scene", opt.scene_path, "Object file (the paper's hierarchical format)")->required();
     app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();

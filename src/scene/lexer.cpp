@@ -81,7 +81,7 @@ Token Lexer::scan() {
     if (c == ';') {
         ++pos_;
         t.kind = TokenKind::Semicolon;
-        t.text = ";";
+        t.text.push_back(';');
         return t;
     }
     if (c == '"') {
