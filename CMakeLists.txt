@@ -42,6 +42,7 @@ add_library(srscene
   src/scene/camera.cpp
   src/scene/image.cpp
   src/scene/load.cpp
+  src/scene/image_compare.cpp
   src/render/stats.cpp
   src/render/progress.cpp)
 target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -62,11 +63,14 @@ target_link_libraries(softgra PRIVATE srsoftgra srcli)
 add_executable(raca src/raca/main.cpp)
 target_link_libraries(raca PRIVATE srraca srcli)
 
+add_executable(compare-renderers src/compare/main.cpp)
+target_link_libraries(compare-renderers PRIVATE srsoftgra srraca CLI11::CLI11)
+
 add_subdirectory(src/tools)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
-install(TARGETS softgra raca check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS softgra raca compare-renderers check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
