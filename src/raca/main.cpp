@@ -13,12 +13,14 @@ int main(int argc, char** argv) {
     std::string aa_map;
     const std::map<std::string, sr::raca::Antialias> aas{{"none", sr::raca::Antialias::None},
                                                           {"corners", sr::raca::Antialias::Corners},
-                                                          {"adaptive", sr::raca::Antialias::Adaptive}};
+                                                          {"adaptive", sr::raca::Antialias::Adaptive},
+                                                          {"grid", sr::raca::Antialias::Grid}};
     const std::map<std::string, sr::raca::Accel> accels{{"spheres", sr::raca::Accel::Spheres},
                                                          {"bvh", sr::raca::Accel::Bvh}};
     app.add_option("--aa", opt.aa,
                    "Antialiasing: none (pixel centres), corners (mean of the 4 corner rays), adaptive "
-                   "(corners, subdivided where they differ)")
+                   "(corners, subdivided where they differ), grid (--aa-samples squared rays per pixel: a "
+                   "reference)")
         ->transform(CLI::CheckedTransformer(aas, CLI::ignore_case))
         ->default_str("adaptive");
     app.add_option("--aa-threshold", opt.threshold,
@@ -27,6 +29,9 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--aa-depth", opt.depth, "Subdivision levels for --aa adaptive (1: the paper's)")
         ->check(CLI::Range(1, 8))
+        ->capture_default_str();
+    app.add_option("--aa-samples", opt.samples, "Rays per pixel along each axis for --aa grid")
+        ->check(CLI::Range(1, 64))
         ->capture_default_str();
     app.add_option("--aa-map", aa_map, "Also write an image of how deep each pixel was subdivided");
     app.add_flag("--no-shadows", no_shadows, "Cast no shadow rays");
@@ -54,7 +59,7 @@ int main(int argc, char** argv) {
         return img;
     };
     auto settings = [&] {
-        const char* aa_names[] = {"none", "corners", "adaptive"};
+        const char* aa_names[] = {"none", "corners", "adaptive", "grid"};
         return std::string("--aa ") + aa_names[static_cast<int>(opt.aa)] +
                " --aa-threshold " + std::to_string(opt.threshold) + " --aa-depth " + std::to_string(opt.depth) +
                (no_shadows ? " --no-shadows" : "") + (opt.accel == sr::raca::Accel::Spheres ? " --accel spheres" : "");

@@ -67,10 +67,19 @@ public:
         std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, threads)));
         Image img(w_, h_);
         if (depth_map) depth_map->assign(static_cast<std::size_t>(w_) * h_, 0);
-        if (opt_.aa == Antialias::None) {
+        if (opt_.aa == Antialias::None || opt_.aa == Antialias::Grid) {
+            // One ray per stratum centre: n = 1 is the pixel centre.
+            const int n = opt_.aa == Antialias::None ? 1 : std::max(1, opt_.samples);
+            const float norm = 1.0f / static_cast<float>(n * n);
             Progress progress("raca", static_cast<std::uint64_t>(h_), opt_.progress);
             parallel_for(h_, threads, [&](int y, int wk) {
-                for (int x = 0; x < w_; ++x) img.at(x, y) = sample(x + 0.5, y + 0.5, workers[wk].counts);
+                for (int x = 0; x < w_; ++x) {
+                    glm::vec3 sum(0.0f);
+                    for (int j = 0; j < n; ++j)
+                        for (int i = 0; i < n; ++i)
+                            sum += sample(x + (i + 0.5) / n, y + (j + 0.5) / n, workers[wk].counts);
+                    img.at(x, y) = sum * norm;
+                }
                 progress.advance();
             });
         } else {

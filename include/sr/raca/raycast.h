@@ -12,12 +12,18 @@
 
 namespace sr::raca {
 
-enum class Antialias { None, Corners, Adaptive };
+enum class Antialias {
+    None,      ///< one ray through each pixel centre
+    Corners,   ///< the mean of the pixel's 4 corner rays (§5)
+    Adaptive,  ///< corners, subdivided where they differ (§5)
+    Grid       ///< the mean of samples×samples rays at stratum centres: the dense reference
+};
 
 struct Options {
     Antialias aa = Antialias::Adaptive;
     double threshold = 0.1;  ///< subdivide where two corners differ by more, in any channel (0..1)
     int depth = 1;           ///< subdivision levels (1: the paper's single split into 4)
+    int samples = 8;         ///< Grid: rays per pixel along each axis
     bool shadows = true;
     Accel accel = Accel::Bvh;
     int threads = 1;
