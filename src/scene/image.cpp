@@ -88,8 +88,10 @@ void write_image(const std::string& path, const Image& img, const WriteOptions& 
 
     // Temporary file beside the output, with the same extension so the format matches.
     fs::path target(path);
-    fs::path tmp = target.parent_path() /
-                   ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string());
+    std::string tmp_name(1, '.');
+    tmp_name.append(target.stem().string()).append(".tmp").append(std::to_string(::getpid()));
+    tmp_name.append(target.extension().string());
+    const fs::path tmp = target.parent_path() / tmp_name;
     const std::string fmt = format_for(path);
     // 8-bit quantization: round(255 * I), as spec §3 states, done by OIIO's float->uint8 conversion.
     bool ok = buf.write(tmp.string(), float_out ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, fmt);
