@@ -43,6 +43,7 @@ add_library(srscene
   src/scene/image.cpp
   src/scene/load.cpp
   src/scene/image_compare.cpp
+  src/scene/interpolate.cpp
   src/render/stats.cpp
   src/render/progress.cpp)
 target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
     app.add_option("--aa-threshold", rc.threshold, "raca's subdivision threshold")->capture_default_str();
     app.add_option("--aa-depth", rc.depth, "raca's subdivision levels")->check(CLI::Range(1, 8))->capture_default_str();
     app.add_flag("--shadows", shadows, "Let raca cast shadows (softgra has none, so they count as error)");
+    app.add_flag("--smooth", rc.smooth, "raca shades with interpolated vertex normals (like Gouraud and Phong)");
     app.add_option("--heatmap", heatmap, "Write the difference heat map (black 0, red, yellow, white >= 32/255)");
     app.add_option("--softgra-out", out_softgra, "Also write softgra's image");
     app.add_option("--raca-out", out_raca, "Also write raca's image");

@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--aa-map", aa_map, "Also write an image of how deep each pixel was subdivided");
     app.add_flag("--no-shadows", no_shadows, "Cast no shadow rays");
+    std::string normals = "plane";
+    app.add_option("--normals", normals,
+                   "Shading normal: plane (the paper's) or interpolated (vertex normals, mean value coordinates)")
+        ->check(CLI::IsMember({"plane", "interpolated"}))
+        ->capture_default_str();
     app.add_option("--accel", opt.accel,
                    "Ray culling: spheres (the paper's bounding-sphere tree) or bvh (a bounding-volume "
                    "hierarchy; same image, faster)")
@@ -43,6 +48,7 @@ int main(int argc, char** argv) {
 
     auto render = [&](const sr::RenderJob& job, sr::Stats& stats) {
         opt.shadows = !no_shadows;
+        opt.smooth = normals == "interpolated";
         opt.threads = job.threads;
         opt.progress = job.progress;
         sr::raca::Counts counts;
@@ -62,7 +68,7 @@ int main(int argc, char** argv) {
         const char* aa_names[] = {"none", "corners", "adaptive", "grid"};
         return std::string("--aa ") + aa_names[static_cast<int>(opt.aa)] +
                " --aa-threshold " + std::to_string(opt.threshold) + " --aa-depth " + std::to_string(opt.depth) +
-               (no_shadows ? " --no-shadows" : "") + (opt.accel == sr::raca::Accel::Spheres ? " --accel spheres" : "");
+               (no_shadows ? " --no-shadows" : "") + " --normals " + normals + (opt.accel == sr::raca::Accel::Spheres ? " --accel spheres" : "");
     };
     return sr::run_renderer(argc, argv, app, common, render, settings);
 }

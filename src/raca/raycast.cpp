@@ -10,6 +10,7 @@
 
 #include "sr/render/parallel.h"
 #include "sr/render/progress.h"
+#include "sr/scene/interpolate.h"
 
 namespace sr::raca {
 
@@ -37,7 +38,8 @@ public:
         const Polygon& p = scene_.polygons[static_cast<std::size_t>(hit.polygon)];
         const glm::dvec3 point = ray.origin + hit.t * ray.direction;
         // Two-sided lighting: the normal turned toward the eye.
-        const glm::dvec3 n = glm::dot(p.normal, ray.direction) < 0 ? p.normal : -p.normal;
+        const double side = glm::dot(p.normal, ray.direction) < 0 ? 1.0 : -1.0;
+        const glm::dvec3 n = side * (opt_.smooth ? interpolated_normal(scene_, p, point) : p.normal);
         const glm::dvec3 v = glm::normalize(-ray.direction);
         if (!opt_.shadows || lighting_.lights.empty())
             return illuminate(lighting_, point, n, v, p.color, NoShadows{}, c.shade);

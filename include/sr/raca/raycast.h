@@ -25,6 +25,7 @@ struct Options {
     int depth = 1;           ///< subdivision levels (1: the paper's single split into 4)
     int samples = 8;         ///< Grid: rays per pixel along each axis
     bool shadows = true;
+    bool smooth = false;     ///< shade with interpolated vertex normals instead of the plane normal
     Accel accel = Accel::Bvh;
     int threads = 1;
     bool progress = false;
