@@ -68,6 +68,7 @@ add_executable(compare-renderers src/compare/main.cpp)
 target_link_libraries(compare-renderers PRIVATE srsoftgra srraca CLI11::CLI11)
 
 add_subdirectory(src/tools)
+add_subdirectory(bench)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
