@@ -132,9 +132,11 @@ void Tracer::walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, Tra
             for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
                 if (!visit(order_[i])) return;
         } else {
+            // Front to back along the split axis, so the nearest hit shrinks tmax early.
             const std::uint32_t left = static_cast<std::uint32_t>(&n - bvh_.data()) + 1;
-            stack[top++] = n.first;  // right, visited after the left subtree
-            stack[top++] = left;
+            const bool flip = rs.ray.direction[n.axis] < 0;
+            stack[top++] = flip ? left : n.first;
+            stack[top++] = flip ? n.first : left;
         }
     }
 }
@@ -174,7 +176,7 @@ bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip
 }
 
 void Tracer::build_bvh() {
-    // Median split on the widest axis of the polygons' box centres; leaves of up to 4.
+XX
     // Depth stays below log2(polygons) + 1, so traversal stacks are small.
     const std::size_t n = scene_.polygons.size();
     order_.clear();
@@ -192,14 +194,14 @@ void Tracer::build_bvh() {
         }
     }
     bvh_.reserve(order_.size());
-    build_node(0, static_cast<std::uint32_t>(order_.size()));
+    build_node(0, static_cast<std::uint32_t>(order_.size()), 0);
     box_lo_.clear();
     box_lo_.shrink_to_fit();
     box_hi_.clear();
     box_hi_.shrink_to_fit();
 }
 
-std::uint32_t Tracer::build_node(std::uint32_t begin, std::uint32_t end) {
+std::uint32_t Tracer::build_node(std::uint32_t begin, std::uint32_t end, int depth) {
     const std::uint32_t index = static_cast<std::uint32_t>(bvh_.size());
     bvh_.push_back({});
     glm::dvec3 blo(std::numeric_limits<double>::max()), bhi(-std::numeric_limits<double>::max());
@@ -214,24 +216,92 @@ std::uint32_t Tracer::build_node(std::uint32_t begin, std::uint32_t end) {
     }
     bvh_[index].lo = blo;
     bvh_[index].hi = bhi;
-    const glm::dvec3 ext = chi - clo;
-    const int axis = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
-    if (end - begin <= 4 || !(ext[axis] > 0)) {
+    const std::uint32_t count = end - begin;
+    auto make_leaf = [&] {
         bvh_[index].first = begin;
-        bvh_[index].count = end - begin;
+        bvh_[index].count = static_cast<std::uint16_t>(count);
         return index;
+    };
+    if (count <= 2) return make_leaf();
+
+    // Binned surface-area heuristic: 16 bins along each axis of the centres' box; the
+    // cheapest plane wins, or a leaf when splitting does not pay (leaves hold at most 8).
+    constexpr int kBins = 16;
+    auto area = [](const glm::dvec3& lo, const glm::dvec3& hi) {
+        const glm::dvec3 e = glm::max(hi - lo, glm::dvec3(0.0));
+        return e.x * e.y + e.y * e.z + e.z * e.x;
+    };
+    double best_cost = std::numeric_limits<double>::infinity();
+    int best_axis = -1, best_split = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double extent = chi[axis] - clo[axis];
+        if (!(extent > 0)) continue;
+        struct Bin {
+            glm::dvec3 lo{std::numeric_limits<double>::max()}, hi{-std::numeric_limits<double>::max()};
+            std::uint32_t n = 0;
+        } bins[kBins];
+        const double k = kBins / extent;
+        for (std::uint32_t j = begin; j < end; ++j) {
+            const std::uint32_t i = order_[j];
+            const int b = std::min(kBins - 1, static_cast<int>((box_lo_[i][axis] + box_hi_[i][axis] - clo[axis]) * k));
+            bins[b].lo = glm::min(bins[b].lo, box_lo_[i]);
+            bins[b].hi = glm::max(bins[b].hi, box_hi_[i]);
+            ++bins[b].n;
+        }
+        double right_area[kBins];
+        std::uint32_t right_n[kBins];
+        glm::dvec3 rlo(std::numeric_limits<double>::max()), rhi(-std::numeric_limits<double>::max());
+        std::uint32_t rn = 0;
+        for (int b = kBins - 1; b > 0; --b) {
+            rlo = glm::min(rlo, bins[b].lo);
+            rhi = glm::max(rhi, bins[b].hi);
+            rn += bins[b].n;
+            right_area[b] = rn ? area(rlo, rhi) : 0;
+            right_n[b] = rn;
+        }
+        glm::dvec3 llo(std::numeric_limits<double>::max()), lhi(-std::numeric_limits<double>::max());
+        std::uint32_t ln = 0;
+        for (int b = 0; b < kBins - 1; ++b) {
+            llo = glm::min(llo, bins[b].lo);
+            lhi = glm::max(lhi, bins[b].hi);
+            ln += bins[b].n;
+            if (ln == 0 || right_n[b + 1] == 0) continue;
+            const double cost = ln * area(llo, lhi) + right_n[b + 1] * right_area[b + 1];
+            if (cost < best_cost) {
+                best_cost = cost;
+                best_axis = axis;
+                best_split = b + 1;
+            }
+        }
     }
-    const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                     [&](std::uint32_t a, std::uint32_t b) {
-                         const double ca = box_lo_[a][axis] + box_hi_[a][axis];
-                         const double cb = box_lo_[b][axis] + box_hi_[b][axis];
-                         return ca != cb ? ca < cb : a < b;
-                     });
-    build_node(begin, mid);  // the left child follows its parent directly
-    const std::uint32_t right = build_node(mid, end);
+    // A leaf costs about one polygon test per polygon; a split one box test more. Past
+    // depth 48 (or when the centres coincide) split at the middle instead, which keeps the
+    // depth, and so the traversal stack, bounded.
+    const double leaf_cost = count * area(blo, bhi);
+    if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(blo, bhi) >= leaf_cost)) return make_leaf();
+    std::uint32_t mid = begin + count / 2;
+    int axis = best_axis < 0 ? 0 : best_axis;
+    if (best_axis >= 0 && depth < 48) {
+        const double k = kBins / (chi[axis] - clo[axis]);
+        auto left_side = [&](std::uint32_t i) {
+            return std::min(kBins - 1, static_cast<int>((box_lo_[i][axis] + box_hi_[i][axis] - clo[axis]) * k)) <
+                   best_split;
+        };
+        mid = static_cast<std::uint32_t>(std::stable_partition(order_.data() + begin, order_.data() + end, left_side) -
+                                         order_.data());
+    } else if (best_axis >= 0) {
+        std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                         [&](std::uint32_t a, std::uint32_t b) {
+                             const double ca = box_lo_[a][axis] + box_hi_[a][axis];
+                             const double cb = box_lo_[b][axis] + box_hi_[b][axis];
+                             return ca != cb ? ca < cb : a < b;
+                         });
+    }
+    build_node(begin, mid, depth + 1);  // the left child follows its parent directly
+    const std::uint32_t right = build_node(mid, end, depth + 1);
     bvh_[index].first = right;
     bvh_[index].count = 0;
+    bvh_[index].axis = static_cast<std::uint16_t>(axis);
     return index;
 }
 

@@ -53,12 +53,13 @@ private:
     template <class Visit>
     void walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, TraceCounts& c) const;
     void build_bvh();
-    std::uint32_t build_node(std::uint32_t begin, std::uint32_t end);
+    std::uint32_t build_node(std::uint32_t begin, std::uint32_t end, int depth);
 
     struct BvhNode {
         glm::dvec3 lo, hi;
         std::uint32_t first;  ///< leaf: first index in order_; inner: right child (left is next)
-        std::uint32_t count;  ///< leaf: polygon count; inner: 0
+        std::uint16_t count;  ///< leaf: polygon count; inner: 0
+        std::uint16_t axis;   ///< inner: the split axis, for front-to-back order
     };
     const Scene& scene_;
     Accel accel_;
