@@ -176,8 +176,7 @@ bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip
 }
 
 void Tracer::build_bvh() {
-XX
-    // Depth stays below log2(polygons) + 1, so traversal stacks are small.
+    // Built top-down over the polygons' bounding boxes (binned SAH, see build_node).
     const std::size_t n = scene_.polygons.size();
     order_.clear();
     for (std::uint32_t i = 0; i < n; ++i)
