@@ -17,26 +17,42 @@ namespace sr {
 void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.add_option("scene", opt.scene_path, "Object file (the paper's hierarchical format)")->required();
     app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();
-    app.add_option("-o,--output", opt.output, "Output image; the format follows the extension "
-                                              "(.png .tif .exr .ppm .pgm .jpg; .img: binary PNM)")
-        ->required();
-    app.add_option("--size", opt.size, "Image width and height in pixels (overrides the user file)")
-        ->expected(2)
-        ->check(CLI::PositiveNumber);
-    app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    app.add_flag("--mono", opt.mono, "Write one grey channel (luminance 0.2126 R + 0.7152 G + 0.0722 B)");
+    const std::string io = "Output", image = "Image", limits = "Limits", info = "Information";
+    app.add_option("-o,--output", opt.output,
+                   "Output image; the format follows the extension (.png .tif .exr .ppm .pgm .jpg; "
+                   ".img: binary PNM)")
+        ->required()
+        ->type_name("FILE")
+        ->group(io);
+    app.add_flag("--mono", opt.mono, "Write one grey channel (luminance 0.2126 R + 0.7152 G + 0.0722 B)")->group(io);
     app.add_option("--gamma", opt.gamma, "Encode 8-bit output as I^(1/G) (1: the paper's linear intensities)")
         ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_flag("--quiet", opt.quiet, "No progress line");
-    app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)");
+        ->type_name("G")
+        ->capture_default_str()
+        ->group(io);
+    app.add_option("--size", opt.size, "Image width and height in pixels (overrides the user file)")
+        ->expected(2)
+        ->type_name("W H")
+        ->check(CLI::PositiveNumber)
+        ->group(image);
+    app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")
+        ->check(CLI::NonNegativeNumber)
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(image);
     app.add_option("--max-depth", opt.limits.max_depth, "Largest instance nesting depth")
         ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(limits);
     app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
-        ->capture_default_str();
-    app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION);
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(limits);
+    app.add_flag("--quiet", opt.quiet, "No progress line on stderr")->group(info);
+    app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)")->group(info);
+    app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION)->group(info);
+    app.set_help_flag("-h,--help", "Print this help and exit")->group(info);
     app.allow_windows_style_options(false);
     app.positionals_at_end(false);
 }

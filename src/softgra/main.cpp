@@ -1,6 +1,4 @@
 // softgra: the scan-line renderer's command line (spec §4).
-#include <map>
-
 #include "sr/render/cli.h"
 #include "sr/softgra/scanline.h"
 
@@ -15,20 +13,29 @@ int main(int argc, char** argv) {
     CLI::App app{"softgra: scan-line renderer (flat, Gouraud, Phong; 3x3 super sampling; wire frame)", "softgra"};
     sr::RenderOptions common;
     sr::add_common_options(app, common);
+    app.footer("Example:\n  softgra scene.obj user.txt -o out.png --shading phong --aa 3x3\nFormats: docs/scene-format.md, docs/user-file.md");
     sr::softgra::Options opt;
     std::string aa = "3x3";
-    const std::map<std::string, sr::softgra::Shading> shadings{
-        {"flat", sr::softgra::Shading::Flat}, {"gouraud", sr::softgra::Shading::Gouraud},
-        {"phong", sr::softgra::Shading::Phong}};
-    app.add_option("--shading", opt.shading, "Shading: flat, gouraud or phong")
-        ->transform(CLI::CheckedTransformer(shadings, CLI::ignore_case))
-        ->default_str("gouraud");
+    const std::string group = "Rendering";
+    sr::add_choice<sr::softgra::Shading>(app, "--shading", opt.shading,
+                                         {{"flat", sr::softgra::Shading::Flat},
+                                          {"gouraud", sr::softgra::Shading::Gouraud},
+                                          {"phong", sr::softgra::Shading::Phong}},
+                                         "flat: one intensity per polygon; gouraud: vertex intensities "
+                                         "interpolated; phong: normals interpolated, intensity per pixel",
+                                         "gouraud")
+        ->group(group);
     app.add_option("--aa", aa, "Antialiasing: 3x3 (the paper's super sampling), none, or NxN for N in 1..16")
-        ->check([](const std::string& v) -> std::string {
-            return v == "none" || supersample_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found " + v;
-        })
-        ->capture_default_str();
-    app.add_flag("--wireframe", opt.wireframe, "Draw the visible polygon edges, in each polygon's colour");
+        ->check(CLI::Validator(
+            [](const std::string& v) -> std::string {
+                return v == "none" || supersample_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found " + v;
+            },
+            ""))
+        ->type_name("none|3x3|NxN")
+        ->capture_default_str()
+        ->group(group);
+    app.add_flag("--wireframe", opt.wireframe, "Draw the visible polygon edges, in each polygon's colour")
+        ->group(group);
 
     auto render = [&](const sr::RenderJob& job, sr::Stats& stats) {
         opt.supersample = aa == "none" ? 1 : supersample_of(aa);

@@ -34,6 +34,20 @@ struct RenderJob {
 
 using RenderFn = std::function<Image(const RenderJob&, Stats&)>;
 
+/// An option taking one word of `choices` (case-insensitive) into an enum, shown in
+/// --help as `a|b|c` with its default.
+template <class E>
+CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
+                        const std::vector<std::pair<std::string, E>>& choices, const std::string& help,
+                        const std::string& default_name) {
+    std::string names;
+    for (const auto& c : choices) names += (names.empty() ? "" : "|") + c.first;
+    return app.add_option(name, target, help)
+        ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case).description(""))
+        ->type_name(names)
+        ->default_str(default_name);
+}
+
 /// Adds the options both renderers take to `app`.
 void add_common_options(CLI::App& app, RenderOptions& opt);
 
