@@ -32,6 +32,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->group(io);
     app.add_option("--size", opt.size, "Image width and height in pixels (overrides the user file)")
         ->expected(2)
+        ->allow_extra_args(false)  // else a vector option swallows the positionals that follow
         ->type_name("W H")
         ->check(CLI::PositiveNumber)
         ->group(image);
@@ -46,6 +47,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->capture_default_str()
         ->group(limits);
     app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
+        ->check(CLI::NonNegativeNumber)  // else "-1" would wrap round to 2^64 - 1
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);

@@ -1,5 +1,7 @@
 #include "sr/scene/scene.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -131,6 +133,12 @@ private:
     std::vector<Sphere> scratch_;
 };
 
+std::uint64_t physical_memory() {
+    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                                 : (std::uint64_t(1) << 34);
+}
+
 std::uint64_t total_vertices(const ObjectLibrary& lib, std::uint32_t def, std::vector<std::uint64_t>& memo) {
     if (memo[def] != std::numeric_limits<std::uint64_t>::max()) return memo[def];
     const Definition& d = lib.definitions()[def];
@@ -162,6 +170,17 @@ Scene flatten(const ObjectLibrary& lib) {
         throw InputError(d.loc, "object '" + d.name + "' is too large to flatten (more than 2^32 vertices or corners)");
     if (d.total_polygons == 0)
         throw InputError(d.loc, "object '" + d.name + "' has no polygons: nothing to render");
+    // The polygon limit alone does not bound vertices that no polygon uses, nor copies of
+    // empty objects: refuse a scene whose arrays would not fit before allocating them.
+    // (Each count is below 2^32 here, so the sum cannot overflow.)
+    const std::uint64_t bytes = verts * 2 * sizeof(glm::dvec3) + d.total_corners * sizeof(std::uint32_t) +
+                                d.total_polygons * sizeof(Polygon) + (d.total_nodes + 1) * sizeof(Node);
+    const std::uint64_t budget = lib.limits().max_bytes ? lib.limits().max_bytes : physical_memory() / 2;
+    if (bytes > budget)
+        throw InputError(d.loc, "object '" + d.name + "' would take " + std::to_string(bytes >> 20) +
+                                    " MiB after flattening (" + std::to_string(verts) + " vertices, " +
+                                    std::to_string(d.total_nodes + 1) + " copies), more than the " +
+                                    std::to_string(budget >> 20) + " MiB allowed");
 
     Scene s;
     s.positions.reserve(verts);

@@ -232,15 +232,18 @@ private:
                 if (tr.kind == Transform::Kind::Rotate) tr.value.x = lex.number(lex.next());
             } else if (t.text == "scale") {
                 tr.kind = Transform::Kind::Scale;
-                Token first = lex.next();
-                tr.value = glm::dvec3(lex.number(first));
+                Token factor[3] = {lex.next(), {}, {}};
+                tr.value = glm::dvec3(lex.number(factor[0]));
+                factor[1] = factor[2] = factor[0];
                 double dummy;
                 if (lex.peek().kind == TokenKind::Word && parse_decimal(lex.peek().text, dummy)) {
-                    tr.value.y = lex.number(lex.next());
-                    tr.value.z = lex.number(lex.next());
+                    factor[1] = lex.next();
+                    tr.value.y = lex.number(factor[1]);
+                    factor[2] = lex.next();
+                    tr.value.z = lex.number(factor[2]);
                 }
-                if (tr.value.x == 0 || tr.value.y == 0 || tr.value.z == 0)
-                    lex.fail(first.loc, "scale factor must be non-zero");
+                for (int i = 0; i < 3; ++i)  // point at the factor that is zero
+                    if (tr.value[i] == 0) lex.fail(factor[i].loc, "scale factor must be non-zero");
             } else {
                 lex.fail(t.loc, "unknown transform '" + t.text + "' (translate, rotate, scale or mirror)");
             }

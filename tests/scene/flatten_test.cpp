@@ -1,0 +1,314 @@
+// Flattening (paper §4): world-space polygons with Newell normals, zero-area and
+// repeated-vertex rules, vertex normals per placed copy, and bounding spheres that
+// enclose every polygon and every node.
+#include <cmath>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "scene_test_util.h"
+
+namespace {
+
+using srtest::scene_from_text;
+
+const char* const kCube =
+    "define cube\n"
+    "  V000 0 0 0; V100 1 0 0; V110 1 1 0; V010 0 1 0;\n"
+    "  V001 0 0 1; V101 1 0 1; V111 1 1 1; V011 0 1 1;\n"
+    "  P red V000 V010 V110 V100;\n"
+    "  P red V001 V101 V111 V011;\n"
+    "  P red V000 V100 V101 V001;\n"
+    "  P red V010 V011 V111 V110;\n"
+    "  P red V000 V001 V011 V010;\n"
+    "  P red V100 V110 V111 V101;\n"
+    "defend;\n";
+
+void expect_near(const glm::dvec3& got, const glm::dvec3& want, double tol = 1e-12) {
+    EXPECT_NEAR(got.x, want.x, tol);
+    EXPECT_NEAR(got.y, want.y, tol);
+    EXPECT_NEAR(got.z, want.z, tol);
+}
+
+// --- Newell normals ---
+
+TEST(Flatten, NewellNormalLengthIsTwiceTheArea) {
+    const glm::dvec3 square[] = {{0, 0, 0}, {2, 0, 0}, {2, 3, 0}, {0, 3, 0}};
+    EXPECT_EQ(sr::newell_normal(square, 4), glm::dvec3(0, 0, 12));
+    const glm::dvec3 far[] = {{1e8, 1e8, 1e8}, {1e8 + 1, 1e8, 1e8}, {1e8 + 1, 1e8 + 1, 1e8}};
+    expect_near(sr::newell_normal(far, 3), {0, 0, 1}, 1e-6);  // no precision lost far from the origin
+}
+
+TEST(Flatten, ConcaveLShapeNormal) {
+    // An L in the z = 0 plane, counter-clockwise seen from +z; the reflex corner is at (1, 1).
+    sr::Scene s = scene_from_text("define L V1 0 0 0; V2 2 0 0; V3 2 1 0; V4 1 1 0; V5 1 2 0; V6 0 2 0;\n"
+                                  "  P white V1 V2 V3 V4 V5 V6; defend;\n");
+    ASSERT_EQ(s.polygons.size(), 1u);
+    EXPECT_EQ(s.polygons[0].normal, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(s.polygons[0].offset, 0.0);
+    EXPECT_EQ(s.polygons[0].count, 6u);
+    // The same L listed clockwise faces -z.
+    sr::Scene r = scene_from_text("define L V1 0 0 0; V2 2 0 0; V3 2 1 0; V4 1 1 0; V5 1 2 0; V6 0 2 0;\n"
+                                  "  P white V6 V5 V4 V3 V2 V1; defend;\n");
+    EXPECT_EQ(r.polygons[0].normal, glm::dvec3(0, 0, -1));
+}
+
+TEST(Flatten, ConcaveLShapeOffPlaneAxis) {
+    // The L in the plane x = 3, counter-clockwise seen from +x.
+    sr::Scene s = scene_from_text("define L V1 3 0 0; V2 3 2 0; V3 3 2 1; V4 3 1 1; V5 3 1 2; V6 3 0 2;\n"
+                                  "  P white V1 V2 V3 V4 V5 V6; defend;\n");
+    EXPECT_EQ(s.polygons[0].normal, glm::dvec3(1, 0, 0));
+    EXPECT_DOUBLE_EQ(s.polygons[0].offset, 3.0);
+}
+
+TEST(Flatten, NonPlanarPolygonGetsTheAverageNormal) {
+    // A saddle: alternate corners raised and lowered; by symmetry Newell's normal is +z.
+    sr::Scene s = scene_from_text("define saddle V1 1 0 0.3; V2 0 1 -0.3; V3 -1 0 0.3; V4 0 -1 -0.3;\n"
+                                  "  P white V1 V2 V3 V4; defend;\n");
+    ASSERT_FALSE(s.polygons[0].degenerate());
+    expect_near(s.polygons[0].normal, {0, 0, 1});
+    EXPECT_NEAR(s.polygons[0].offset, 0.0, 1e-12);
+    EXPECT_EQ(s.degenerate_polygons, 0u);
+}
+
+TEST(Flatten, TiltedPolygonNormal) {
+    sr::Scene s = scene_from_text("define t V1 0 0 0; V2 1 0 1; V3 0 1 0; P white V1 V2 V3; defend;\n");
+    expect_near(s.polygons[0].normal, glm::normalize(glm::dvec3(-1, 0, 1)));
+}
+
+// --- zero area, repeats, collinear corners ---
+
+TEST(Flatten, CollinearTriangleIsDegenerate) {
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 2 0 0; V4 0 1 0;\n"
+                                  "  P white V1 V2 V3; P white V1 V2 V4; defend;\n");
+    ASSERT_EQ(s.polygons.size(), 2u);
+    EXPECT_TRUE(s.polygons[0].degenerate());
+    EXPECT_EQ(s.polygons[0].normal, glm::dvec3(0.0));
+    EXPECT_FALSE(s.polygons[1].degenerate());
+    EXPECT_EQ(s.degenerate_polygons, 1u);
+}
+
+TEST(Flatten, ZeroAreaFromRepeatedVertices) {
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0;\n"
+                                  "  P white V1 V1 V1;\n"      // one corner left
+                                  "  P white V1 V2 V1;\n"      // V1 V2 (the closing repeat dropped)
+                                  "  P white V1 V2 V1 V2;\n"   // a figure of zero area
+                                  "  P white V1 V2 V3;\n"
+                                  "defend;\n");
+    ASSERT_EQ(s.polygons.size(), 4u);
+    EXPECT_EQ(s.polygons[0].count, 1u);
+    EXPECT_EQ(s.polygons[1].count, 2u);
+    EXPECT_EQ(s.polygons[2].count, 4u);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(s.polygons[i].degenerate()) << i;
+    EXPECT_FALSE(s.polygons[3].degenerate());
+    EXPECT_EQ(s.degenerate_polygons, 3u);
+}
+
+TEST(Flatten, ConsecutiveRepeatsAreDropped) {
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0;\n"
+                                  "  P white V1 V2 V2 V2 V3 V3 V1; defend;\n");
+    const sr::Polygon& p = s.polygons[0];
+    ASSERT_EQ(p.count, 3u);
+    EXPECT_EQ(s.corner_position(p, 0), glm::dvec3(0, 0, 0));
+    EXPECT_EQ(s.corner_position(p, 1), glm::dvec3(1, 0, 0));
+    EXPECT_EQ(s.corner_position(p, 2), glm::dvec3(0, 1, 0));
+    EXPECT_EQ(p.normal, glm::dvec3(0, 0, 1));
+}
+
+TEST(Flatten, CollinearCornersAreKept) {
+    // A square with an extra corner in the middle of its bottom edge.
+    sr::Scene s = scene_from_text("define a V1 0 0 0; Vm 0.5 0 0; V2 1 0 0; V3 1 1 0; V4 0 1 0;\n"
+                                  "  P white V1 Vm V2 V3 V4; defend;\n");
+    EXPECT_EQ(s.polygons[0].count, 5u);
+    EXPECT_EQ(s.polygons[0].normal, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(s.degenerate_polygons, 0u);
+}
+
+TEST(Flatten, TinyPolygonIsNotDegenerate) {
+    // Zero area is judged relative to the polygon's own size.
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1e-7 0 0; V3 0 1e-7 0; P white V1 V2 V3; defend;\n"
+                                  "define scene call a scale 1e-3; defend;\n");
+    EXPECT_FALSE(s.polygons[0].degenerate());
+    EXPECT_EQ(s.polygons[0].normal, glm::dvec3(0, 0, 1));
+}
+
+TEST(Flatten, DegenerateCountCoversEveryCopy) {
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 2 0 0; V4 0 1 0;\n"
+                                  "  P white V1 V2 V3; P white V1 V2 V4; defend;\n"
+                                  "define scene call a; call a translate 0 0 1; call a mirror x; defend;\n");
+    EXPECT_EQ(s.polygons.size(), 6u);
+    EXPECT_EQ(s.degenerate_polygons, 3u);
+}
+
+// --- vertex normals ---
+
+TEST(Flatten, CubeCornerVertexNormal) {
+    sr::Scene s = scene_from_text(kCube);
+    ASSERT_EQ(s.positions.size(), 8u);
+    for (std::size_t v = 0; v < 8; ++v) {
+        glm::dvec3 outward = glm::normalize(s.positions[v] - glm::dvec3(0.5));
+        expect_near(s.normals[v], outward);
+    }
+    expect_near(s.normals[6], glm::normalize(glm::dvec3(1, 1, 1)));  // V111
+}
+
+TEST(Flatten, TwoCopiesDoNotMixVertexNormals) {
+    // The copies touch: copy 1's V111 and copy 2's V011 are both at (1, 1, 1).
+    sr::Scene s = scene_from_text(std::string(kCube) + "define scene call cube; call cube translate 1 0 0; defend;\n");
+    ASSERT_EQ(s.positions.size(), 16u);
+    EXPECT_EQ(s.positions[6], glm::dvec3(1, 1, 1));
+    EXPECT_EQ(s.positions[8 + 7], glm::dvec3(1, 1, 1));
+    expect_near(s.normals[6], glm::normalize(glm::dvec3(1, 1, 1)));
+    expect_near(s.normals[8 + 7], glm::normalize(glm::dvec3(-1, 1, 1)));
+}
+
+TEST(Flatten, VertexNormalsOfAMirroredCopyPointOutward) {
+    sr::Scene s = scene_from_text(std::string(kCube) + "define scene call cube mirror x translate 4 0 0; defend;\n");
+    for (std::size_t v = 0; v < 8; ++v)
+        expect_near(s.normals[v], glm::normalize(s.positions[v] - glm::dvec3(3.5, 0.5, 0.5)));
+}
+
+TEST(Flatten, VertexNormalsShareByNameNotByPosition) {
+    // Two triangles share V2 by name; Vb sits where V2 is but belongs to the second only.
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0; V4 1 0 -1; Vb 1 0 0;\n"
+                                  "  P white V1 V2 V3;\n"   // normal +z
+                                  "  P white V3 V2 V4;\n"   // shares V2
+                                  "  P white V3 Vb V4;\n"   // the same plane again, through Vb
+                                  "defend;\n");
+    glm::dvec3 n0 = s.polygons[0].normal, n1 = s.polygons[1].normal;
+    EXPECT_EQ(n0, glm::dvec3(0, 0, 1));
+    expect_near(s.normals[1], glm::normalize(n0 + n1));  // V2
+    expect_near(s.normals[4], n1);                       // Vb: only the third polygon
+    expect_near(s.normals[0], n0);                       // V1: only the first
+}
+
+TEST(Flatten, VertexNormalsComeFromWorldGeometry) {
+    // A roof ridge stretched along y: the world-space plane normals change, and so does
+    // their average at the ridge.
+    sr::Scene s = scene_from_text("define roof V1 -1 0 0; V2 0 1 0; V3 1 0 0; V4 -1 0 -1; V5 0 1 -1; V6 1 0 -1;\n"
+                                  "  P white V1 V2 V5 V4; P white V2 V3 V6 V5; defend;\n"
+                                  "define scene call roof scale 1 3 1; defend;\n");
+    glm::dvec3 left = glm::normalize(glm::cross(s.positions[1] - s.positions[0], s.positions[4] - s.positions[1]));
+    glm::dvec3 right = glm::normalize(glm::cross(s.positions[2] - s.positions[1], s.positions[5] - s.positions[2]));
+    expect_near(s.polygons[0].normal, left);
+    expect_near(s.polygons[1].normal, right);
+    expect_near(s.normals[1], glm::normalize(left + right));
+    expect_near(s.normals[1], {0, 1, 0});
+    expect_near(s.normals[0], left);
+}
+
+TEST(Flatten, DegeneratePolygonsDoNotTiltVertexNormals) {
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0; V4 2 0 0;\n"
+                                  "  P white V1 V2 V3; P white V1 V2 V4; defend;\n");
+    expect_near(s.normals[0], {0, 0, 1});
+    EXPECT_EQ(s.normals[3], glm::dvec3(0.0));  // V4 touches only the degenerate polygon
+}
+
+TEST(Flatten, CancellingNormalsFallBackToThePlaneNormal) {
+    // A two-sided sheet: the same triangle both ways round; its vertex normals cancel.
+    sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0; P white V1 V2 V3; P white V3 V2 V1; defend;\n");
+    EXPECT_EQ(s.normals[0], glm::dvec3(0.0));
+    EXPECT_EQ(s.corner_normal(s.polygons[0], 0), glm::dvec3(0, 0, 1));
+    EXPECT_EQ(s.corner_normal(s.polygons[1], 0), glm::dvec3(0, 0, -1));
+}
+
+// --- nodes and bounding spheres ---
+
+TEST(Flatten, NodesMirrorTheCallTree) {
+    sr::Scene s = scene_from_text(std::string(kCube) + "define pair call cube; call cube translate 2 0 0; defend;\n"
+                                                       "define scene call pair; call cube scale 3; call pair mirror y; defend;\n");
+    ASSERT_EQ(s.nodes.size(), 1u + 3u + 2u + 2u);
+    const sr::Node& root = s.nodes[0];
+    EXPECT_EQ(root.polygon_count, 0u);
+    EXPECT_EQ(root.child_count, 3u);
+    std::uint64_t polygons = 0;
+    for (const sr::Node& n : s.nodes) polygons += n.polygon_count;
+    EXPECT_EQ(polygons, 5u * 6u);
+    EXPECT_EQ(s.polygons.size(), 30u);
+    for (std::size_t i = 0; i < s.polygons.size(); ++i) {
+        const sr::Node& n = s.nodes[s.polygons[i].node];
+        EXPECT_GE(i, n.first_polygon);
+        EXPECT_LT(i, n.first_polygon + n.polygon_count);
+    }
+}
+
+// Checks that every polygon's sphere holds its corners and every node's sphere holds its
+// polygons' spheres, its children's spheres and every corner below it.
+void expect_spheres_enclose(const sr::Scene& s) {
+    auto inside = [](const glm::dvec3& p, const sr::Sphere& sp) { return glm::length(p - sp.center) <= sp.radius; };
+    auto holds = [](const sr::Sphere& outer, const sr::Sphere& inner) {
+        return glm::length(inner.center - outer.center) + inner.radius <= outer.radius;
+    };
+    for (std::size_t i = 0; i < s.polygons.size(); ++i) {
+        const sr::Polygon& p = s.polygons[i];
+        EXPECT_TRUE(std::isfinite(p.sphere.radius));
+        for (std::uint32_t c = 0; c < p.count; ++c) EXPECT_TRUE(inside(s.corner_position(p, c), p.sphere)) << i;
+    }
+    // Corners below each node, gathered recursively.
+    std::function<void(std::uint32_t, const sr::Sphere&)> check_below = [&](std::uint32_t ni, const sr::Sphere& sp) {
+        const sr::Node& n = s.nodes[ni];
+        for (std::uint32_t i = 0; i < n.polygon_count; ++i) {
+            const sr::Polygon& p = s.polygons[n.first_polygon + i];
+            for (std::uint32_t c = 0; c < p.count; ++c) EXPECT_TRUE(inside(s.corner_position(p, c), sp)) << ni;
+        }
+        for (std::uint32_t i = 0; i < n.child_count; ++i) check_below(n.first_child + i, sp);
+    };
+    std::function<bool(std::uint32_t)> has_polygons = [&](std::uint32_t ni) {
+        const sr::Node& n = s.nodes[ni];
+        if (n.polygon_count) return true;
+        for (std::uint32_t i = 0; i < n.child_count; ++i)
+            if (has_polygons(n.first_child + i)) return true;
+        return false;
+    };
+    for (std::uint32_t ni = 0; ni < s.nodes.size(); ++ni) {
+        const sr::Node& n = s.nodes[ni];
+        for (std::uint32_t i = 0; i < n.polygon_count; ++i)
+            EXPECT_TRUE(holds(n.sphere, s.polygons[n.first_polygon + i].sphere)) << "node " << ni << " polygon " << i;
+        for (std::uint32_t i = 0; i < n.child_count; ++i) {
+            if (has_polygons(n.first_child + i)) {
+                EXPECT_TRUE(holds(n.sphere, s.nodes[n.first_child + i].sphere)) << "node " << ni << " child " << i;
+            }
+        }
+        check_below(ni, n.sphere);
+    }
+}
+
+std::string sphere_scene(const std::string& outer_transform) {
+    return std::string(kCube) +
+           "define blade V1 0 0 0; V2 5 0.1 0; V3 5 0.4 0.2; V4 0.2 1 0; P white V1 V2 V3 V4; defend;\n"
+           "define fan call blade; call blade rotate z 72; call blade rotate z 144 translate 0 0 1;\n"
+           "  call blade rotate y 216 scale 0.5 2 1; call cube translate -0.5 -0.5 -0.5; defend;\n"
+           "define group call fan; call fan translate 10 -3 2 rotate x 33; call cube scale 4 0.1 0.1; defend;\n"
+           "define scene call group " + outer_transform + "; call fan mirror z translate 0 20 0; defend;\n";
+}
+
+TEST(Flatten, BoundingSpheresEncloseEverything) {
+    sr::Scene s = scene_from_text(sphere_scene(""));
+    EXPECT_GT(s.nodes.size(), 10u);
+    expect_spheres_enclose(s);
+}
+
+TEST(Flatten, BoundingSpheresEncloseAfterSmallScale) {
+    expect_spheres_enclose(scene_from_text(sphere_scene("scale 1e-4")));
+}
+
+TEST(Flatten, BoundingSpheresEncloseAfterLargeScale) {
+    expect_spheres_enclose(scene_from_text(sphere_scene("scale 1e6")));
+    expect_spheres_enclose(scene_from_text(sphere_scene("scale 1e6 translate 1e7 -3e6 5e5")));
+}
+
+TEST(Flatten, BoundingSpheresEncloseAfterMirroring) {
+    expect_spheres_enclose(scene_from_text(sphere_scene("mirror x")));
+    expect_spheres_enclose(scene_from_text(sphere_scene("scale -1e-4 2e-4 1e-4 mirror y rotate z 17")));
+}
+
+TEST(Flatten, PolygonSphereIsNotHuge) {
+    // Enclosing need not be minimal, but a unit square's sphere should not be absurdly large.
+    sr::Scene s = scene_from_text("define sq V1 0 0 0; V2 1 0 0; V3 1 1 0; V4 0 1 0; P white V1 V2 V3 V4; defend;\n");
+    EXPECT_LE(s.polygons[0].sphere.radius, 1.5);
+    EXPECT_LE(s.nodes[0].sphere.radius, 1.5);
+}
+
+}  // namespace

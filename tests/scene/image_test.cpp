@@ -1,0 +1,306 @@
+// The one image writer (spec §3, §4): formats by extension through OpenImageIO, `.img` as
+// binary PNM, mono luminance, 8-bit rounding, float precision in EXR, gamma, and writes
+// that fail without touching an existing file.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "scene_test_util.h"
+#include "sr/scene/image.h"
+
+namespace {
+
+using scenetest::folder_entries;
+
+// The stored 8-bit values of an image file, channel by channel.
+std::vector<int> bytes_of(const std::string& path, int* channels = nullptr) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw std::runtime_error("cannot open " + path + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<unsigned char> data(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, data.data()))
+        throw std::runtime_error("cannot read " + path);
+    if (channels) *channels = spec.nchannels;
+    return std::vector<int>(data.begin(), data.end());
+}
+
+sr::Image row(std::initializer_list<glm::vec3> pixels) {
+    sr::Image img(static_cast<int>(pixels.size()), 1);
+    std::copy(pixels.begin(), pixels.end(), img.pixels.begin());
+    return img;
+}
+
+TEST(ImageWriter, PngStoresRound255I) {
+    srtest::TempDir dir;
+    const float third = 100.0f / 255.0f;
+    sr::Image img = row({{0.5f, third, 0.0f}, {1.0f, 0.25f, 0.75f}, {1.5f, -0.5f, 0.998f}, {0.0019f, 0.002f, 0.5f / 255}});
+    sr::write_image(dir.file("o.png"), img, {});
+    int ch = 0;
+    std::vector<int> b = bytes_of(dir.file("o.png"), &ch);
+    EXPECT_EQ(ch, 3);
+    // 0.5 -> 127.5 -> 128; 100/255 -> 100; 0.25 -> 63.75 -> 64; 0.75 -> 191.25 -> 191;
+    // clamped 1.5 -> 255 and -0.5 -> 0; 0.998 -> 254.49 -> 254; 0.0019 -> 0.48 -> 0;
+    // 0.002 -> 0.51 -> 1; 0.5/255 -> 0.5 -> 1.
+    EXPECT_EQ(b, (std::vector<int>{128, 100, 0, 255, 64, 191, 255, 0, 254, 0, 1, 1}));
+}
+
+TEST(ImageWriter, RoundTripThroughReadImage) {
+    srtest::TempDir dir;
+    sr::Image img(3, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) img.at(x, y) = glm::vec3(x * 50, y * 100, 255 - x * 20) / 255.0f;
+    for (const char* name : {"o.png", "o.tif", "o.ppm", "o.img", "o.bmp"}) {
+        sr::write_image(dir.file(name), img, {});
+        sr::Image back = srtest::read_image(dir.file(name));
+        ASSERT_EQ(back.width, 3) << name;
+        ASSERT_EQ(back.height, 2) << name;
+        for (std::size_t i = 0; i < img.pixels.size(); ++i)
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(back.pixels[i][c], img.pixels[i][c], 1e-6) << name << " " << i;
+    }
+    // Row 0 is the top of the image.
+    EXPECT_EQ(bytes_of(dir.file("o.png"))[3 * 3 + 1], 100);
+}
+
+TEST(ImageWriter, ExrKeepsFloatPrecision) {
+    srtest::TempDir dir;
+    sr::Image img = row({{0.123456789f, 1.0f / 3.0f, 1e-7f}, {2.0f, -1.0f, 0.999999f}});
+    sr::write_image(dir.file("o.exr"), img, {});
+    auto in = OIIO::ImageInput::open(dir.file("o.exr"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);  // not half
+    sr::Image back = srtest::read_image(dir.file("o.exr"));
+    EXPECT_EQ(back.pixels[0], glm::vec3(0.123456789f, 1.0f / 3.0f, 1e-7f));
+    EXPECT_EQ(back.pixels[1], glm::vec3(1.0f, 0.0f, 0.999999f));  // clamped like 8-bit output
+}
+
+TEST(ImageWriter, ImgIsBinaryPnm) {
+    srtest::TempDir dir;
+    sr::Image img = row({{1, 0, 0}, {0, 1, 0}});
+    sr::write_image(dir.file("colour.img"), img, {});
+    std::string text = srtest::read_text(dir.file("colour.img"));
+    EXPECT_EQ(text.substr(0, 2), "P6");
+    // The pixels are the last 6 bytes: binary, not ASCII.
+    ASSERT_GE(text.size(), 6u);
+    EXPECT_EQ(text.substr(text.size() - 6), std::string("\xFF\x00\x00\x00\xFF\x00", 6));
+    sr::WriteOptions mono;
+    mono.mono = true;
+    sr::write_image(dir.file("grey.img"), img, mono);
+    text = srtest::read_text(dir.file("grey.img"));
+    EXPECT_EQ(text.substr(0, 2), "P5");
+    EXPECT_EQ(text.substr(text.size() - 2), std::string("\x36\xB6", 2));  // 54, 182
+    // Upper-case extension too.
+    sr::write_image(dir.file("UP.IMG"), img, {});
+    EXPECT_EQ(srtest::read_text(dir.file("UP.IMG")).substr(0, 2), "P6");
+}
+
+TEST(ImageWriter, MonoLuminanceWeights) {
+    srtest::TempDir dir;
+    sr::Image img = row({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {0.5f, 0.25f, 1.0f}});
+    sr::WriteOptions mono;
+    mono.mono = true;
+    sr::write_image(dir.file("m.exr"), img, mono);
+    int ch = 0;
+    sr::Image back = srtest::read_image(dir.file("m.exr"), &ch);
+    EXPECT_EQ(ch, 1);
+    EXPECT_NEAR(back.pixels[0].r, 0.2126f, 1e-7);
+    EXPECT_NEAR(back.pixels[1].r, 0.7152f, 1e-7);
+    EXPECT_NEAR(back.pixels[2].r, 0.0722f, 1e-7);
+    EXPECT_NEAR(back.pixels[3].r, 1.0f, 1e-6);
+    EXPECT_NEAR(back.pixels[4].r, 0.2126f * 0.5f + 0.7152f * 0.25f + 0.0722f, 1e-7);
+    sr::write_image(dir.file("m.png"), img, mono);
+    std::vector<int> b = bytes_of(dir.file("m.png"), &ch);
+    EXPECT_EQ(ch, 1);
+    // 0.2126 -> 54.2; 0.7152 -> 182.4; 0.0722 -> 18.4; 0.1063 + 0.1788 + 0.0722 = 0.3573 -> 91.1
+    EXPECT_EQ(b, (std::vector<int>{54, 182, 18, 255, 91}));
+}
+
+TEST(ImageWriter, PgmImpliesMono) {
+    srtest::TempDir dir;
+    sr::write_image(dir.file("g.pgm"), row({{0, 1, 0}}), {});
+    int ch = 0;
+    EXPECT_EQ(bytes_of(dir.file("g.pgm"), &ch), (std::vector<int>{182}));
+    EXPECT_EQ(ch, 1);
+    EXPECT_EQ(srtest::read_text(dir.file("g.pgm")).substr(0, 2), "P5");
+}
+
+TEST(ImageWriter, GammaEncodesEightBitOnly) {
+    srtest::TempDir dir;
+    sr::WriteOptions g;
+    g.gamma = 2.0;
+    sr::write_image(dir.file("g.png"), row({{0.25f, 1.0f, 0.0f}}), g);
+    EXPECT_EQ(bytes_of(dir.file("g.png")), (std::vector<int>{128, 255, 0}));  // 0.25^(1/2) = 0.5
+    sr::write_image(dir.file("g.exr"), row({{0.25f, 1.0f, 0.0f}}), g);
+    EXPECT_EQ(srtest::read_image(dir.file("g.exr")).pixels[0], glm::vec3(0.25f, 1.0f, 0.0f));
+}
+
+TEST(ImageWriter, AttributesAreStored) {
+    srtest::TempDir dir;
+    sr::WriteOptions w;
+    w.attributes = {{"Software", "unit test 1.0"}};
+    sr::write_image(dir.file("a.png"), row({{0, 0, 0}}), w);
+    auto in = OIIO::ImageInput::open(dir.file("a.png"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_string_attribute("Software"), "unit test 1.0");
+}
+
+TEST(ImageWriter, ReplacesAnExistingFile) {
+    srtest::TempDir dir;
+    dir.write("o.png", "old contents");
+    sr::write_image(dir.file("o.png"), row({{0.5f, 0.5f, 0.5f}}), {});
+    EXPECT_EQ(bytes_of(dir.file("o.png")), (std::vector<int>{128, 128, 128}));
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png"}));  // no temporary left
+}
+
+TEST(ImageWriter, UnknownExtensionFailsAndKeepsTheOldFile) {
+    srtest::TempDir dir;
+    dir.write("o.xyz", "keep me");
+    EXPECT_THROW(sr::write_image(dir.file("o.xyz"), row({{1, 1, 1}}), {}), sr::RuntimeFailure);
+    EXPECT_EQ(srtest::read_text(dir.file("o.xyz")), "keep me");
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.xyz"}));
+}
+
+TEST(ImageWriter, MissingFolderFails) {
+    srtest::TempDir dir;
+    try {
+        sr::write_image(dir.file("no/such/o.png"), row({{1, 1, 1}}), {});
+        FAIL() << "no error";
+    } catch (const sr::RuntimeFailure& e) {
+        EXPECT_EQ(std::string(e.what()), "output folder '" + dir.file("no/such") + "' does not exist");
+    }
+    EXPECT_TRUE(folder_entries(dir.path()).empty());
+}
+
+TEST(ImageWriter, TargetThatIsAFolderFailsCleanly) {
+    srtest::TempDir dir;
+    std::filesystem::create_directory(dir.file("o.png"));
+    dir.write("o.png/inside", "x");
+    EXPECT_THROW(sr::write_image(dir.file("o.png"), row({{1, 1, 1}}), {}), sr::RuntimeFailure);
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png"}));  // the temporary is gone
+    EXPECT_EQ(srtest::read_text(dir.file("o.png/inside")), "x");
+}
+
+TEST(ImageWriter, CheckOutputName) {
+    srtest::TempDir dir;
+    std::string why;
+    EXPECT_TRUE(sr::check_output_name(dir.file("a.png"), why));
+    EXPECT_TRUE(sr::check_output_name(dir.file("a.img"), why));
+    EXPECT_TRUE(sr::check_output_name(dir.file("a.EXR"), why));
+    EXPECT_TRUE(sr::check_output_name("relative.png", why));
+    EXPECT_FALSE(sr::check_output_name(dir.file("noextension"), why));
+    EXPECT_EQ(why, "output '" + dir.file("noextension") + "' has no extension to choose a format by (.png, .exr, .img, ...)");
+    EXPECT_FALSE(sr::check_output_name(dir.file("a.nosuchformat"), why));
+    EXPECT_EQ(why, "unknown output format '.nosuchformat' for '" + dir.file("a.nosuchformat") + "'");
+    EXPECT_FALSE(sr::check_output_name(dir.file("gone/a.png"), why));
+}
+
+// --- through softgra: a white square filling the view, lit by ambient light only, so
+// that every pixel has the intensity `ambient` (times the colour). ---
+
+const char* const kWall = "define wall V1 -100 -100 0; V2 100 -100 0; V3 100 100 0; V4 -100 100 0;\n"
+                          "  P white V1 V2 V3 V4; defend;\n";
+const char* const kRedWall = "define wall V1 -100 -100 0; V2 100 -100 0; V3 100 100 0; V4 -100 100 0;\n"
+                             "  P red V1 V2 V3 V4; defend;\n";
+
+srtest::RunResult render(const srtest::TempDir& dir, const char* object, const std::string& ambient,
+                         const std::string& out, const std::string& extra = "") {
+    std::string obj = dir.write("wall.obj", object);
+    std::string user = dir.write("u.txt", "eye 0 0 10\nlook 0 0 0\nsize 6 4\nambient " + ambient + "\n");
+    return srtest::run_program("softgra", obj + " " + user + " -o " + dir.file(out) + " --quiet " + extra);
+}
+
+TEST(ProgramOutput, HalfIntensityStores128) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kWall, "0.5", "o.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<int> b = bytes_of(dir.file("o.png"));
+    ASSERT_EQ(b.size(), 6u * 4u * 3u);
+    for (int v : b) ASSERT_EQ(v, 128);
+}
+
+TEST(ProgramOutput, ExactByteIntensityStoresThatByte) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kWall, "0.392156862745098", "o.png");  // 100/255
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (int v : bytes_of(dir.file("o.png"))) ASSERT_EQ(v, 100);
+}
+
+TEST(ProgramOutput, ExrStoresTheIntensity) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kWall, "0.3", "o.exr");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const glm::vec3& p : srtest::read_image(dir.file("o.exr")).pixels) ASSERT_NEAR(p.g, 0.3f, 1e-6);
+}
+
+TEST(ProgramOutput, MonoOption) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kRedWall, "1", "o.png", "--mono");
+    ASSERT_EQ(r.status, 0) << r.err;
+    int ch = 0;
+    std::vector<int> b = bytes_of(dir.file("o.png"), &ch);
+    EXPECT_EQ(ch, 1);
+    for (int v : b) ASSERT_EQ(v, 54);  // 0.2126 * 255
+}
+
+TEST(ProgramOutput, ImgFileIsP6OrP5WithMono) {
+    srtest::TempDir dir;
+    ASSERT_EQ(render(dir, kRedWall, "1", "c.img").status, 0);
+    EXPECT_EQ(srtest::read_text(dir.file("c.img")).substr(0, 2), "P6");
+    ASSERT_EQ(render(dir, kRedWall, "1", "m.img", "--mono").status, 0);
+    EXPECT_EQ(srtest::read_text(dir.file("m.img")).substr(0, 2), "P5");
+    ASSERT_EQ(render(dir, kRedWall, "1", "g.pgm").status, 0);
+    int ch = 0;
+    std::vector<int> b = bytes_of(dir.file("g.pgm"), &ch);
+    EXPECT_EQ(ch, 1);
+    EXPECT_EQ(b.front(), 54);
+}
+
+TEST(ProgramOutput, GammaOption) {
+    srtest::TempDir dir;
+    ASSERT_EQ(render(dir, kWall, "0.25", "o.png", "--gamma 2").status, 0);
+    for (int v : bytes_of(dir.file("o.png"))) ASSERT_EQ(v, 128);
+}
+
+TEST(ProgramOutput, UnknownExtensionIsExitOneAndKeepsTheFile) {
+    srtest::TempDir dir;
+    dir.write("o.xyz", "keep me");
+    srtest::RunResult r = render(dir, kWall, "0.5", "o.xyz");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(scenetest::first_line(r.err), "softgra: error: unknown output format '.xyz' for '" + dir.file("o.xyz") + "'");
+    EXPECT_EQ(srtest::read_text(dir.file("o.xyz")), "keep me");
+}
+
+TEST(ProgramOutput, MissingFolderIsExitOne) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kWall, "0.5", "nowhere/o.png");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(scenetest::first_line(r.err), "softgra: error: output folder '" + dir.file("nowhere") + "' does not exist");
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"u.txt", "wall.obj"}));
+}
+
+TEST(ProgramOutput, OutputThatIsAFolderIsExitOne) {
+    srtest::TempDir dir;
+    std::filesystem::create_directory(dir.file("o.png"));
+    srtest::RunResult r = render(dir, kWall, "0.5", "o.png");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png", "u.txt", "wall.obj"}));
+}
+
+TEST(ProgramOutput, BadInputKeepsAnExistingOutput) {
+    srtest::TempDir dir;
+    dir.write("o.png", "previous image");
+    srtest::RunResult r = render(dir, "define wall V1 0 0 0; defend", "0.5", "o.png");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(srtest::read_text(dir.file("o.png")), "previous image");
+}
+
+TEST(ProgramOutput, SuccessReplacesAnExistingOutput) {
+    srtest::TempDir dir;
+    dir.write("o.png", "previous image");
+    ASSERT_EQ(render(dir, kWall, "0.5", "o.png").status, 0);
+    EXPECT_EQ(bytes_of(dir.file("o.png")).front(), 128);
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png", "u.txt", "wall.obj"}));
+}
+
+}  // namespace
