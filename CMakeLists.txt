@@ -44,12 +44,26 @@ add_library(srscene
   src/scene/load.cpp
   src/scene/image_compare.cpp
   src/scene/interpolate.cpp
+  src/scene/mesh_import.cpp
   src/render/stats.cpp
   src/render/progress.cpp)
 target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(srscene PUBLIC glm::glm PkgConfig::OIIO Threads::Threads)
 target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
+
+# Optional: Assimp lets both renderers (and the import tool) read Wavefront OBJ, PLY, STL.
+option(SR_WITH_ASSIMP "Read other mesh formats through Assimp, when it is installed" ON)
+if(SR_WITH_ASSIMP)
+  find_package(assimp CONFIG QUIET)
+endif()
+if(SR_WITH_ASSIMP AND assimp_FOUND)
+  target_link_libraries(srscene PRIVATE assimp::assimp)
+  target_compile_definitions(srscene PRIVATE SR_HAVE_ASSIMP)
+  message(STATUS "mesh import: Assimp ${assimp_VERSION}")
+else()
+  message(STATUS "mesh import: off (no Assimp)")
+endif()
 
 add_library(srsoftgra src/softgra/scanline.cpp)
 target_link_libraries(srsoftgra PUBLIC srscene)
@@ -70,9 +84,12 @@ target_link_libraries(compare-renderers PRIVATE srsoftgra srraca CLI11::CLI11)
 add_subdirectory(src/tools)
 add_subdirectory(bench)
 
+add_executable(import src/import/main.cpp)
+target_link_libraries(import PRIVATE srtools)
+
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
-install(TARGETS softgra raca compare-renderers check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS softgra raca compare-renderers import check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

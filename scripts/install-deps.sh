@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build and the tests need (run as root; a no-op when present).
 set -euo pipefail
 packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev openimageio-tools libcli11-dev
-          libgtest-dev googletest)
+          libgtest-dev googletest libassimp-dev assimp-testmodels)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,7 +15,7 @@ function(sr_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part scene softgra raca tools stiff)
+foreach(part scene softgra raca tools stiff mesh)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
@@ -25,3 +25,7 @@ endforeach()
 add_test(NAME Install.FindPackageAndRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.FindPackageAndRun PROPERTIES TIMEOUT 300)
+
+# docs/cli.md is generated from --help: fail when it is stale.
+add_test(NAME Docs.CliMatchesHelp
+         COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/gen-cli-doc.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli.md && diff -u ${PROJECT_SOURCE_DIR}/docs/cli.md ${CMAKE_CURRENT_BINARY_DIR}/cli.md")

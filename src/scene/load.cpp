@@ -1,15 +1,42 @@
 #include "sr/scene/load.h"
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "sr/scene/mesh_import.h"
 
 namespace sr {
+
+ObjectLibrary load_objects(const std::string& path, const Limits& limits) {
+    std::string head(4096, '\0');
+    {
+        std::ifstream in(path, std::ios::binary);
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(in.gcount()));
+    }
+    std::string word;
+    // The paper's format, or a file that cannot be opened (its parser says so).
+    if (looks_like_object_file(head, &word) || !std::filesystem::is_regular_file(path))
+        return load_object_file(path, limits);
+    ObjectLibrary lib(limits);
+    try {
+        import_mesh(path, std::filesystem::path(path).stem().string(), lib);
+    } catch (const InputError& e) {
+        throw InputError(FileLoc{path, 1, 1},
+                         "not an object file (expected 'define' or 'include', found '" + word +
+                             "') and not a mesh (tried Wavefront OBJ, PLY, STL and the other formats Assimp "
+                             "reads): " + e.message());
+    }
+    return lib;
+}
 
 SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits) {
     using clock = std::chrono::steady_clock;
     auto t0 = clock::now();
     SceneInput in;
     in.user = parse_user_file(user_path);
-    ObjectLibrary lib = load_object_file(object_path, limits);
+    ObjectLibrary lib = load_objects(object_path, limits);
     auto t1 = clock::now();
     in.scene = flatten(lib);
     auto t2 = clock::now();

@@ -39,6 +39,13 @@ bool parse_color(std::string_view w, glm::vec3& out) {
     return true;
 }
 
+bool is_object_name(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
+    });
+}
+
 std::string read_file(const std::string& path) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) throw InputError(FileLoc{path, 1, 1}, "is a directory, not a file");
@@ -51,13 +58,6 @@ std::string read_file(const std::string& path) {
 }
 
 namespace {
-
-bool is_identifier(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
-    });
-}
 
 bool is_vertex_name(const std::string& s) {
     return s.size() >= 2 && s[0] == 'V' && std::all_of(s.begin() + 1, s.end(), [](char c) {
@@ -152,7 +152,7 @@ private:
 
     void define_block(Lexer& lex, const Token& define_tok) {
         Token name = lex.next();
-        if (name.kind != TokenKind::Word || !is_identifier(name.text))
+        if (name.kind != TokenKind::Word || !is_object_name(name.text))
             lex.fail(name.loc, "expected an object name after 'define', found " + describe(name));
         if (lex.peek().kind == TokenKind::Semicolon) lex.next();  // tolerate "define NAME;"
         builder_.define(name.text, define_tok.loc);
@@ -213,7 +213,7 @@ private:
 
     void call(Lexer& lex, const Token& call_tok) {
         Token name = lex.next();
-        if (name.kind != TokenKind::Word || !is_identifier(name.text))
+        if (name.kind != TokenKind::Word || !is_object_name(name.text))
             lex.fail(name.loc, "expected an object name after 'call', found " + describe(name));
         std::vector<Transform> ts;
         for (;;) {

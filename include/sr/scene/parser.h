@@ -49,6 +49,9 @@ void parse_object_text(std::string_view text, const std::string& file_name, Obje
 /// A colour name of spec §1 or `#RRGGBB`, components 0..1; false if it is neither.
 bool parse_color(std::string_view word, glm::vec3& out);
 
+/// Whether `s` is an object name: `[A-Za-z_][A-Za-z0-9_.-]*`.
+bool is_object_name(std::string_view s);
+
 /// Reads a whole file; throws InputError at FILE:1:1 if it cannot be read.
 std::string read_file(const std::string& path);
 

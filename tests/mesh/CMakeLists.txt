@@ -1,0 +1,1 @@
+sr_test(mesh_import_test mesh_import_test.cpp)

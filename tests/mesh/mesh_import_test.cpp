@@ -1,0 +1,129 @@
+// Meshes from other tools: recognised by content, rendered as one object, converted by
+// `import`. Uses the Wuson model that Debian's assimp-testmodels ships as OBJ, PLY and STL.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sr/raca/raycast.h"
+#include "sr/scene/image_compare.h"
+#include "sr/scene/load.h"
+#include "sr/scene/mesh_import.h"
+#include "sr/softgra/scanline.h"
+#include "test_support.h"
+
+namespace {
+
+const double kSame = 0.5 / 255;  // below half an 8-bit step: the same PNG
+const std::string kModels = "/usr/share/assimp/models";
+const std::string kUser = "eye 0.3 0.9 -2.2\nlook 0 0.3 0\nsize 96 72\nlight 2 3 -4 0.9\nlight -3 1 -1 0.3\n";
+
+#define REQUIRE_MESHES()                                                                          \
+    if (!sr::mesh_import_available() || !std::filesystem::exists(kModels + "/PLY/Wuson.ply"))    \
+    GTEST_SKIP() << "built without Assimp, or assimp-testmodels not installed"
+
+sr::Image render_raca(const std::string& path, const std::string& user) {
+    sr::SceneInput in = sr::load_scene(path, user, sr::Limits{});
+    sr::raca::Options o;
+    o.aa = sr::raca::Antialias::None;
+    return sr::raca::render(in.scene, in.user, in.user.width, in.user.height, o);
+}
+
+sr::Image render_softgra(const std::string& path, const std::string& user) {
+    sr::SceneInput in = sr::load_scene(path, user, sr::Limits{});
+    sr::softgra::Options o;
+    o.supersample = 1;
+    return sr::softgra::render(in.scene, in.user, in.user.width, in.user.height, o);
+}
+
+std::size_t lit_pixels(const sr::Image& img) {
+    std::size_t n = 0;
+    for (const glm::vec3& p : img.pixels) n += p != glm::vec3(0.0f);
+    return n;
+}
+
+TEST(MeshImport, WusonReadsTheSameFromObjPlyAndStl) {
+    REQUIRE_MESHES();
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    const sr::Image obj = render_raca(kModels + "/OBJ/WusonOBJ.obj", user);
+    ASSERT_GT(lit_pixels(obj), 500u) << "the model should cover a good part of the image";
+    for (const char* other : {"/PLY/Wuson.ply", "/STL/Wuson.stl"}) {
+        const sr::Image img = render_raca(kModels + other, user);
+        // The formats store the same triangles, but STL lists some corners from another
+        // starting vertex, which changes the last bits of a plane: the same 8-bit image.
+        EXPECT_LT(sr::compare_images(obj, img).max_error, kSame) << other;
+        const sr::Image sg = render_softgra(kModels + other, user);
+        EXPECT_LT(sr::compare_images(render_softgra(kModels + "/OBJ/WusonOBJ.obj", user), sg).max_error, kSame) << other;
+    }
+}
+
+TEST(MeshImport, StlVerticesAreSharedSoGouraudIsSmooth) {
+    REQUIRE_MESHES();
+    // STL stores three unshared corners per triangle; merging by position must make a
+    // closed surface: on Wuson every vertex is used by several triangles.
+    sr::ObjectLibrary lib = sr::load_objects(kModels + "/STL/Wuson.stl", sr::Limits{});
+    const sr::Definition& d = lib.definitions().at(0);
+    EXPECT_LT(d.positions.size() * 3, d.polygons.size() * 3);  // far fewer vertices than corners
+    EXPECT_LT(d.positions.size(), d.polygons.size());
+    EXPECT_EQ(d.name, "Wuson");
+}
+
+TEST(MeshImport, ImportToolOutputRendersLikeTheMesh) {
+    REQUIRE_MESHES();
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    for (const char* mesh : {"/OBJ/WusonOBJ.obj", "/PLY/Wuson.ply", "/STL/Wuson.stl"}) {
+        srtest::RunResult r = srtest::run_program("import", kModels + mesh + " --name wuson");
+        ASSERT_EQ(r.status, 0) << r.err;
+        ASSERT_NE(r.out.find("define wuson"), std::string::npos);
+        const std::string converted = dir.write("wuson.obj", r.out);
+        EXPECT_EQ(sr::compare_images(render_raca(converted, user), render_raca(kModels + mesh, user)).max_error, 0.0)
+            << mesh;
+        // The converted object can be called and placed like any other.
+        const std::string placed =
+            dir.write("placed.obj", "include \"wuson.obj\";\ndefine scene\n  call wuson translate 0 0 0;\ndefend;\n");
+        EXPECT_EQ(sr::compare_images(render_raca(placed, user), render_raca(kModels + mesh, user)).max_error, 0.0);
+    }
+}
+
+TEST(MeshImport, FileThatIsNeitherNamesTheFormatsTried) {
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    const std::string junk = dir.write("junk.obj", "hello world, this is no scene\n");
+    srtest::RunResult r = srtest::run_program("softgra", junk + " " + user + " -o " + dir.file("out.png"));
+    EXPECT_EQ(r.status, 2);
+    const std::string first = r.err.substr(0, r.err.find('\n'));
+    EXPECT_EQ(first.rfind(junk + ":1:1: error: ", 0), 0u) << first;
+    if (sr::mesh_import_available()) {
+        EXPECT_NE(first.find("Wavefront OBJ, PLY, STL"), std::string::npos) << first;
+        EXPECT_NE(first.find("found 'hello'"), std::string::npos) << first;
+    }
+    EXPECT_FALSE(srtest::file_exists(dir.file("out.png")));
+}
+
+TEST(MeshImport, MalformedMeshesAreErrorsNotCrashes) {
+    REQUIRE_MESHES();
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    // A PLY header that promises more than the file holds, and an STL cut short.
+    const std::string ply = dir.write("cut.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n1 0\n");
+    const std::string stl = dir.write("cut.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n");
+    for (const std::string& f : {ply, stl}) {
+        srtest::RunResult r = srtest::run_program("raca", f + " " + user + " -o " + dir.file("o.png"));
+        EXPECT_EQ(r.status, 2) << f << ": " << r.err;
+        EXPECT_EQ(r.err.rfind(f + ":1:1: error: ", 0), 0u) << r.err;
+        EXPECT_FALSE(srtest::file_exists(dir.file("o.png")));
+    }
+}
+
+TEST(MeshImport, ImportRefusesBadNames) {
+    REQUIRE_MESHES();
+    srtest::RunResult r = srtest::run_program("import", kModels + "/PLY/Wuson.ply --name 9lives");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace
