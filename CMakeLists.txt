@@ -45,6 +45,7 @@ add_library(srscene
   src/scene/image_compare.cpp
   src/scene/interpolate.cpp
   src/scene/mesh_import.cpp
+  src/scene/hash.cpp
   src/render/stats.cpp
   src/render/progress.cpp)
 target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -86,10 +87,12 @@ add_subdirectory(bench)
 
 add_executable(import src/import/main.cpp)
 target_link_libraries(import PRIVATE srtools)
+add_executable(lint src/lint/main.cpp src/lint/checks.cpp)
+target_link_libraries(lint PRIVATE srscene CLI11::CLI11)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
-install(TARGETS softgra raca compare-renderers import check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS softgra raca compare-renderers import lint check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

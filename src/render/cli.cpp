@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <new>
@@ -11,6 +12,7 @@
 
 #include "sr/render/parallel.h"
 #include "sr/render/progress.h"
+#include "sr/scene/hash.h"
 
 namespace sr {
 
@@ -53,6 +55,9 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->group(limits);
     app.add_flag("--quiet", opt.quiet, "No progress line on stderr")->group(info);
     app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)")->group(info);
+    app.add_option("--stats-json", opt.stats_json, "Also write the statistics as a JSON object to FILE")
+        ->type_name("FILE")
+        ->group(info);
     app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION)->group(info);
     app.set_help_flag("-h,--help", "Print this help and exit")->group(info);
     app.allow_windows_style_options(false);
@@ -126,14 +131,28 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         w.gamma = opt.gamma;
         std::ostringstream secs;
         secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
+        // How the image was made, readable with `oiiotool --info -v`.
+        const std::string options = settings() + " --size " + std::to_string(job.width) + " " +
+                                    std::to_string(job.height) + (opt.mono ? " --mono" : "") +
+                                    (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "");
         w.attributes = {{"Software", name + " " SR_VERSION},
-                        {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + settings()},
-                        {"sr:RenderSeconds", secs.str()}};
+                        {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + options},
+                        {"sr:Renderer", name},
+                        {"sr:Options", options},
+                        {"sr:RenderSeconds", secs.str()},
+                        {"sr:SceneHash", hex64(scene_hash(job.input.scene))},
+                        {"sr:SettingsHash", hex64(settings_hash(job.input.user, options))}};
+        stats.set_text("hash.scene", hex64(scene_hash(job.input.scene)));
         write_image(opt.output, img, w);
         auto t3 = std::chrono::steady_clock::now();
         stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());
         stats.set_seconds("time.total", std::chrono::duration<double>(t3 - t0).count());
         if (opt.stats) stats.print(std::cout);
+        if (!opt.stats_json.empty()) {
+            std::ofstream js(opt.stats_json);
+            stats.print_json(js);
+            if (!js) throw RuntimeFailure("cannot write '" + opt.stats_json + "'");
+        }
         return 0;
     } catch (const InputError& e) {
         std::cerr << e.report() << "\n";

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace sr {
@@ -20,19 +21,23 @@ Progress::~Progress() {
     }
     cv_.notify_all();
     thread_.join();
+    print();  // the last state (100 % when the work finished), then the line is cleared
     std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+}
+
+void Progress::print() const {
+    const double f = std::min(1.0, static_cast<double>(done_.load(std::memory_order_relaxed)) / static_cast<double>(total_));
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double left = f > 0 ? elapsed * (1 - f) / f : 0;
+    std::fprintf(stderr, "\r%s: %5.1f%%  elapsed %.1f s  left %.1f s\033[K", label_.c_str(), 100 * f, elapsed, left);
     std::fflush(stderr);
 }
 
 void Progress::run() {
     std::unique_lock<std::mutex> lock(mutex_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) {
-        double f = static_cast<double>(done_.load(std::memory_order_relaxed)) / static_cast<double>(total_);
-        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        double left = f > 0 ? elapsed * (1 - f) / f : 0;
-        std::fprintf(stderr, "\r%s: %5.1f%%  elapsed %.1f s  left %.1f s\033[K", label_.c_str(), 100 * f, elapsed, left);
-        std::fflush(stderr);
-    }
+    print();
+    while (!cv_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) print();
 }
 
 }  // namespace sr

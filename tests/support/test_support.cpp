@@ -39,10 +39,13 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
 std::string program_path(const std::string& program) { return std::string(SR_BIN_DIR) + "/" + program; }
 
 RunResult run_program(const std::string& program, const std::string& args, const std::string& stdin_text) {
+    return run_command(program_path(program) + " " + args, stdin_text);
+}
+
+RunResult run_command(const std::string& command, const std::string& stdin_text) {
     TempDir io;
     std::string in = io.write("stdin", stdin_text);
-    std::string cmd = program_path(program) + " " + args + " <" + in + " >" + io.file("stdout") + " 2>" +
-                      io.file("stderr");
+    std::string cmd = "(" + command + ") <" + in + " >" + io.file("stdout") + " 2>" + io.file("stderr");
     int raw = std::system(cmd.c_str());
     RunResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);

@@ -31,6 +31,9 @@ struct RunResult {
 /// Runs `build/bin/PROGRAM ARGS` (ARGS is a shell-quoted string) and captures its output.
 RunResult run_program(const std::string& program, const std::string& args, const std::string& stdin_text = "");
 
+/// Runs a shell command line and captures its output.
+RunResult run_command(const std::string& command, const std::string& stdin_text = "");
+
 /// The full path of a program in build/bin.
 std::string program_path(const std::string& program);
 

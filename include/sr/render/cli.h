@@ -19,6 +19,7 @@ struct RenderOptions {
     std::vector<int> size;  ///< --size W H, overriding the user file
     int threads = 0;        ///< 0: all cores
     bool quiet = false, stats = false, mono = false;
+    std::string stats_json;  ///< --stats-json FILE
     double gamma = 1.0;
     Limits limits;
 };

@@ -18,6 +18,7 @@ public:
 
 private:
     void run();
+    void print() const;
     std::string label_;
     std::uint64_t total_;
     std::atomic<std::uint64_t> done_{0};

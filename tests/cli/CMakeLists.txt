@@ -1,0 +1,1 @@
+sr_test(cli_conventions_test conventions_test.cpp)
