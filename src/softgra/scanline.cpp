@@ -1,6 +1,7 @@
 #include "sr/softgra/scanline.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -71,11 +72,13 @@ public:
 
     Image run(Counts* out) {
         Counts prep;
+        const auto t0 = std::chrono::steady_clock::now();
         prepare(prep);
         index_of_.assign(scene_.polygons.size(), 0);
         for (std::uint32_t i = 0; i < screen_.size(); ++i) index_of_[screen_[i].polygon] = i;
         const int bands = (h_ + kBandRows - 1) / kBandRows;
         bucket(bands);
+        const auto t1 = std::chrono::steady_clock::now();
         Image img(w_, h_, user_.background);
         std::vector<Scratch> scratch(static_cast<std::size_t>(std::min(opt_.threads, bands)));
         Progress progress("softgra", static_cast<std::uint64_t>(bands), opt_.progress);
@@ -83,8 +86,11 @@ public:
             scan_band(band, scratch[worker], img);
             progress.advance();
         });
+        const auto t2 = std::chrono::steady_clock::now();
         if (out) {
             *out = prep;
+            out->prepare_seconds = std::chrono::duration<double>(t1 - t0).count();
+            out->scan_seconds = std::chrono::duration<double>(t2 - t1).count();
             for (const Scratch& sc : scratch) {
                 out->sub_lines += sc.counts.sub_lines;
                 out->spans += sc.counts.spans;
@@ -104,6 +110,8 @@ private:
     // Projection, culling, near clipping and edge set-up, in scene order.
     void prepare(Counts& c) {
         c.polygons_in = scene_.polygons.size();
+        screen_.reserve(scene_.polygons.size());
+        edges_.reserve(scene_.corners.size() + 2 * scene_.polygons.size());
         const double th = 0.5 * w_ / cam_.scale(), tv = 0.5 * h_ / cam_.scale();
         std::vector<CamVertex> in, clipped;
         for (std::uint32_t pi = 0; pi < scene_.polygons.size(); ++pi) {
@@ -388,6 +396,8 @@ void report(const Counts& c, Stats& s) {
     s.set("softgra.spans", c.spans);
     s.set("softgra.samples.depth_tested", c.samples_tested);
     s.set("softgra.samples.shaded", c.samples_shaded);
+    s.set_seconds("softgra.time.prepare", c.prepare_seconds);
+    s.set_seconds("softgra.time.scan", c.scan_seconds);
     s.set("shade.evaluations", c.shade.evaluations);
     s.set("shade.diffuse_terms", c.shade.diffuse);
     s.set("shade.specular_terms", c.shade.specular);

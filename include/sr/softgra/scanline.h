@@ -35,6 +35,8 @@ struct Counts {
     std::uint64_t samples_tested = 0;     ///< depth comparisons
     std::uint64_t samples_shaded = 0;     ///< per-sample illumination (Phong only)
     ShadeCounts shade;                    ///< all evaluations of the illumination model
+    double prepare_seconds = 0;           ///< projection, culling, clipping, vertex shading, sort
+    double scan_seconds = 0;              ///< the scan lines
 };
 
 /// Renders `scene` as seen with `user`'s camera and lights into a width×height image.
