@@ -1,0 +1,130 @@
+#include "tool_cli.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "sr/scene/error.h"
+#include "sr/scene/lexer.h"
+#include "sr/scene/parser.h"
+#include "sr/scene/scene.h"
+
+namespace sr::tools {
+namespace {
+
+// An object name of spec §1: [A-Za-z_][A-Za-z0-9_.-]*.
+bool is_identifier(const std::string& s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) return false;
+    return true;
+}
+
+// One line, whatever CLI11 put in its message.
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+}  // namespace
+
+void add_generator_options(CLI::App& app, std::string& name) {
+    name = app.get_name();
+    app.add_option("--name", name, "Name of the object's define block")->capture_default_str();
+    app.set_version_flag("--version", app.get_name() + " " SR_VERSION);
+    app.allow_windows_style_options(false);
+    app.positionals_at_end(false);
+}
+
+double positive_number(const std::string& what, const std::string& text) {
+    double v = 0;
+    if (!parse_decimal(text, v)) throw BadArguments(what + " must be a number, found '" + text + "'");
+    if (!(v > 0)) throw BadArguments(what + " must be > 0, found '" + text + "'");
+    return v;
+}
+
+int count(const std::string& what, const std::string& text, int min) {
+    constexpr int max = 1'000'000;
+    int v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec == std::errc::result_out_of_range || (ec == std::errc() && end == text.data() + text.size() && v > max))
+        throw BadArguments(what + " must be at most " + std::to_string(max) + ", found '" + text + "'");
+    if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+        throw BadArguments(what + " must be an integer, found '" + text + "'");
+    if (v < min) throw BadArguments(what + " must be at least " + std::to_string(min) + ", found '" + text + "'");
+    return v;
+}
+
+std::string color(const std::string& what, const std::string& text) {
+    glm::vec3 c;
+    if (!parse_color(text, c))
+        throw BadArguments(what + " must be a colour name (white, black, red, ...) or #RRGGBB, found '" + text + "'");
+    return text;
+}
+
+void check_facets(double facets) {
+    if (facets > max_facets)
+        throw BadArguments("too many facets (" + format_number(facets) + "); the most is " +
+                           format_number(max_facets));
+}
+
+int run_generator(int argc, char** argv, CLI::App& app, const std::string& name, const std::function<Mesh()>& build) {
+    const std::string tool = app.get_name();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << tool << ": error: " << one_line(e.what()) << " (see " << tool << " --help)\n";
+        return 2;
+    }
+    std::string text;
+    try {
+        if (!is_identifier(name))
+            throw BadArguments("--name must be an identifier ([A-Za-z_][A-Za-z0-9_.-]*), found '" + name + "'");
+        Mesh mesh = build();
+        mesh.name = name;
+        for (const Mesh::Vertex& v : mesh.vertices)
+            if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+                throw BadArguments("sizes too large: a coordinate overflows");
+        std::vector<glm::dvec3> corners;
+        for (const Mesh::Face& f : mesh.faces) {
+            corners.clear();
+            for (std::uint32_t i : f.vertices) corners.push_back(mesh.vertices[i].position);
+            if (newell_normal(corners.data(), corners.size()) == glm::dvec3(0.0))
+                throw BadArguments("sizes too different in scale: a facet would have zero area");
+        }
+        std::ostringstream out;
+        write_object(out, mesh);
+        text = out.str();
+    } catch (const BadArguments& e) {
+        std::cerr << tool << ": error: " << e.what() << "\n";
+        return 2;
+    } catch (const InputError& e) {
+        std::cerr << e.report() << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << tool << ": error: out of memory\n";
+        return 1;
+    }
+    std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::cout.flush();
+    if (!std::cout) {
+        std::cerr << tool << ": error: cannot write the object file to stdout\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace sr::tools
