@@ -33,10 +33,17 @@ struct Edge {
 /// A polygon ready for scanning.
 struct ScreenPolygon {
     int top, bottom;  ///< sample rows [top, bottom)
-    std::uint32_t first_edge, edge_count;
+    std::uint32_t first_edge, edge_count;  ///< in the edge list of its chunk
+    std::uint32_t chunk;                   ///< which chunk of preparation holds its edges
     std::uint32_t polygon;  ///< index in the scene (tie rule: the lower index wins)
     glm::vec3 flat;         ///< flat intensity, or the polygon's colour for wireframe
     double facing;          ///< +1 if the eye sees the front, -1 the back
+};
+
+/// A corner on the sample grid: position, 1/depth, attribute.
+struct SVtx {
+    double x, y, iz;
+    glm::dvec3 a;
 };
 
 struct Crossing {
@@ -108,13 +115,62 @@ private:
     }
 
     // Projection, culling, near clipping and edge set-up, in scene order.
-    void prepare(Counts& c) {
-        c.polygons_in = scene_.polygons.size();
-        screen_.reserve(scene_.polygons.size());
-        edges_.reserve(scene_.corners.size() + 2 * scene_.polygons.size());
-        const double th = 0.5 * w_ / cam_.scale(), tv = 0.5 * h_ / cam_.scale();
+    /// What preparing one chunk of polygons produces, and its scratch space.
+    struct Prepared {
+        std::vector<ScreenPolygon> screen;
+        std::vector<Edge> edges;
+        Counts counts;
         std::vector<CamVertex> in, clipped;
-        for (std::uint32_t pi = 0; pi < scene_.polygons.size(); ++pi) {
+        std::vector<SVtx> sv;
+    };
+
+    // Chunks of polygons are prepared in parallel, then joined in chunk order, so the
+    // result is the same for any thread count.
+    void prepare(Counts& c) {
+        constexpr std::uint32_t kChunk = 8192;
+        const std::uint32_t n = static_cast<std::uint32_t>(scene_.polygons.size());
+        const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
+        parts_.resize(static_cast<std::size_t>(chunks));
+        parallel_for(chunks, opt_.threads, [&](int k, int) {
+            prepare_range(k * kChunk, std::min(n, (k + 1) * kChunk), static_cast<std::uint32_t>(k), parts_[k]);
+        });
+        // The edges stay in their chunks (no copy); the polygons are joined in chunk order.
+        std::size_t polys = 0;
+        for (const Prepared& part : parts_) polys += part.screen.size();
+        screen_.reserve(polys);
+        c.polygons_in = n;
+        for (Prepared& part : parts_) {
+            screen_.insert(screen_.end(), part.screen.begin(), part.screen.end());
+            c.culled_degenerate += part.counts.culled_degenerate;
+            c.culled_behind += part.counts.culled_behind;
+            c.culled_outside += part.counts.culled_outside;
+            c.clipped += part.counts.clipped;
+            c.drawn += part.counts.drawn;
+            c.shade.add(part.counts.shade);
+            part.screen = {};
+            part.in = {};
+            part.clipped = {};
+            part.sv = {};
+        }
+        // The paper's sort: by the polygon's top row (its maximum y), ties in scene order.
+        std::sort(screen_.begin(), screen_.end(), [](const ScreenPolygon& a, const ScreenPolygon& b) {
+            return a.top != b.top ? a.top < b.top : a.polygon < b.polygon;
+        });
+    }
+
+    // Projection, culling, near clipping, vertex shading and edge set-up of polygons
+    // [begin, end), in scene order.
+    void prepare_range(std::uint32_t begin, std::uint32_t end, std::uint32_t chunk, Prepared& out) const {
+        Counts& c = out.counts;
+        if (begin < end) {
+            const Polygon& last = scene_.polygons[end - 1];
+            out.screen.reserve(end - begin);
+            out.edges.reserve(last.first + last.count - scene_.polygons[begin].first + 2 * (end - begin));
+        }
+        std::vector<CamVertex>& in = out.in;
+        std::vector<CamVertex>& clipped = out.clipped;
+        const double th = 0.5 * w_ / cam_.scale(), tv = 0.5 * h_ / cam_.scale();
+        for (std::uint32_t pi = begin; pi < end; ++pi) {
             const Polygon& p = scene_.polygons[pi];
             if (p.degenerate() || p.count < 3) {
                 ++c.culled_degenerate;
@@ -142,7 +198,7 @@ private:
             }
             // Two-sided lighting: the side the eye sees decides which way normals turn.
             const double facing = glm::dot(p.normal, user_.eye) - p.offset >= 0 ? 1.0 : -1.0;
-            ScreenPolygon sp{0, 0, 0, 0, pi, p.color, facing};
+            ScreenPolygon sp{0, 0, 0, 0, chunk, pi, p.color, facing};
             if (opt_.wireframe) {
                 sp.flat = p.color;
             } else if (opt_.shading == Shading::Flat) {
@@ -161,15 +217,11 @@ private:
                 poly = &clipped;
                 ++c.clipped;
             }
-            if (add_edges(*poly, sp)) {
-                screen_.push_back(sp);
+            if (add_edges(*poly, sp, out)) {
+                out.screen.push_back(sp);
                 ++c.drawn;
             }
         }
-        // The paper's sort: by the polygon's top row (its maximum y), ties in scene order.
-        std::sort(screen_.begin(), screen_.end(), [](const ScreenPolygon& a, const ScreenPolygon& b) {
-            return a.top != b.top ? a.top < b.top : a.polygon < b.polygon;
-        });
     }
 
     // Sutherland–Hodgman against depth = near. The crossing point of an edge is computed
@@ -192,17 +244,19 @@ private:
         }
     }
 
-    bool add_edges(const std::vector<CamVertex>& poly, ScreenPolygon& sp) {
-        sv_.clear();
+    bool add_edges(const std::vector<CamVertex>& poly, ScreenPolygon& sp, Prepared& out) const {
+        std::vector<SVtx>& sv = out.sv;
+        std::vector<Edge>& edges = out.edges;
+        sv.clear();
         for (const CamVertex& v : poly) {
             glm::dvec2 s = cam_.to_image(v.cam) * static_cast<double>(ss_);
-            sv_.push_back({s.x, s.y, 1.0 / v.cam.z, v.attr});
+            sv.push_back({s.x, s.y, 1.0 / v.cam.z, v.attr});
         }
-        sp.first_edge = static_cast<std::uint32_t>(edges_.size());
+        sp.first_edge = static_cast<std::uint32_t>(edges.size());
         int top = sh_, bottom = 0;
-        for (std::size_t i = 0; i < sv_.size(); ++i) {
-            const auto* a = &sv_[i];
-            const auto* b = &sv_[(i + 1) % sv_.size()];
+        for (std::size_t i = 0; i < sv.size(); ++i) {
+            const auto* a = &sv[i];
+            const auto* b = &sv[(i + 1) % sv.size()];
             if (a->y == b->y) continue;  // horizontal: crosses no row centre
             if (a->y > b->y) std::swap(a, b);
             // Rows whose centre yc satisfies a.y <= yc < b.y: the top-left fill rule.
@@ -210,16 +264,16 @@ private:
             const int r1 = static_cast<int>(std::clamp(std::ceil(b->y - 0.5), 0.0, static_cast<double>(sh_)));
             if (r0 >= r1) continue;
             const double inv = 1.0 / (b->y - a->y);
-            edges_.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, a->a,
+            edges.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, a->a,
                               (b->a - a->a) * inv});
             top = std::min(top, r0);
             bottom = std::max(bottom, r1);
         }
-        sp.edge_count = static_cast<std::uint32_t>(edges_.size()) - sp.first_edge;
+        sp.edge_count = static_cast<std::uint32_t>(edges.size()) - sp.first_edge;
         sp.top = top;
         sp.bottom = bottom;
         if (sp.edge_count < 2 || top >= bottom) {
-            edges_.resize(sp.first_edge);
+            edges.resize(sp.first_edge);
             return false;
         }
         return true;
@@ -278,8 +332,9 @@ private:
     void fill_spans(const ScreenPolygon& sp, int row, Scratch& sc) const {
         const double yc = row + 0.5;
         sc.crossings.clear();
-        for (std::uint32_t e = sp.first_edge; e < sp.first_edge + sp.edge_count; ++e) {
-            const Edge& ed = edges_[e];
+        const Edge* edges = parts_[sp.chunk].edges.data() + sp.first_edge;
+        for (std::uint32_t e = 0; e < sp.edge_count; ++e) {
+            const Edge& ed = edges[e];
             if (row < ed.row0 || row >= ed.row1) continue;
             const double t = yc - ed.y0;
             sc.crossings.push_back({ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, ed.a0 + t * ed.da});
@@ -367,14 +422,9 @@ private:
     int ss_, w_, h_, sw_, sh_;
     double near_;
     std::vector<ScreenPolygon> screen_;
-    std::vector<Edge> edges_;
+    std::vector<Prepared> parts_;  // the edges, chunk by chunk
     std::vector<std::vector<std::uint32_t>> buckets_;
     std::vector<std::uint32_t> index_of_;  // scene polygon -> its entry in screen_
-    struct SVtx {
-        double x, y, iz;
-        glm::dvec3 a;
-    };
-    std::vector<SVtx> sv_;
 };
 
 }  // namespace
