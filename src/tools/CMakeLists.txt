@@ -30,3 +30,4 @@ add_custom_command(
   COMMENT "Generating the figure scenes in ${CMAKE_BINARY_DIR}/scenes"
   VERBATIM)
 add_custom_target(figure_scenes ALL DEPENDS ${CMAKE_BINARY_DIR}/scenes/generated.stamp)
+add_subdirectory(scene2pov)

@@ -1,0 +1,310 @@
+#!/usr/bin/env bash
+# bench/run.sh — the side-by-side benchmarks of docs/performance.md, from a clean build:
+#   raca against POV-Ray 3.7 (whole process, peak memory, image difference), raca's
+#   intersection against Embree 3, softgra against Mesa's llvmpipe, the micro-benchmarks.
+# Writes its tables into docs/performance.md (between the <!-- bench:NAME --> markers).
+#
+#   bench/run.sh [--build DIR] [--work DIR] [--runs N] [--sizes "1k 10k 100k 1m"]
+#                [--threads N] [--no-install] [--no-doc]
+#
+# --build: the build folder (default build-bench; configured and built here, Release, -j2);
+# --work: scenes, images and raw timings (default BUILD/bench-run); --runs: timed runs of
+# each program (median; default 5), alternated with the peer's run by run; --threads:
+# for every program (default 2); --no-install: skip bench/install-bench-deps.sh;
+# --no-doc: leave docs/performance.md alone (the tables stay in WORK/results).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$root/build-bench
+work=""
+runs=5
+sizes="1k 10k 100k 1m"
+threads=2
+install=1
+write_doc=1
+doc=$root/docs/performance.md
+while [ $# -gt 0 ]; do
+  case $1 in
+    --build) build=$(realpath -m "$2"); shift 2 ;;
+    --work) work=$(realpath -m "$2"); shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --sizes) sizes=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    --no-install) install=0; shift ;;
+    --no-doc) write_doc=0; shift ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "bench/run.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ "$runs" -ge 1 ] 2>/dev/null || { echo "bench/run.sh: --runs must be a positive integer" >&2; exit 2; }
+work=${work:-$build/bench-run}
+started=$(date +%s)
+load_start=$(cut -d' ' -f1-3 /proc/loadavg)
+say() { echo "[bench $(( $(date +%s) - started ))s] $*" >&2; }
+
+# --- dependencies and build ----------------------------------------------------------
+if [ "$install" = 1 ]; then "$root/bench/install-bench-deps.sh"; fi
+rm -rf "$work"
+mkdir -p "$work/results" "$work/data"
+say "configuring and building $build (Release, -j2)"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSR_BUILD_TESTS=OFF > "$work/build.log" 2>&1
+cmake --build "$build" -j2 >> "$work/build.log" 2>&1 || { tail -20 "$work/build.log" >&2; exit 1; }
+bin=$build/bin
+for t in raca softgra scene2pov check donut sphere; do
+  [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t was not built" >&2; exit 1; }
+done
+have() { [ -x "$bin/$1" ]; }
+for t in embree_rays osmesa_gouraud sr-micro; do have "$t" || say "note: $t not built (its library is missing); its table stays empty"; done
+command -v povray > /dev/null || { echo "bench/run.sh: povray not found" >&2; exit 1; }
+command -v idiff > /dev/null || { echo "bench/run.sh: idiff not found" >&2; exit 1; }
+
+say "generating scenes: $sizes"
+"$root/bench/make-scenes.sh" "$build" "$work/scenes" > /dev/null
+export LP_NUM_THREADS=$threads
+res=$work/results
+
+# --- helpers ----------------------------------------------------------------------------
+# timed FILE DIR CMD...: runs CMD in DIR; appends "wall_ns maxrss_kib" to FILE, and CMD's
+# stdout to FILE.out (all runs) and its stderr to FILE.err (the last run).
+timed() {
+  local file=$1 dir=$2; shift 2
+  local t0 t1
+  t0=$(date +%s%N)
+  if ! /usr/bin/time -f %M -o "$file.rss" env -C "$dir" "$@" > "$file.last" 2> "$file.err"; then
+    echo "bench/run.sh: failed in $dir: $*" >&2
+    tail -5 "$file.err" >&2
+    exit 1
+  fi
+  t1=$(date +%s%N)
+  echo "$(( t1 - t0 )) $(tail -1 "$file.rss")" >> "$file"
+  cat "$file.last" >> "$file.out"
+}
+# median FILE COLUMN
+median() {
+  sort -g -k"$2" "$1" | awk -v k="$2" '{ a[NR] = $k } END { if (NR == 0) print "nan"; else if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+}
+# stat_median FILE.out KEY: the median of a --stats key over all runs
+stat_median() {
+  grep "^$2: " "$1" | awk '{ print $2 }' > "$1.$2"
+  median "$1.$2" 1
+}
+secs() { awk -v n="$1" 'BEGIN { printf "%.3f", n / 1e9 }'; }
+mib() { awk -v k="$1" 'BEGIN { printf "%.0f", k / 1024 }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }'; }
+polygons_of() { awk '/^polygons: /{ print $2; exit }' "$1"; }
+# povray_time FILE.err LABEL: POV-Ray's own "LABEL Time: ... (S seconds)"
+povray_time() { awk -v l="$2 Time:" 'index($0, l) { if (match($0, /\(([0-9.]+) seconds\)/)) { print substr($0, RSTART + 1, RLENGTH - 10); exit } }' "$1"; }
+
+declare -A raca_opts=([noaa_sh]="--aa none" [noaa_ns]="--aa none --no-shadows"
+                      [aa_sh]="--aa adaptive" [aa_ns]="--aa adaptive --no-shadows")
+declare -A pov_opts=([noaa_sh]="-A" [noaa_ns]="-A +Q3"
+                     [aa_sh]="+AM2 +A0.3 +R2" [aa_ns]="+AM2 +A0.3 +R2 +Q3")
+declare -A cfg_name=([noaa_sh]="no AA, shadows" [noaa_ns]="no AA, no shadows"
+                     [aa_sh]="adaptive AA, shadows" [aa_ns]="adaptive AA, no shadows")
+configs="noaa_sh noaa_ns aa_sh aa_ns"
+
+# --- raca against POV-Ray, softgra's whole process --------------------------------------
+for s in $sizes; do
+  d=$work/scenes/$s
+  data=$work/data/$s
+  mkdir -p "$data"
+  "$bin/scene2pov" "$d/scene.obj" "$d/user.txt" > "$d/scene.pov"
+  say "$s: raca vs POV-Ray, $runs alternating runs of 4 modes; softgra none/3x3"
+  for ((r = 1; r <= runs; ++r)); do
+    for c in $configs; do
+      # shellcheck disable=SC2086
+      timed "$data/raca.$c" "$d" "$bin/raca" scene.obj user.txt -o "raca-$c.png" --threads "$threads" --quiet --stats ${raca_opts[$c]}
+      # shellcheck disable=SC2086
+      timed "$data/pov.$c" "$d" povray +Iscene.pov "+Opov-$c.png" +W1024 +H768 "+WT$threads" -D +FN File_Gamma=1.0 ${pov_opts[$c]}
+    done
+    for a in none 3x3; do
+      timed "$data/softgra.$a" "$d" "$bin/softgra" scene.obj user.txt -o "softgra-$a.png" --threads "$threads" --quiet --stats --aa "$a"
+    done
+  done
+done
+
+{
+  echo "| scene | polygons | mode | raca s | POV-Ray s | raca / POV | POV / raca | raca MiB | POV MiB |"
+  echo "|---|---:|---|---:|---:|---:|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    n=$(polygons_of "$data/raca.aa_sh.out")
+    for c in $configs; do
+      rt=$(median "$data/raca.$c" 1); pt=$(median "$data/pov.$c" 1)
+      echo "| $s | $n | ${cfg_name[$c]} | $(secs "$rt") | $(secs "$pt") | $(ratio "$rt" "$pt") | $(ratio "$pt" "$rt") | $(mib "$(median "$data/raca.$c" 2)") | $(mib "$(median "$data/pov.$c" 2)") |"
+    done
+  done
+} > "$res/raca_pov.md"
+
+{
+  echo "| scene | polygons | raca parse + flatten s | raca render s (AA, shadows) | raca write s | POV-Ray parse s | POV-Ray bounding s | POV-Ray trace s (AM2, shadows) |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    out=$data/raca.aa_sh.out
+    n=$(polygons_of "$out")
+    pf=$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.flatten)" 'BEGIN { printf "%.3f", a + b }')
+    echo "| $s | $n | $pf | $(printf %.3f "$(stat_median "$out" time.render)") | $(printf %.3f "$(stat_median "$out" time.write)") | $(povray_time "$data/pov.aa_sh.err" Parse) | $(povray_time "$data/pov.aa_sh.err" Bounding) | $(povray_time "$data/pov.aa_sh.err" Trace) |"
+  done
+} > "$res/phases.md"
+
+{
+  echo "| scene | mode | RMSE (0..1) | RMSE (8-bit levels) | max difference | pixels that differ |"
+  echo "|---|---|---:|---:|---:|---:|"
+  for s in $sizes; do
+    d=$work/scenes/$s
+    for c in $configs; do
+      idiff -v -a -fail 1e-6 -warn 1e-6 "$d/raca-$c.png" "$d/pov-$c.png" > "$work/data/$s/idiff.$c.txt" 2>&1 || true
+      awk -v s="$s" -v m="${cfg_name[$c]}" '
+        /RMS error/ { rms = $4 }
+        /Max error/ { max = $4 }
+        /pixels .* over/ { if (!pix) { pix = $1 " (" substr($3, 2, length($3) - 2) ")" } }
+        END { if (pix == "") pix = "0"; printf "| %s | %s | %.6f | %.3f | %.4f | %s |\n", s, m, rms, rms * 255, max, pix }' "$work/data/$s/idiff.$c.txt"
+    done
+  done
+} > "$res/images.md"
+
+{
+  echo "| scene | mode | raca primary rays | raca shadow rays | POV-Ray rays | POV-Ray shadow ray tests |"
+  echo "|---|---|---:|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    for c in $configs; do
+      awk '/^raca.rays.primary:/ { p = $2 } /^raca.rays.shadow:/ { sh = $2 } END { printf "%s %s ", p, sh }' "$data/raca.$c.last" > "$data/work.$c"
+      awk '/^Rays:/ { print $2 } /^Shadow Ray Tests:/ { print $4 }' "$data/pov.$c.err" | tr '\n' ' ' >> "$data/work.$c"
+      read -r rp rs pp ps < "$data/work.$c" || true
+      echo "| $s | ${cfg_name[$c]} | $rp | $rs | $pp | ${ps:-0} |"
+    done
+  done
+} > "$res/work.md"
+
+{
+  echo "| scene | polygons | AA | softgra process s | softgra render phase s | MiB |"
+  echo "|---|---:|---|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    n=$(polygons_of "$data/raca.aa_sh.out")
+    for a in none 3x3; do
+      echo "| $s | $n | $a | $(secs "$(median "$data/softgra.$a" 1)") | $(printf %.3f "$(stat_median "$data/softgra.$a.out" time.render)") | $(mib "$(median "$data/softgra.$a" 2)") |"
+    done
+  done
+} > "$res/softgra_process.md"
+
+{
+  echo "| scene | polygons | raca MiB (adaptive AA, shadows) | softgra MiB (3x3) | POV-Ray MiB (+AM2, shadows) | raca / POV | softgra / POV |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    rr=$(median "$data/raca.aa_sh" 2); sg=$(median "$data/softgra.3x3" 2); pr=$(median "$data/pov.aa_sh" 2)
+    echo "| $s | $(polygons_of "$data/raca.aa_sh.out") | $(mib "$rr") | $(mib "$sg") | $(mib "$pr") | $(ratio "$rr" "$pr") | $(ratio "$sg" "$pr") |"
+  done
+} > "$res/memory.md"
+
+# --- raca's intersection against Embree ----------------------------------------------
+echo "| scene | polygons | BVH build ms ours / Embree | primary Mrays/s ours | Embree | ours / Embree | ids agree % | shadow Mrays/s ours | Embree | ours / Embree | agree % |" > "$res/embree.md"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|" >> "$res/embree.md"
+echo "| scene | polygons | ours ns per primary ray (thread time) | Embree ns per primary ray | ours box tests per ray | ours polygon tests per ray | raca parse + flatten s |" > "$res/scaling.md"
+echo "|---|---:|---:|---:|---:|---:|---:|" >> "$res/scaling.md"
+if have embree_rays; then
+  for s in $sizes; do
+    say "$s: raca Tracer vs Embree"
+    d=$work/scenes/$s
+    "$bin/embree_rays" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/embree.md" \
+      > "$work/data/$s/embree.txt" || say "note: $s: embree_rays reports an agreement below 99.9% (see $work/data/$s/embree.txt)"
+    e=$work/data/$s/embree.txt
+    out=$work/data/$s/raca.aa_sh.out
+    awk -v s="$s" -v th="$threads" -v pf="$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.flatten)" 'BEGIN { printf "%.3f", a + b }')" '
+      /^polygons:/ { n = $2 } /^primary.rays:/ { rays = $2 } /^primary.embree_s:/ { es = $2 }
+      /^primary.ours_ns_per_ray:/ { ns = $2 } /^primary.ours_box_tests_per_ray:/ { bt = $2 }
+      /^primary.ours_polygon_tests_per_ray:/ { pt = $2 }
+      END { printf "| %s | %d | %.0f | %.0f | %.1f | %.2f | %s |\n", s, n, ns, 1e9 * es * th / rays, bt, pt, pf }' "$e" >> "$res/scaling.md"
+  done
+fi
+
+# --- softgra against llvmpipe --------------------------------------------------------
+echo "| scene | polygons | AA | samples | softgra render ms | llvmpipe draw + readback + 3x3 filter = total ms | softgra / llvmpipe | RMSE softgra vs llvmpipe |" > "$res/osmesa.md"
+echo "|---|---:|---|---|---:|---:|---:|---:|" >> "$res/osmesa.md"
+if have osmesa_gouraud; then
+  for s in $sizes; do
+    say "$s: softgra vs llvmpipe"
+    d=$work/scenes/$s
+    "$bin/osmesa_gouraud" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/osmesa.md" \
+      --images "$d/gl-" > "$work/data/$s/osmesa.txt"
+  done
+fi
+
+# --- micro-benchmarks ----------------------------------------------------------------
+if have sr-micro; then
+  say "micro-benchmarks"
+  "$bin/sr-micro" --benchmark_min_time=0.2 --benchmark_color=false > "$res/micro.txt" 2> "$res/micro.err"
+  { echo '```'; grep -E "^(BM_|Benchmark|-)" "$res/micro.txt"; echo '```'; } > "$res/micro.md"
+else
+  echo "(sr-micro not built: Google Benchmark missing)" > "$res/micro.md"
+fi
+
+# --- targets -------------------------------------------------------------------------
+{
+  echo "| target | scene | measured | target | verdict |"
+  echo "|---|---|---:|---:|---|"
+  for s in 100k 1m; do
+    data=$work/data/$s
+    [ -f "$data/raca.aa_sh" ] || continue
+    sp=$(ratio "$(median "$data/pov.aa_sh" 1)" "$(median "$data/raca.aa_sh" 1)")
+    awk -v s="$s" -v v="$sp" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ 4× | %s |\n", s, v, v >= 4 ? "met" : sprintf("short by %.1f×", 4 / v) }'
+    if [ -f "$data/embree.txt" ]; then
+      for k in primary shadow; do
+        v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/embree.txt")
+        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.5 | %s |\n", k, k == "primary" ? "Intersect" : "Occluded", s, v, v >= 0.5 ? "met" : sprintf("short by %.1f×", 0.5 / v) }'
+      done
+    fi
+    if [ -f "$data/osmesa.txt" ]; then
+      sgr=$(awk '$1 == "3x3.softgra_render_s:" { print $2 }' "$data/osmesa.txt")
+      glt=$(awk '$1 == "3x3.mesa_total_s:" { print $2 }' "$data/osmesa.txt")
+      awk -v s="$s" -v a="$sgr" -v b="$glt" 'BEGIN { v = a / b; printf "| softgra 3x3 render phase / llvmpipe 3072x2304 + box filter | %s | %.2f | < 1 | %s |\n", s, v, v < 1 ? "met" : sprintf("short by %.1f×", v) }'
+      sgp=$(median "$data/softgra.3x3" 1)
+      awk -v s="$s" -v a="$sgp" -v b="$glt" 'BEGIN { v = a / 1e9 / b; printf "| softgra 3x3 whole process / llvmpipe 3072x2304 + box filter | %s | %.2f | ≤ 2 | %s |\n", s, v, v <= 2 ? "met" : sprintf("short by %.1f×", v / 2) }'
+    fi
+  done
+  data=$work/data/1m
+  if [ -f "$data/raca.aa_sh" ]; then
+    pr=$(median "$data/pov.aa_sh" 2)
+    for p in "raca adaptive AA + shadows:raca.aa_sh" "softgra 3x3:softgra.3x3"; do
+      m=$(median "$data/${p#*:}" 2)
+      awk -v n="${p%%:*}" -v m="$m" -v p="$pr" 'BEGIN { printf "| peak memory, %s | 1m | %.0f MiB | < POV-Ray %.0f MiB | %s |\n", n, m / 1024, p / 1024, m < p ? "met" : sprintf("short by %.1f×", m / p) }'
+    done
+  fi
+} > "$res/targets.md"
+
+# --- environment ---------------------------------------------------------------------
+load_end=$(cut -d' ' -f1-3 /proc/loadavg)
+{
+  echo "| | |"
+  echo "|---|---|"
+  echo "| date | $(date -u '+%Y-%m-%d %H:%M UTC') |"
+  echo "| CPU | $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), $(nproc) cores |"
+  echo "| threads (every program) | $threads (\`--threads $threads\`, POV-Ray \`+WT$threads\`, Embree \`threads=$threads\`, \`LP_NUM_THREADS=$threads\`) |"
+  echo "| runs | median of $runs, ours and the peer alternating run by run |"
+  echo "| load average (1, 5, 15 min) | $load_start at the start, $load_end at the end |"
+  echo "| POV-Ray | $(povray --version 2>&1 | grep -m1 POV-Ray) |"
+  echo "| Embree | $(dpkg-query -W -f='${Version}' libembree-dev 2>/dev/null || echo -) |"
+  echo "| Mesa (OSMesa) | $(awk -F': ' '/^renderer:/ { print $2; exit }' "$work"/data/*/osmesa.txt 2>/dev/null || echo -), libosmesa6 $(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null || echo -) |"
+  echo "| compiler | $(c++ --version | head -1) |"
+  echo "| git | $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo -)$(git -C "$root" diff --quiet 2>/dev/null || echo ' (with local changes)') |"
+  echo "| bench/run.sh took | $(( $(date +%s) - started )) s |"
+} > "$res/environment.md"
+
+# --- into docs/performance.md --------------------------------------------------------
+if [ "$write_doc" = 1 ] && [ -f "$doc" ]; then
+  tmp=$(mktemp "$doc.XXXXXX")
+  awk -v dir="$res" '
+    match($0, /^<!-- bench:[a-z_]+ -->$/) {
+      name = substr($0, 12, length($0) - 15); print
+      file = dir "/" name ".md"
+      while ((getline line < file) > 0) print line
+      close(file); skip = 1; next
+    }
+    /^<!-- \/bench:[a-z_]+ -->$/ { skip = 0 }
+    !skip { print }' "$doc" > "$tmp"
+  mv "$tmp" "$doc"
+  say "tables written into $doc"
+fi
+say "done; raw data in $work"
