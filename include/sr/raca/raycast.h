@@ -35,7 +35,8 @@ struct Counts {
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;          ///< cast
     std::uint64_t shadow_rays_blocked = 0;  ///< of those, that found an occluder
-    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface or contributing nothing
+    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface, or a convex scene
+    bool convex_scene = false;              ///< the scene is one convex solid: nothing can shadow it
     std::uint64_t pixels_subdivided = 0;
     TraceCounts trace;
     ShadeCounts shade;

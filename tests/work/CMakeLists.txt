@@ -1,0 +1,1 @@
+sr_test(work_skipped_test skipped_work_test.cpp)

@@ -1,0 +1,126 @@
+// Only the work a scene needs: the renderers' counters prove what was skipped.
+#include <gtest/gtest.h>
+
+#include "sr/raca/raycast.h"
+#include "sr/softgra/scanline.h"
+#include "test_support.h"
+
+namespace {
+
+const char* kSquare = "define sq V1 -1 -1 0; V2 1 -1 0; V3 1 1 0; V4 -1 1 0; P white V1 V2 V3 V4; defend;";
+
+sr::raca::Counts raca_counts(const sr::Scene& s, const sr::UserSettings& u, sr::raca::Options o = {}) {
+    sr::raca::Counts c;
+    sr::raca::render(s, u, 32, 24, o, &c);
+    return c;
+}
+
+sr::softgra::Counts softgra_counts(const sr::Scene& s, const sr::UserSettings& u, sr::softgra::Options o = {}) {
+    sr::softgra::Counts c;
+    sr::softgra::render(s, u, 32, 24, o, &c);
+    return c;
+}
+
+TEST(SkippedWork, NoSpecularTermWhenKsIsZero) {
+    const sr::Scene s = srtest::scene_from_text(kSquare);
+    const sr::UserSettings glossy = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\n");
+    const sr::UserSettings matte = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\nks 0\n");
+    EXPECT_GT(raca_counts(s, glossy).shade.specular, 0u);
+    EXPECT_EQ(raca_counts(s, matte).shade.specular, 0u);
+    sr::softgra::Options phong;
+    phong.shading = sr::softgra::Shading::Phong;
+    EXPECT_GT(softgra_counts(s, glossy, phong).shade.specular, 0u);
+    EXPECT_EQ(softgra_counts(s, matte, phong).shade.specular, 0u);
+    EXPECT_GT(softgra_counts(s, matte, phong).shade.diffuse, 0u);
+}
+
+TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
+    srtest::RunResult ball = srtest::run_program("sphere", "1 12 24");
+    ASSERT_EQ(ball.status, 0);
+    const sr::UserSettings u = srtest::user_from_text("eye 0 0 5\nlook 0 0 0\nlight 3 3 3 1\nlight -3 1 2 0.5\n");
+    const sr::raca::Counts alone = raca_counts(srtest::scene_from_text(ball.out), u);
+    EXPECT_TRUE(alone.convex_scene);
+    EXPECT_EQ(alone.shadow_rays, 0u);
+    EXPECT_GT(alone.shadow_rays_skipped, 0u);
+    // The same ball over a floor can shadow the floor: now rays are cast.
+    const std::string with_floor = ball.out +
+                                   "define floor V1 -4 -1 4; V2 4 -1 4; V3 4 -1 -4; V4 -4 -1 -4; P grey V1 V2 V3 V4; defend;\n"
+                                   "define scene call sphere; call floor; defend;\n";
+    const sr::raca::Counts floor = raca_counts(srtest::scene_from_text(with_floor), u);
+    EXPECT_FALSE(floor.convex_scene);
+    EXPECT_GT(floor.shadow_rays, 0u);
+}
+
+TEST(SkippedWork, TheInsideOfAConvexObjectIsStillShadowed) {
+    srtest::RunResult ball = srtest::run_program("sphere", "1 12 24");
+    ASSERT_EQ(ball.status, 0);
+    // Eye inside the ball, light outside: every wall the eye sees is in the ball's shadow.
+    const sr::UserSettings u = srtest::user_from_text("eye 0 0 0.5\nlook 0 0 -1\nlight 0 0 3 1\nshadow 0\nambient 0\n");
+    sr::raca::Counts c;
+    const sr::Image img = sr::raca::render(srtest::scene_from_text(ball.out), u, 16, 12, {}, &c);
+    EXPECT_GT(c.shadow_rays, 0u);
+    for (const glm::vec3& p : img.pixels) EXPECT_EQ(p, glm::vec3(0.0f));
+}
+
+TEST(SkippedWork, NoShadowRaysWhenOffOrWhenTheLightIsBehind) {
+    const sr::Scene s = srtest::scene_from_text(
+        std::string(kSquare) + "define wall V1 -3 -3 -1; V2 3 -3 -1; V3 3 3 -1; V4 -3 3 -1; P grey V1 V2 V3 V4; defend;"
+                               "define scene call sq; call wall; defend;");
+    const sr::UserSettings front = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 1 1 3 1\n");
+    EXPECT_GT(raca_counts(s, front).shadow_rays, 0u);
+    sr::raca::Options off;
+    off.shadows = false;
+    EXPECT_EQ(raca_counts(s, front, off).shadow_rays, 0u);
+    // The light behind both planes: no point faces it, so no shadow ray is needed.
+    const sr::UserSettings behind = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 -5 1\n");
+    const sr::raca::Counts c = raca_counts(s, behind);
+    EXPECT_EQ(c.shadow_rays, 0u);
+    EXPECT_EQ(c.shade.diffuse, 0u);
+}
+
+TEST(SkippedWork, NoSubdivisionWhereCornersAgree) {
+    // A wall filling the view under a far light: neighbouring corners differ by far less
+    // than the threshold, so no pixel is split.
+    const sr::Scene s = srtest::scene_from_text(
+        "define wall V1 -50 -50 0; V2 50 -50 0; V3 50 50 0; V4 -50 50 0; P white V1 V2 V3 V4; defend;");
+    const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 1000 0.5\nks 0\n");
+    EXPECT_EQ(raca_counts(s, u).pixels_subdivided, 0u);
+    // A square's silhouette on the background is subdivided.
+    const sr::raca::Counts edge = raca_counts(srtest::scene_from_text(kSquare), u);
+    EXPECT_GT(edge.pixels_subdivided, 0u);
+    EXPECT_LT(edge.pixels_subdivided, 32u * 24u / 2);
+}
+
+TEST(SkippedWork, SoftgraCullsBeforeSortingAndClipsOnlyWhatCrossesTheNearPlane) {
+    const sr::Scene s = srtest::scene_from_text(
+        std::string(kSquare) +
+        "define behind V1 -1 -1 9; V2 1 -1 9; V3 1 1 9; V4 -1 1 9; P red V1 V2 V3 V4; defend;"
+        "define aside V1 30 -1 0; V2 32 -1 0; V3 32 1 0; V4 30 1 0; P red V1 V2 V3 V4; defend;"
+        "define across V1 -1 -0.5 -2; V2 1 -0.5 -2; V3 1 -0.5 9; V4 -1 -0.5 9; P blue V1 V2 V3 V4; defend;"
+        "define scene call sq; call behind; call aside; call across; defend;");
+    const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\n");
+    const sr::softgra::Counts c = softgra_counts(s, u);
+    EXPECT_EQ(c.polygons_in, 4u);
+    EXPECT_EQ(c.culled_behind, 1u);
+    EXPECT_EQ(c.culled_outside, 1u);
+    EXPECT_EQ(c.clipped, 1u);
+    EXPECT_EQ(c.drawn, 2u);
+}
+
+TEST(SkippedWork, NoPerSampleShadingInFlatOrGouraud) {
+    const sr::Scene s = srtest::scene_from_text(kSquare);
+    const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\n");
+    sr::softgra::Options o;
+    o.shading = sr::softgra::Shading::Flat;
+    const sr::softgra::Counts flat = softgra_counts(s, u, o);
+    EXPECT_EQ(flat.samples_shaded, 0u);
+    EXPECT_EQ(flat.shade.evaluations, 1u);  // once for the polygon
+    o.shading = sr::softgra::Shading::Gouraud;
+    const sr::softgra::Counts gouraud = softgra_counts(s, u, o);
+    EXPECT_EQ(gouraud.samples_shaded, 0u);
+    EXPECT_EQ(gouraud.shade.evaluations, 4u);  // once per vertex
+    o.shading = sr::softgra::Shading::Phong;
+    EXPECT_EQ(softgra_counts(s, u, o).samples_shaded, softgra_counts(s, u, o).shade.evaluations);
+}
+
+}  // namespace
