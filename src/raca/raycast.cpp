@@ -27,6 +27,7 @@ public:
         : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), tracer_(s, o.accel), w_(w), h_(h) {
         const Sphere& world = s.nodes[0].sphere;
         scene_size_ = world.radius + glm::length(world.center - u.eye);
+        convex_ = is_convex(s, world.radius);
     }
 
     /// The colour seen along the ray through image point (x, y).
@@ -41,7 +42,10 @@ public:
         const double side = glm::dot(p.normal, ray.direction) < 0 ? 1.0 : -1.0;
         const glm::dvec3 n = side * (opt_.smooth ? interpolated_normal(scene_, p, point) : p.normal);
         const glm::dvec3 v = glm::normalize(-ray.direction);
-        if (!opt_.shadows || lighting_.lights.empty())
+        // A convex scene cannot shadow the outside of itself: a point on its front side,
+        // lit from in front of its polygon's plane, sees the light past every other plane
+        // too. (Its inside, seen from an eye within, can be shadowed: rays are cast there.)
+        if (!opt_.shadows || lighting_.lights.empty() || (convex_ && side > 0))
             return illuminate(lighting_, point, n, v, p.color, NoShadows{}, c.shade);
         // Shadow rays start a little off the surface, on the lit side, by an amount that
         // grows with the point's magnitude (its rounding error) and the scene's size.
@@ -123,6 +127,7 @@ public:
             }
             out->shadow_rays_skipped = out->shade.evaluations * lighting_.lights.size() - out->shadow_rays;
             if (!opt_.shadows) out->shadow_rays_skipped = 0;
+            out->convex_scene = convex_;
         }
         return img;
     }
@@ -136,7 +141,8 @@ private:
     /// A sample at fine-grid point (X, Y) of pixel row y, fine grid of `n` steps per pixel:
     /// computed once per row and shared by the neighbouring sub-pixels and pixels.
     glm::vec3 fine_sample(int x, int y, unsigned n, unsigned fx, unsigned fy, Worker& wr) const {
-        const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx) << 32 | fy;
+        // Column (< 2^31 · 2^8) times the n + 1 row positions, plus the row: unique in 64 bits.
+        const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx) * (n + 1) + fy;
         auto it = wr.cache.find(key);
         if (it != wr.cache.end()) return it->second;
         const glm::vec3 v = sample(x + static_cast<double>(fx) / n, y + static_cast<double>(fy) / n, wr.counts);
@@ -175,6 +181,20 @@ private:
     Tracer tracer_;
     int w_, h_;
     double scene_size_;
+    bool convex_ = false;
+
+    /// Whether every vertex lies on or behind every polygon's plane (within rounding):
+    /// then the scene is one convex solid. Checked only where it is cheap (≤ 10^8 pairs).
+    static bool is_convex(const Scene& s, double radius) {
+        if (static_cast<double>(s.polygons.size()) * static_cast<double>(s.positions.size()) > 1e8) return false;
+        const double tol = 1e-9 * radius;
+        for (const Polygon& p : s.polygons) {
+            if (p.degenerate()) continue;
+            for (const glm::dvec3& v : s.positions)
+                if (glm::dot(p.normal, v) - p.offset > tol) return false;
+        }
+        return true;
+    }
 };
 
 }  // namespace
@@ -191,6 +211,7 @@ void report(const Counts& c, std::uint64_t polygons, Stats& s) {
     s.set("raca.rays.shadow_blocked", c.shadow_rays_blocked);
     s.set("raca.rays.shadow_skipped", c.shadow_rays_skipped);
     s.set("raca.pixels.subdivided", c.pixels_subdivided);
+    s.set("raca.scene.convex", c.convex_scene ? 1 : 0);
     s.set("raca.tests.object_sphere", c.trace.object_sphere_tests);
     s.set("raca.tests.polygon_sphere", c.trace.polygon_sphere_tests);
     s.set("raca.tests.box", c.trace.box_tests);
