@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Renders the images of docs/images/ (softgra's shading modes, raca's antialiasing modes)
+# from scenes/gallery with the programs in BUILD_DIR/bin. Usage: scripts/render-doc-images.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-build}/bin
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+g=scenes/gallery
+"$bin/check" 8 8 0.3 > "$tmp/check.obj"
+"$bin/sphere" 0.8 12 24 orange > "$tmp/sphere.obj"
+cp "$g/cube.obj" "$tmp/cube.obj"
+tiles=()
+for obj in cube check sphere; do
+  user=$g/user.txt
+  [ "$obj" = check ] && user=$g/check-user.txt
+  for mode in flat gouraud phong wireframe; do
+    opts=(--shading "$mode")
+    [ "$mode" = wireframe ] && opts=(--wireframe)
+    "$bin/softgra" "$tmp/$obj.obj" "$user" -o "$tmp/$obj-$mode.png" --quiet "${opts[@]}"
+    tiles+=("$tmp/$obj-$mode.png")
+  done
+done
+oiiotool "${tiles[@]}" --mosaic 4x3 -o docs/images/softgra-modes.png
+# raca: the default scene (a cube casting two shadows), each antialiasing mode, and where
+# adaptive subdivision split pixels.
+s=scenes/default
+for aa in none corners adaptive; do
+  "$bin/raca" $s/scene.obj $s/user.txt -o "$tmp/raca-$aa.png" --size 240 180 --quiet --aa "$aa" \
+    $([ "$aa" = adaptive ] && echo --aa-map "$tmp/raca-map.png")
+done
+oiiotool "$tmp/raca-none.png" "$tmp/raca-corners.png" "$tmp/raca-adaptive.png" "$tmp/raca-map.png" --mosaic 4x1 \
+  -o docs/images/raca-aa.png
+# Close-ups (4x, nearest neighbour) of the cube's top edge: where the modes differ.
+for aa in none corners adaptive; do
+  oiiotool "$tmp/raca-$aa.png" --cut 40x30+100+50 --resize:filter=box 160x120 -o "$tmp/zoom-$aa.png"
+done
+oiiotool "$tmp/zoom-none.png" "$tmp/zoom-corners.png" "$tmp/zoom-adaptive.png" --mosaic 3x1 -o docs/images/raca-aa-zoom.png
+echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png"
