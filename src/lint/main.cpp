@@ -1,0 +1,62 @@
+// lint: warns, as a compiler does, about what in an object file (and a user file) renders
+// badly. The checks are in checks.{h,cpp}; docs/lint.md explains each warning.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "checks.h"
+#include "sr/scene/parser.h"
+#include "sr/scene/user_file.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"lint: warns about what renders badly in an object file (and a user file)", "lint"};
+    std::string scene, user;
+    bool werror = false;
+    app.add_option("scene", scene, "Object file (the paper's format, or a mesh Assimp reads)")->required();
+    app.add_option("user", user, "User file (optional): its glossiness is checked too");
+    app.add_flag("--werror", werror, "Exit with status 1 when there is any warning");
+    app.set_version_flag("--version", std::string("lint ") + SR_VERSION);
+    app.footer(
+        "Checks: non-planar, concave, zero-area and sliver polygons; repeated vertices; T-junctions;\n"
+        "inconsistent winding between neighbours; mirrored calls; coordinates too large for single\n"
+        "precision; gloss 0 or above 10^4. Warnings go to stdout as FILE:LINE:COL: warning: WHAT,\n"
+        "the count to stderr. Exit status: 0 (also with warnings), 1 warnings with --werror, 2 bad input.\n"
+        "Example:\n  lint scene.obj user.txt --werror\nWhat each warning means: docs/lint.md");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "lint: error: " << e.what() << " (see lint --help)\n";
+        return 2;
+    }
+    try {
+        sr::lint::RecordingLibrary rec;
+        sr::lint::read_objects(scene, rec);
+        std::string user_text;
+        if (!user.empty()) {
+            user_text = sr::read_file(user);
+            sr::parse_user_text(user_text, user);  // bad input is an error, as in the renderers
+        }
+        std::vector<sr::lint::Diagnostic> found = sr::lint::lint_objects(rec);
+        if (!user.empty()) sr::lint::check_gloss(user_text, user, {}, found);
+        std::size_t warnings = 0;
+        for (const sr::lint::Diagnostic& d : found) {
+            std::cout << sr::lint::format(d) << "\n";
+            warnings += d.kind == sr::lint::Diagnostic::Kind::Warning;
+        }
+        std::cout.flush();
+        std::cerr << warnings << (warnings == 1 ? " warning" : " warnings") << "\n";
+        return werror && warnings > 0 ? 1 : 0;
+    } catch (const sr::InputError& e) {
+        std::cerr << e.report() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "lint: error: " << e.what() << "\n";
+        return 1;
+    }
+}
