@@ -15,18 +15,23 @@ ObjectLibrary load_objects(const std::string& path, const Limits& limits) {
         in.read(head.data(), static_cast<std::streamsize>(head.size()));
         head.resize(static_cast<std::size_t>(in.gcount()));
     }
-    std::string word;
     // The paper's format, or a file that cannot be opened (its parser says so).
-    if (looks_like_object_file(head, &word) || !std::filesystem::is_regular_file(path))
+    if (looks_like_object_file(head) || !std::filesystem::is_regular_file(path))
         return load_object_file(path, limits);
     ObjectLibrary lib(limits);
     try {
         import_mesh(path, std::filesystem::path(path).stem().string(), lib);
-    } catch (const InputError& e) {
-        throw InputError(FileLoc{path, 1, 1},
-                         "not an object file (expected 'define' or 'include', found '" + word +
-                             "') and not a mesh (tried Wavefront OBJ, PLY, STL and the other formats Assimp "
-                             "reads): " + e.message());
+    } catch (const InputError& mesh_error) {
+        // Not a mesh either: say what the object-file parser finds, at the offending token
+        // (spec §1: FILE:LINE:COL of it, not 1:1), with the importer's reason added.
+        try {
+            return load_object_file(path, limits);
+        } catch (const InputError& e) {
+            throw InputError(e.loc(),
+                             e.message() + " (and not a mesh: tried Wavefront OBJ, PLY, STL and the other formats "
+                                           "Assimp reads; " + mesh_error.message() + ")",
+                             e.source_line());
+        }
     }
     return lib;
 }

@@ -90,6 +90,16 @@ TEST(Flatten, CollinearTriangleIsDegenerate) {
     EXPECT_EQ(s.degenerate_polygons, 1u);
 }
 
+TEST(Flatten, CollinearUpToRoundingIsDegenerate) {
+    // On one line in exact arithmetic, but the decimal coordinates round: Newell's normal
+    // is ~1e-15, not 0. Zero area is judged relative to the polygon's size.
+    sr::Scene s = scene_from_text("define a V1 0.1 0.2 0.3; V2 0.7 1.4 2.1; V3 1.3 2.6 3.9; V4 0.4 0.8 1.2;\n"
+                                  "  P white V1 V2 V3; P white V1 V2 V3 V4; defend;\n"
+                                  "define scene call a; call a rotate x 30 scale 1e5; defend;\n");
+    for (const sr::Polygon& p : s.polygons) EXPECT_TRUE(p.degenerate());
+    EXPECT_EQ(s.degenerate_polygons, 4u);
+}
+
 TEST(Flatten, ZeroAreaFromRepeatedVertices) {
     sr::Scene s = scene_from_text("define a V1 0 0 0; V2 1 0 0; V3 0 1 0;\n"
                                   "  P white V1 V1 V1;\n"      // one corner left

@@ -33,10 +33,20 @@ std::string with_file(std::string expected, const std::string& file) {
         expect_softgra_input_error(text, kGoodUser, std::string("{obj}:") + (where_what));   \
     }
 
+// The same for a file whose first word is neither `define` nor `include`: the programs
+// then also try it as a mesh, and may add why it is not one after the parser's message.
+#define OBJECT_ERROR_FIRST_WORD(Name, text, where_what)                                        \
+    TEST(Parser, Name) {                                                                     \
+        EXPECT_EQ(object_error(text), with_file(std::string("test.obj:") + (where_what), "test.obj")); \
+    }                                                                                        \
+    TEST(ProgramObjectErrors, Name) {                                                        \
+        expect_softgra_input_error(text, kGoodUser, std::string("{obj}:") + (where_what), "", true); \
+    }
+
 // --- keywords and statements ---
 OBJECT_ERROR(UnknownStatement, "define a\n  V1 0 0 0;\n  Q red V1;\ndefend;\n", "3:3: error: unknown statement 'Q'")
-OBJECT_ERROR(UnknownTopLevelKeyword, "object a\n", "1:1: error: expected 'define' or 'include', found 'object'")
-OBJECT_ERROR(KeywordsAreLowerCase, "\nDEFINE a\n", "2:1: error: expected 'define' or 'include', found 'DEFINE'")
+OBJECT_ERROR_FIRST_WORD(UnknownTopLevelKeyword, "object a\n", "1:1: error: expected 'define' or 'include', found 'object'")
+OBJECT_ERROR_FIRST_WORD(KeywordsAreLowerCase, "\nDEFINE a\n", "2:1: error: expected 'define' or 'include', found 'DEFINE'")
 OBJECT_ERROR(PolygonKeywordIsUpperCase, A3 "  p red V1 V2 V3;\ndefend;\n", "3:3: error: unknown statement 'p'")
 OBJECT_ERROR(LoneVIsNotAVertexName, "define a\n  V 0 0 0;\ndefend;\n", "2:3: error: unknown statement 'V'")
 OBJECT_ERROR(StraySemicolonInDefine, "define a\n  V1 0 0 0;\n  ;\n", "3:3: error: expected a statement, found ';'")
@@ -138,10 +148,10 @@ OBJECT_ERROR(DefineInsideDefine, "define a\n  V1 0 0 0;\ndefine b\n",
 OBJECT_ERROR(IncludeInsideDefine, "define a\n  include \"x.obj\";\n", "2:3: error: 'include' is allowed at top level only")
 OBJECT_ERROR(IncludeWithoutQuotes, "include x.obj;\n", "1:9: error: expected a quoted file name after 'include', found 'x.obj'")
 OBJECT_ERROR(UnterminatedString, "include \"x.obj;\n", "1:9: error: unterminated string")
-OBJECT_ERROR(VertexAtTopLevel, "V1 0 0 0;\n", "1:1: error: 'V1' outside a define block")
+OBJECT_ERROR_FIRST_WORD(VertexAtTopLevel, "V1 0 0 0;\n", "1:1: error: 'V1' outside a define block")
 OBJECT_ERROR(PolygonAtTopLevel, TRI "P red V1 V2 V3;\n", "7:1: error: 'P' outside a define block")
 OBJECT_ERROR(CallAtTopLevel, TRI "  call tri;\n", "7:3: error: 'call' outside a define block")
-OBJECT_ERROR(DefendAtTopLevel, "defend;\n", "1:1: error: 'defend' outside a define block")
+OBJECT_ERROR_FIRST_WORD(DefendAtTopLevel, "defend;\n", "1:1: error: 'defend' outside a define block")
 OBJECT_ERROR(StraySemicolonAtTopLevel, TRI ";\n", "7:1: error: expected 'define' or 'include', found ';'")
 OBJECT_ERROR(EmptyFile, "", "1:1: error: no object defined: nothing to render")
 OBJECT_ERROR(OnlyComments, "// nothing\n\n   // here\n", "1:1: error: no object defined: nothing to render")
@@ -156,6 +166,7 @@ OBJECT_ERROR(ByteOrderMarkFilePositions, "\xEF\xBB\xBF" "define a V1 0 0 0 ;;\n"
              "1:20: error: expected a statement, found ';'")
 
 #undef OBJECT_ERROR
+#undef OBJECT_ERROR_FIRST_WORD
 
 TEST(Parser, ErrorReportShowsTheSourceLineAndCaret) {
     try {
@@ -179,6 +190,12 @@ TEST(ProgramObjectErrors, ReportHasCaretLine) {
     EXPECT_EQ(r.err, obj + ":8:20: error: scale factor must be non-zero\n"
                            "    call tri scale 1 0 2;\n"
                            "                     ^\n");
+}
+
+TEST(ProgramObjectErrors, NotAnObjectFileNorAMeshKeepsThePosition) {
+    // Comments and blank lines before the first word: the position is still that word's.
+    scenetest::expect_softgra_input_error("// c\n\n  box a;\n", kGoodUser,
+                                          "{obj}:3:3: error: expected 'define' or 'include', found 'box'", "", true);
 }
 
 TEST(ProgramObjectErrors, MissingObjectFile) {

@@ -70,9 +70,12 @@ inline std::vector<std::string> folder_entries(const std::string& dir) {
 /// Runs softgra on `object_text` and `user_text` (written to scene.obj and user.txt in a
 /// fresh folder) and checks that it fails as bad input: status 2, stderr's first line is
 /// `expected` with "{obj}" / "{user}" standing for the files' paths, and no output (nor
-/// a temporary file) was written.
+/// a temporary file) was written. With `mesh_note`, the line may go on with
+/// " (and <why it is not a mesh either>)": the programs also read mesh files, and say so
+/// for a file whose first word is neither `define` nor `include`.
 inline void expect_softgra_input_error(const std::string& object_text, const std::string& user_text,
-                                       std::string expected, const std::string& extra_args = "") {
+                                       std::string expected, const std::string& extra_args = "",
+                                       bool mesh_note = false) {
     srtest::TempDir dir;
     const std::string obj = dir.write("scene.obj", object_text);
     const std::string user = dir.write("user.txt", user_text);
@@ -81,7 +84,12 @@ inline void expect_softgra_input_error(const std::string& object_text, const std
     const std::string out = dir.file("out.png");
     srtest::RunResult r = srtest::run_program("softgra", obj + " " + user + " -o " + out + " --quiet " + extra_args);
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(first_line(r.err), expected);
+    const std::string line = first_line(r.err);
+    if (mesh_note && line != expected) {
+        EXPECT_TRUE(line.starts_with(expected + " (and ")) << line << "\nexpected: " << expected;
+    } else {
+        EXPECT_EQ(line, expected);
+    }
     EXPECT_FALSE(srtest::file_exists(out));
     EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"scene.obj", "user.txt"}));
 }

@@ -19,6 +19,8 @@ public:
     const FileLoc& loc() const { return loc_; }
     /// The bare message, without the location.
     const std::string& message() const { return message_; }
+    /// The offending source line (empty when unknown).
+    const std::string& source_line() const { return source_line_; }
     /// The full first line: `FILE:LINE:COL: error: WHAT`.
     std::string headline() const;
     /// The headline, then (when known) the offending source line and a caret under the column.
