@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sr/raca/raycast.h"
+#include "sr/render/command_line.h"
 #include "sr/render/parallel.h"
 #include "sr/scene/image_compare.h"
 #include "sr/scene/load.h"
@@ -72,14 +73,7 @@ int main(int argc, char** argv) {
     app.add_option("--runs", runs, "Time each renderer this many times; report the median")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "compare-renderers: error: " << e.what() << "\n";
-        return 2;
-    }
+    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
     try {
         sr::SceneInput in = sr::load_scene(scene_path, user_path, sr::Limits{});
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];

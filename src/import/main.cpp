@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mesh_writer.h"
+#include "sr/render/command_line.h"
 #include "sr/scene/mesh_import.h"
 
 namespace {
@@ -52,14 +53,7 @@ int main(int argc, char** argv) {
     app.add_option("mesh", path, "Mesh file")->required();
     app.add_option("--name", name, "The object's define name (default: the file's stem)");
     app.footer("Example:\n  import bunny.ply --name bunny > bunny.obj");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "import: error: " << e.what() << "\n";
-        return 2;
-    }
+    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
     if (name.empty()) {
         name = std::filesystem::path(path).stem().string();
         for (char& c : name)

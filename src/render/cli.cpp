@@ -10,6 +10,7 @@
 #include <new>
 #include <sstream>
 
+#include "sr/render/command_line.h"
 #include "sr/render/parallel.h"
 #include "sr/render/progress.h"
 #include "sr/scene/hash.h"
@@ -64,31 +65,10 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.positionals_at_end(false);
 }
 
-namespace {
-
-std::uint64_t physical_memory() {
-    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
-                                 : (std::uint64_t(1) << 34);
-}
-
-}  // namespace
-
 int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
                  const std::function<std::string()>& settings) {
     const std::string name = app.get_name();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << name << ": error: " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
-        return 2;
-    }
+    if (auto status = parse_command_line(app, argc, argv)) return *status;
     try {
         std::string why;
         if (!check_output_name(opt.output, why)) {

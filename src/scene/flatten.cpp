@@ -133,12 +133,6 @@ private:
     std::vector<Sphere> scratch_;
 };
 
-std::uint64_t physical_memory() {
-    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
-                                 : (std::uint64_t(1) << 34);
-}
-
 std::uint64_t total_vertices(const ObjectLibrary& lib, std::uint32_t def, std::vector<std::uint64_t>& memo) {
     if (memo[def] != std::numeric_limits<std::uint64_t>::max()) return memo[def];
     const Definition& d = lib.definitions()[def];
@@ -151,6 +145,12 @@ std::uint64_t total_vertices(const ObjectLibrary& lib, std::uint32_t def, std::v
 }
 
 }  // namespace
+
+std::uint64_t physical_memory() {
+    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                                 : (std::uint64_t(1) << 34);
+}
 
 Scene flatten(const ObjectLibrary& lib) {
     const std::uint32_t root = lib.root();

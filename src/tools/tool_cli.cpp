@@ -10,30 +10,12 @@
 #include <glm/geometric.hpp>
 
 #include "sr/scene/error.h"
+#include "sr/render/command_line.h"
 #include "sr/scene/lexer.h"
 #include "sr/scene/parser.h"
 #include "sr/scene/scene.h"
 
 namespace sr::tools {
-namespace {
-
-// An object name of spec §1: [A-Za-z_][A-Za-z0-9_.-]*.
-bool is_identifier(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) return false;
-    return true;
-}
-
-// One line, whatever CLI11 put in its message.
-std::string one_line(std::string s) {
-    for (char& c : s)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s;
-}
-
-}  // namespace
 
 void add_generator_options(CLI::App& app, std::string& name) {
     name = app.get_name();
@@ -77,21 +59,10 @@ void check_facets(double facets) {
 
 int run_generator(int argc, char** argv, CLI::App& app, const std::string& name, const std::function<Mesh()>& build) {
     const std::string tool = app.get_name();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << tool << ": error: " << one_line(e.what()) << " (see " << tool << " --help)\n";
-        return 2;
-    }
+    if (auto status = parse_command_line(app, argc, argv)) return *status;
     std::string text;
     try {
-        if (!is_identifier(name))
+        if (!is_object_name(name))
             throw BadArguments("--name must be an identifier ([A-Za-z_][A-Za-z0-9_.-]*), found '" + name + "'");
         Mesh mesh = build();
         mesh.name = name;

@@ -62,6 +62,10 @@ glm::dvec3 newell_normal(const glm::dvec3* points, std::size_t count);
 /// object's `define`) when the result would exceed the limits, before allocating it.
 Scene flatten(const ObjectLibrary& library);
 
+/// The machine's physical memory in bytes (16 GiB where it cannot be read): the scale
+/// of the limits that refuse inputs too large to hold.
+std::uint64_t physical_memory();
+
 /// A sphere around a set of spheres (centre of their bounding box).
 Sphere enclose(const Sphere* spheres, std::size_t count);
 
