@@ -1,0 +1,234 @@
+// raca's antialiasing (paper §5, spec §4): none = pixel centre, corners = mean of the 4
+// corner rays, adaptive = subdivided where the corners differ by more than the threshold.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "harness.h"
+
+namespace {
+
+using namespace ref;
+using sr::raca::Antialias;
+
+/// The reference's adaptive value of the square with top-left fine-grid corner (x0, y0) and
+/// side `side` (image units), `levels` subdivisions left: the mean of its corners where they
+/// agree within `threshold`, else the mean of the 4 corners and the 4 quarters' values.
+/// `ok` turns false if a sample it needs lies on an edge; `deepest` gets the level reached.
+struct Adaptive {
+    const Mesh& m;
+    const Params& s;
+    const View& v;
+    double threshold;
+    bool shadows;
+    bool ok = true;
+
+    dvec3 sample(double x, double y) {
+        ok = ok && stable(m, s, v, x, y, shadows, 1e-3);
+        return ray_sample(m, s, v, x, y, shadows);
+    }
+    static double spread(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d) {
+        const dvec3 hi = glm::max(glm::max(a, b), glm::max(c, d)), lo = glm::min(glm::min(a, b), glm::min(c, d));
+        return std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    }
+    dvec3 value(double x0, double y0, double side, dvec3 c00, dvec3 c10, dvec3 c01, dvec3 c11, int levels, int level,
+                int& deepest) {
+        const double sp = spread(c00, c10, c01, c11);
+        if (levels == 0 || sp <= threshold) {
+            if (levels > 0 && std::abs(sp - threshold) < 1e-3) ok = false;  // too close to call
+            return (c00 + c10 + c01 + c11) / 4.0;
+        }
+        if (std::abs(sp - threshold) < 1e-3) ok = false;
+        deepest = std::max(deepest, level + 1);
+        const double h = side / 2;
+        const dvec3 top = sample(x0 + h, y0), bottom = sample(x0 + h, y0 + side);
+        const dvec3 left = sample(x0, y0 + h), right = sample(x0 + side, y0 + h), mid = sample(x0 + h, y0 + h);
+        const dvec3 s00 = value(x0, y0, h, c00, top, left, mid, levels - 1, level + 1, deepest);
+        const dvec3 s10 = value(x0 + h, y0, h, top, c10, mid, right, levels - 1, level + 1, deepest);
+        const dvec3 s01 = value(x0, y0 + h, h, left, mid, c01, bottom, levels - 1, level + 1, deepest);
+        const dvec3 s11 = value(x0 + h, y0 + h, h, mid, right, bottom, c11, levels - 1, level + 1, deepest);
+        return (c00 + c10 + c01 + c11 + s00 + s10 + s01 + s11) / 8.0;
+    }
+    dvec3 pixel(int x, int y, int levels, int& deepest) {
+        deepest = 0;
+        return value(x, y, 1.0, sample(x, y), sample(x + 1, y), sample(x, y + 1), sample(x + 1, y + 1), levels, 0,
+                     deepest);
+    }
+};
+
+/// Two squares, one lit, over a background: edges of every slope, smooth shading inside.
+Mesh aa_scene() {
+    Mesh m;
+    m.poly(rgb(240, 200, 120), {{-1.3, -0.9, -0.085}, {1.1, -1.2, 0.17}, {0.9, 1.0, 0.04}, {-1.0, 0.8, -0.14}});
+    m.poly(rgb(60, 140, 230), {{-0.2, -0.3, 0.6}, {0.7, -0.1, 0.6}, {0.5, 0.7, 0.5}});
+    return m;
+}
+
+Params aa_view() {
+    Params s;
+    s.eye = {0.1, 0.2, 4};
+    s.look = {0, 0, 0};
+    s.lights = {{{2, 2, 4}, 0.7}};
+    s.ks = 0.1;
+    s.gloss = 4;
+    s.background = rgb(10, 20, 30);
+    return s;
+}
+
+TEST(RacaAntialias, CornersIsTheMeanOfTheFourCornerRays) {
+    const Mesh m = aa_scene();
+    const Params s = aa_view();
+    const int w = 40, h = 30;
+    const View v(s, w, h);
+    sr::raca::Counts c;
+    const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::Corners), &c);
+    EXPECT_EQ(c.primary_rays, std::uint64_t(w + 1) * (h + 1));  // each corner traced once
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool ok = true;
+            dvec3 sum(0.0);
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    ok = ok && stable(m, s, v, x + dx, y + dy, true, 1e-3);
+                    sum += ray_sample(m, s, v, x + dx, y + dy, true);
+                }
+            if (!ok) continue;
+            ++n;
+            EXPECT_LE(max_channel_diff(px(img, x, y), sum / 4.0), 1e-5) << x << "," << y;
+        }
+    EXPECT_GT(n, w * h * 9 / 10);
+}
+
+TEST(RacaAntialias, NoneIsThePixelCentre) {
+    const Mesh m = aa_scene();
+    const Params s = aa_view();
+    const int w = 40, h = 30;
+    const View v(s, w, h);
+    sr::raca::Counts c;
+    const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None), &c);
+    EXPECT_EQ(c.primary_rays, std::uint64_t(w) * h);
+    EXPECT_EQ(c.pixels_subdivided, 0u);
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
+            ++n;
+            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, true)), 1e-5);
+        }
+    EXPECT_GT(n, w * h * 9 / 10);
+}
+
+TEST(RacaAntialias, AdaptiveMatchesTheReferenceSubdivisionAtDepthOneAndTwo) {
+    const Mesh m = aa_scene();
+    const Params s = aa_view();
+    const int w = 40, h = 30;
+    const View v(s, w, h);
+    for (int depth : {1, 2, 3}) {
+        sr::raca::Options o = raca_opts(Antialias::Adaptive);
+        o.depth = depth;
+        o.threshold = 0.1;
+        sr::raca::Counts c;
+        std::vector<int> map;
+        const sr::Image img = raca(m, s, w, h, o, &c, dvec3(0), 1, &map);
+        Adaptive ref{m, s, v, 0.1, true};
+        int n = 0, subdivided = 0, deepest_seen = 0;
+        bool all_ok = true;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                ref.ok = true;
+                int deepest = 0;
+                const dvec3 want = ref.pixel(x, y, depth, deepest);
+                all_ok = all_ok && ref.ok;
+                subdivided += deepest > 0;
+                deepest_seen = std::max(deepest_seen, deepest);
+                if (!ref.ok) continue;
+                ++n;
+                EXPECT_LE(max_channel_diff(px(img, x, y), want), 1e-5) << "depth " << depth << " pixel " << x << "," << y;
+                EXPECT_EQ(map[static_cast<std::size_t>(y) * w + x], deepest) << x << "," << y;
+            }
+        EXPECT_GT(n, w * h * 9 / 10);
+        EXPECT_EQ(deepest_seen, depth);
+        if (all_ok) {
+            EXPECT_EQ(c.pixels_subdivided, static_cast<std::uint64_t>(subdivided));
+        }
+        EXPECT_GT(subdivided, 20);
+        EXPECT_LT(subdivided, w * h / 3);  // only along edges
+        if (depth == 2) dump("raca_adaptive_2", img);
+    }
+}
+
+TEST(RacaAntialias, AdaptiveEdgePixelIsTheMeanOfEightValues) {
+    // A vertical edge at x = 10.3 (pixel units) between background and an unlit colour C.
+    // Pixel column 10: corners bg | C; its centre-row and column midpoints (x = 10.5) are C,
+    // its left midpoint bg. Quarters: left ones (bg, C, bg, C)/4, right ones C. Mean of the
+    // 4 corners and 4 quarters: (3·bg + 5·C) / 8. With depth 2 the left quarters split again.
+    Params s;
+    s.eye = {0, 0, 5};
+    s.look = {0, 0, 0};
+    s.ambient = 0.8;
+    s.kd = 0;
+    s.ks = 0;
+    s.background = rgb(20, 40, 200);
+    const int w = 24, h = 16;
+    const View v(s, w, h);
+    const dvec3 d = v.dir(10.3, 0);
+    const double x0 = s.eye.x + (-s.eye.z / d.z) * d.x;
+    Mesh m;
+    m.rect_z(rgb(255, 200, 0), x0, -10, 10, 10, 0);
+    const dvec3 C = 0.8 * m.polys[0].color.value, bg = s.background.value;
+    sr::raca::Options o = raca_opts(Antialias::Adaptive);
+    sr::raca::Counts c;
+    const sr::Image img = raca(m, s, w, h, o, &c);
+    for (int y = 0; y < h; ++y) {
+        EXPECT_LE(max_channel_diff(px(img, 10, y), (3.0 * bg + 5.0 * C) / 8.0), 1e-6) << y;
+        EXPECT_LE(max_channel_diff(px(img, 9, y), bg), 1e-6);
+        EXPECT_LE(max_channel_diff(px(img, 11, y), C), 1e-6);
+    }
+    EXPECT_EQ(c.pixels_subdivided, std::uint64_t(h));
+    // Corners only: (bg + C) / 2.
+    const sr::Image corners = raca(m, s, w, h, raca_opts(Antialias::Corners));
+    EXPECT_LE(max_channel_diff(px(corners, 10, 5), (bg + C) / 2.0), 1e-6);
+    // Depth 2: the fine grid at x = 10, 10.25, 10.5, 10.75, 11 is bg, bg, C, C, C. Each left
+    // quarter (corners bg C bg C) splits again: its left sub-squares are bg, its right ones
+    // (bg + C) / 2, so it is (4·bg + 2·C + 2·bg + (bg + C)) / 8 = (5·bg + 3·C) / 8 = q;
+    // the pixel is (2·bg + 2·C + 2·q + 2·C) / 8.
+    o.depth = 2;
+    const sr::Image deep = raca(m, s, w, h, o);
+    Adaptive ref{m, s, v, 0.1, false};
+    int deepest = 0;
+    const dvec3 want = ref.pixel(10, 5, 2, deepest);
+    EXPECT_TRUE(ref.ok);
+    EXPECT_EQ(deepest, 2);
+    const dvec3 q = (5.0 * bg + 3.0 * C) / 8.0;
+    const dvec3 by_hand = (2.0 * bg + 4.0 * C + 2.0 * q) / 8.0;
+    EXPECT_LE(max_channel_diff(want, by_hand), 1e-12);
+    EXPECT_LE(max_channel_diff(px(deep, 10, 5), by_hand), 1e-6);
+}
+
+TEST(RacaAntialias, UniformImageIsNeverSubdivided) {
+    // A square filling the view, ambient only: all corners equal, nothing to refine.
+    Mesh m;
+    m.rect_z(rgb(100, 150, 200), -10, -10, 10, 10, 0);
+    Params s;
+    s.ambient = 0.7;
+    s.kd = 0;
+    s.ks = 0;
+    for (int depth : {1, 3}) {
+        sr::raca::Options o = raca_opts(Antialias::Adaptive);
+        o.depth = depth;
+        sr::raca::Counts c;
+        const sr::Image img = raca(m, s, 33, 21, o, &c);
+        EXPECT_EQ(c.pixels_subdivided, 0u);
+        EXPECT_EQ(c.primary_rays, 34u * 22u);
+        for (const glm::vec3& p : img.pixels) ASSERT_EQ(p, glm::vec3(0.7 * m.polys[0].color.value));
+    }
+    // A lit square: corners differ, but by less than the threshold.
+    s.lights = {{{1, 1, 6}, 0.3}};
+    s.kd = 0.5;
+    sr::raca::Counts c;
+    raca(m, s, 33, 21, raca_opts(Antialias::Adaptive), &c);
+    EXPECT_EQ(c.pixels_subdivided, 0u);
+}
+
+}  // namespace

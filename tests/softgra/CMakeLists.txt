@@ -1,0 +1,3 @@
+# softgra: pixel values against the illumination model computed in the tests (reference.h),
+# scan-conversion numerics, and the command line.
+sr_test(softgra_tests shading_test.cpp numerics_test.cpp cli_test.cpp)

@@ -1,0 +1,536 @@
+// softgra's scan conversion where it is easy to get wrong: edge-on and sliver polygons,
+// vertices on sample centres, shared edges, the eye plane, large and small coordinates,
+// extreme gloss, concave and coplanar polygons, tiny images, threads, wireframe, 3×3.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "harness.h"
+
+namespace {
+
+using namespace ref;
+using sr::softgra::Shading;
+
+constexpr double kTol = 1e-5;
+
+/// Ambient 1 and no lights: every sample shows its polygon's colour exactly.
+Params unlit(dvec3 eye = {0, 0, 5}, dvec3 look = {0, 0, 0}) {
+    Params s;
+    s.eye = eye;
+    s.look = look;
+    s.ambient = 1;
+    s.kd = 0;
+    s.ks = 0;
+    s.background = rgb(0, 0, 0);
+    return s;
+}
+
+/// The world point in the plane z = 0 that projects to image point (x, y), eye on +z axis.
+dvec3 at_pixel(const Params& s, int w, int h, double x, double y) {
+    const View v(s, w, h);
+    const dvec3 d = v.dir(x, y);
+    return s.eye + (-s.eye.z / d.z) * d;
+}
+
+const Color kRed = rgb(255, 0, 0), kGreen = rgb(0, 255, 0), kBlue = rgb(0, 0, 255), kWhite = rgb(255, 255, 255);
+
+TEST(SoftgraNumerics, EdgeOnPolygonsDrawNothing) {
+    // Squares in the planes x = 0 and y = 0, which contain the eye: seen exactly edge-on.
+    Mesh edge_on;
+    edge_on.poly(kRed, {{0, -1, 1}, {0, -1, -1}, {0, 1, -1}, {0, 1, 1}});
+    edge_on.poly(kGreen, {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}});
+    Mesh behind;
+    behind.rect_z(kBlue, -2, -2, 2, 2, -3);
+    Mesh both = edge_on;
+    both.append(behind);
+    Params s = unlit();
+    s.lights = {{{1, 2, 3}, 0.5}};
+    s.kd = 0.5;
+    s.ambient = 0.2;
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (int ss : {1, 3}) {
+            sr::softgra::Counts c;
+            const sr::Image alone = softgra(edge_on, s, 40, 30, soft_opts(sh, ss), &c);
+            EXPECT_EQ(bad_pixels(alone), 0);
+            for (const glm::vec3& p : alone.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+            // In front of another polygon they hide none of it.
+            const sr::Image with = softgra(both, s, 40, 30, soft_opts(sh, ss));
+            const sr::Image without = softgra(behind, s, 40, 30, soft_opts(sh, ss));
+            EXPECT_TRUE(identical(with, without)) << "shading " << int(sh) << " ss " << ss;
+        }
+}
+
+TEST(SoftgraNumerics, SliversNarrowerThanASample) {
+    const int w = 32, h = 24;
+    Params s = unlit();
+    auto sliver = [&](double x0, double x1, double y0, double y1) {
+        Mesh m;
+        const dvec3 a = at_pixel(s, w, h, x0, y1), b = at_pixel(s, w, h, x1, y0);
+        m.rect_z(kWhite, a.x, a.y, b.x, b.y, 0);
+        return m;
+    };
+    // Between two sample centres: no sample, nothing drawn.
+    {
+        const sr::Image img = softgra(sliver(10.6, 10.7, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat));
+        for (const glm::vec3& p : img.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+    }
+    // Around the centres of column 10: exactly that column, rows 4..19 (centres 4.5 .. 19.5).
+    {
+        const sr::Image img = softgra(sliver(10.45, 10.55, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                EXPECT_EQ(img.at(x, y), glm::vec3(x == 10 && y >= 4 && y <= 19 ? 1.0f : 0.0f)) << x << "," << y;
+    }
+    // With 3×3 only the middle sample column of each pixel of column 10 is inside: 1/3;
+    // rows 4 and 20 are partly covered (sample rows 4 + 1/2, 4 + 5/6 and 20 + 1/6).
+    {
+        const sr::Image img = softgra(sliver(10.45, 10.55, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat, 3));
+        for (int y = 5; y <= 19; ++y) EXPECT_NEAR(img.at(10, y).r, 1.0 / 3, 1e-6) << y;
+        EXPECT_NEAR(img.at(10, 4).r, 2.0 / 9, 1e-6);
+        EXPECT_NEAR(img.at(10, 20).r, 1.0 / 9, 1e-6);
+        EXPECT_EQ(img.at(9, 10), glm::vec3(0.0f));
+        EXPECT_EQ(img.at(11, 10), glm::vec3(0.0f));
+    }
+    // A needle a millionth of a pixel wide, on a diagonal: at most a few samples, no crash.
+    {
+        Mesh m;
+        const dvec3 a = at_pixel(s, w, h, 2.3, 3.1), b = at_pixel(s, w, h, 29.7, 21.9);
+        m.poly(kWhite, {a, b, b + dvec3(1e-8, 0, 0)});
+        for (int ss : {1, 3}) {
+            const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong, ss));
+            EXPECT_EQ(bad_pixels(img), 0);
+            double sum = 0;
+            for (const glm::vec3& p : img.pixels) sum += p.r;
+            EXPECT_LE(sum, 2.0);
+        }
+    }
+}
+
+TEST(SoftgraNumerics, VerticesAndEdgesExactlyOnSampleCentres) {
+    // With an odd width and height the optical axis passes exactly through the centre of the
+    // middle pixel, and the planes x = 0 and y = 0 project exactly onto the middle column and
+    // row of sample centres. Four squares meet there. The top-left rule gives each such
+    // sample to exactly one square: the one to its right, and the one below it in the image.
+    const int w = 31, h = 25, mx = 15, my = 12;
+    Params s = unlit();
+    Mesh m;
+    m.rect_z(kRed, -1, 0, 0, 1, 0);    // top left
+    m.rect_z(kGreen, 0, 0, 1, 1, 0);   // top right
+    m.rect_z(kBlue, -1, -1, 0, 0, 0);  // bottom left
+    m.rect_z(kWhite, 0, -1, 1, 0, 0);  // bottom right
+    const View v(s, w, h);
+    const dvec2 lo = v.project({-1, 1, 0}), hi = v.project({1, -1, 0});
+    for (int aa : {1, 3}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, aa));
+        EXPECT_EQ(bad_pixels(img), 0);
+        if (aa == 3) {
+            // The middle pixel's 9 samples: the middle one goes to the bottom-right square.
+            const glm::vec3 want = (glm::vec3(1, 0, 0) * 1.0f + glm::vec3(0, 1, 0) * 2.0f + glm::vec3(0, 0, 1) * 2.0f +
+                                    glm::vec3(1, 1, 1) * 4.0f) / 9.0f;
+            EXPECT_NEAR(img.at(mx, my).r, want.r, 1e-6);
+            EXPECT_NEAR(img.at(mx, my).g, want.g, 1e-6);
+            EXPECT_NEAR(img.at(mx, my).b, want.b, 1e-6);
+            continue;
+        }
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double xc = x + 0.5, yc = y + 0.5;
+                glm::vec3 want(0.0f);
+                if (xc >= lo.x && xc < hi.x && yc >= lo.y && yc < hi.y) {
+                    const bool right = x >= mx, below = y >= my;
+                    want = right ? (below ? glm::vec3(1) : glm::vec3(0, 1, 0)) : (below ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0));
+                }
+                EXPECT_EQ(img.at(x, y), want) << x << "," << y;
+            }
+    }
+}
+
+TEST(SoftgraNumerics, SharedEdgesLeaveNoCracks) {
+    // A fan of 11 triangles at irregular angles around a point, tilted in depth, plus a quad
+    // split along its diagonal. With ambient 1 each sample is exactly one primary colour,
+    // so inside the union r + g + b = 1 and, with 3×3, 9r, 9g and 9b are whole numbers:
+    // a crack would show background, a double cover would break the count.
+    Mesh m;
+    const Color cols[3] = {kRed, kGreen, kBlue};
+    const dvec3 centre(0.13, -0.07, 0.2);
+    const int n = 11;
+    std::vector<double> weight;
+    Lcg rng(7);
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += weight.emplace_back(0.6 + 0.8 * rng.next());
+    std::vector<dvec3> rim;
+    double a = 0;
+    for (int i = 0; i < n; ++i) {
+        rim.push_back({1.3 * std::cos(a), 1.1 * std::sin(a), 0.4 * std::cos(a + 1)});
+        a += 2 * M_PI * weight[i] / total;
+    }
+    for (int i = 0; i < n; ++i) m.poly(cols[i % 3], {centre, rim[i], rim[(i + 1) % n]});
+    Params s = unlit({0.3, 0.4, 5});
+    const int w = 64, h = 48;
+    const View v(s, w, h);
+    for (int ss : {1, 3}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, ss));
+        int inside_pixels = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                bool all_in = true;
+                for (double dy : {0.0, 1.0})
+                    for (double dx : {0.0, 1.0}) {
+                        // All of the pixel inside the fan (its corners and centre).
+                        long k;
+                        ray_sample(m, s, v, x + dx, y + dy, false, &k);
+                        all_in = all_in && k >= 0;
+                    }
+                long k;
+                ray_sample(m, s, v, x + 0.5, y + 0.5, false, &k);
+                if (!all_in || k < 0) continue;
+                ++inside_pixels;
+                const glm::vec3 p = img.at(x, y);
+                EXPECT_NEAR(p.r + p.g + p.b, 1.0, 1e-5) << x << "," << y;
+                for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c] * ss * ss, std::round(p[c] * ss * ss), 1e-4) << x << "," << y;
+            }
+        EXPECT_GT(inside_pixels, 500);
+    }
+}
+
+TEST(SoftgraNumerics, PolygonsCrossingTheEyePlaneAreClippedWithoutStreaks) {
+    // A floor running from behind the eye to far in front, and a triangle with one corner
+    // behind the eye and beside it: coverage and shading must match the ray-cast reference.
+    Params s;
+    s.eye = {0, 0, 0};
+    s.look = {0, -0.1, -1};
+    s.lights = {{{2, 3, -4}, 0.8}};
+    Mesh m;
+    m.rect_y(rgb(200, 200, 200), -50, -100, 50, 100, -1);
+    m.poly(rgb(255, 120, 60), {{0.8, 0.3, 3}, {-1.5, -0.5, -4}, {1.2, 1.0, -6}});
+    const int w = 64, h = 48;
+    sr::softgra::Counts c;
+    const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong), &c);
+    EXPECT_EQ(c.clipped, 2u);
+    EXPECT_EQ(c.drawn, 2u);
+    EXPECT_EQ(bad_pixels(img), 0);
+    const View v(s, w, h);
+    int checked = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
+            ++checked;
+            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, false)), 1e-4)
+                << x << "," << y;
+        }
+    EXPECT_GT(checked, w * h * 9 / 10);
+    dump("softgra_eye_plane", img);
+
+    // Wholly behind the eye: culled, nothing drawn.
+    Mesh back;
+    back.rect_z(kWhite, -1, -1, 1, 1, 5);
+    sr::softgra::Counts cb;
+    const sr::Image none = softgra(back, s, w, h, soft_opts(Shading::Gouraud, 3), &cb);
+    EXPECT_EQ(cb.culled_behind, 1u);
+    EXPECT_EQ(cb.drawn, 0u);
+    for (const glm::vec3& p : none.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+}
+
+TEST(SoftgraNumerics, TranslatedAndScaledScenesRenderTheSame) {
+    const Mesh m = cube_on_checker();
+    const Params s = cube_on_checker_view();
+    const int w = 64, h = 48;
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        const sr::Image base = softgra(m, s, w, h, soft_opts(sh, 3));
+        EXPECT_EQ(bad_pixels(base), 0);
+        const sr::Image far = softgra(m, s, w, h, soft_opts(sh, 3), nullptr, {1e6, -1e6, 1e6});
+        const sr::Image tiny = softgra(m, s, w, h, soft_opts(sh, 3), nullptr, {0, 0, 0}, 1e-4);
+        const sr::Image both = softgra(m, s, w, h, soft_opts(sh, 3), nullptr, {-3e5, 2e5, 1e5}, 1e-4);
+        EXPECT_LE(image_diff(base, far), 1.0 / 255) << int(sh);
+        EXPECT_LE(image_diff(base, tiny), 1.0 / 255) << int(sh);
+        EXPECT_LE(image_diff(base, both), 1.0 / 255) << int(sh);
+        if (sh == Shading::Gouraud) dump("softgra_cube_on_checker", base);
+    }
+}
+
+TEST(SoftgraNumerics, GlossZeroAndHuge) {
+    // A square facing the eye, the light at the eye: R·V = 2(L·N)^2 - 1, positive inside the
+    // cone of half-angle 45° about the axis. Gloss 0 adds ks there (and not outside);
+    // gloss 1e5 gives a highlight of a pixel or so and no overflow.
+    Mesh m;
+    m.rect_z(kWhite, -3, -3, 3, 3, 0);
+    Params s;
+    s.eye = {0, 0, 2};
+    s.look = {0, 0, 0};
+    s.fov = 120;
+    s.lights = {{{0, 0, 2}, 0.6}};
+    s.ambient = 0.1;
+    s.kd = 0.4;
+    s.ks = 0.3;
+    const int w = 64, h = 48;
+    const View v(s, w, h);
+    for (double gloss : {0.0, 1e5}) {
+        s.gloss = gloss;
+        for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
+            const sr::Image img = softgra(m, s, w, h, soft_opts(sh), nullptr);
+            EXPECT_EQ(bad_pixels(img), 0);
+            if (sh != Shading::Phong) continue;
+            int inside_cone = 0, outside_cone = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+                    if (hit.poly < 0 || !stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
+                    const dvec3 l = glm::normalize(s.eye - hit.point);
+                    const double rv = 2 * l.z * l.z - 1;
+                    if (std::abs(rv) < 1e-3) continue;  // on the cone: either side is right
+                    (rv > 0 ? inside_cone : outside_cone)++;
+                    EXPECT_LE(max_channel_diff(px(img, x, y), shade(s, hit.point, {0, 0, 1}, dvec3(1))), 1e-4)
+                        << "gloss " << gloss << " pixel " << x << "," << y;
+                }
+            EXPECT_GT(inside_cone, 100);
+            EXPECT_GT(outside_cone, 100);
+        }
+    }
+}
+
+TEST(SoftgraNumerics, ConcavePolygonsShowWhatIsBehindTheirNotches) {
+    // A U and an L in front of a blue wall: the notches show the wall.
+    Mesh m;
+    m.poly(kRed, {{-1.5, -1, 0}, {-0.3, -1, 0}, {-0.3, 1, 0}, {-0.6, 1, 0}, {-0.6, -0.5, 0}, {-1.2, -0.5, 0},
+                  {-1.2, 1, 0}, {-1.5, 1, 0}});  // U, opening upward
+    m.poly(kGreen, {{0.2, -1, 0.1}, {1.5, -1, 0.1}, {1.5, -0.6, 0.1}, {0.6, -0.6, 0.1}, {0.6, 1, 0.1},
+                    {0.2, 1, 0.1}});  // L
+    m.rect_z(kBlue, -2, -1.5, 2, 1.5, -1);
+    Params s = unlit({0.1, 0.2, 5}, {0, 0, 0});
+    const int w = 64, h = 48;
+    const View v(s, w, h);
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(sh));
+        int notch = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
+                const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+                const glm::vec3 want = hit.poly < 0 ? glm::vec3(0) : glm::vec3(m.polys[hit.poly].color.value);
+                EXPECT_LE(max_channel_diff(px(img, x, y), dvec3(want)), kTol) << x << "," << y;
+                // In the U's notch (between its arms) or the L's corner: the wall.
+                if (hit.poly == 2 && hit.point.y > -0.4 && hit.point.y < 0.9 &&
+                    ((hit.point.x > -1.1 && hit.point.x < -0.7) || (hit.point.x > 0.7 && hit.point.x < 1.4)))
+                    ++notch;
+            }
+        EXPECT_GT(notch, 60);
+        if (sh == Shading::Phong) dump("softgra_concave", img);
+    }
+}
+
+TEST(SoftgraNumerics, CoplanarOverlapGoesToTheLowerSceneIndex) {
+    // Two overlapping squares in one slanted plane (coordinates that round differently):
+    // where both cover a sample the polygon earlier in the scene wins, in either order.
+    const dvec3 n = glm::normalize(dvec3(0.3, 0.4, 0.866));
+    const dvec3 e1 = glm::normalize(glm::cross(dvec3(0, 1, 0), n)), e2 = glm::cross(n, e1);
+    auto square = [&](double a0, double b0, double a1, double b1) {
+        return std::vector<dvec3>{a0 * e1 + b0 * e2, a1 * e1 + b0 * e2, a1 * e1 + b1 * e2, a0 * e1 + b1 * e2};
+    };
+    Params s = unlit({0.2, 0.3, 4}, {0, 0, 0});
+    s.lights = {{{1, 1, 3}, 0.5}};
+    s.ambient = 0.3;
+    s.kd = 0.5;
+    const int w = 48, h = 40;
+    const View v(s, w, h);
+    for (int order = 0; order < 2; ++order) {
+        Mesh m;
+        const auto a = square(-1, -1, 0.4, 0.4), b = square(-0.4, -0.4, 1, 1);
+        m.poly(order ? kGreen : kRed, order ? b : a);
+        m.poly(order ? kRed : kGreen, order ? a : b);
+        for (Shading sh : {Shading::Flat, Shading::Phong})
+            for (dvec3 t : {dvec3(0), dvec3(1e5, 1e5, -1e5)}) {
+                const sr::Image img = softgra(m, s, w, h, soft_opts(sh), nullptr, t);
+                int overlap = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {
+                        if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
+                        const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+                        if (hit.poly < 0) continue;
+                        const dvec2 q(glm::dot(hit.point, e1), glm::dot(hit.point, e2));
+                        if (q.x < -0.4 || q.x > 0.4 || q.y < -0.4 || q.y > 0.4) continue;
+                        ++overlap;
+                        ASSERT_EQ(hit.poly, 0);
+                        const glm::vec3 p = img.at(x, y);
+                        // The first polygon's colour: red has no green, green no red.
+                        const bool first_wins = order == 0 ? p.r > 0 && p.g == 0 : p.g > 0 && p.r == 0;
+                        EXPECT_TRUE(first_wins) << x << "," << y;
+                    }
+                EXPECT_GT(overlap, 50);
+            }
+    }
+}
+
+TEST(SoftgraNumerics, TinyImages) {
+    Mesh m;
+    m.poly(rgb(200, 150, 100), {{-3, -3, -0.5}, {3, -3, 0.5}, {3, 3, 0.2}, {-3, 3, -0.8}});
+    Params s;
+    s.eye = {0.2, 0.1, 4};
+    s.look = {0, 0, 0};
+    s.lights = {{{1, 1, 3}, 0.8}};
+    s.gloss = 5;
+    for (auto [w, h] : {std::pair{1, 1}, std::pair{3, 2}}) {
+        const View v(s, w, h);
+        for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (int ss : {1, 3}) {
+                const sr::Image img = softgra(m, s, w, h, soft_opts(sh, ss));
+                ASSERT_EQ(img.width, w);
+                ASSERT_EQ(img.height, h);
+                EXPECT_EQ(bad_pixels(img), 0);
+                if (sh != Shading::Phong) continue;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {
+                        dvec3 sum(0.0);
+                        for (int j = 0; j < ss; ++j)
+                            for (int i = 0; i < ss; ++i)
+                                sum += ray_sample(m, s, v, x + (i + 0.5) / ss, y + (j + 0.5) / ss, false);
+                        EXPECT_LE(max_channel_diff(px(img, x, y), sum / double(ss * ss)), kTol)
+                            << w << "x" << h << " ss " << ss << " pixel " << x << "," << y;
+                    }
+            }
+    }
+}
+
+TEST(SoftgraNumerics, ThreadCountDoesNotChangeOneBit) {
+    const Mesh m = cube_on_checker();
+    const Params s = cube_on_checker_view();
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (int ss : {1, 3})
+            for (bool wire : {false, true}) {
+                sr::softgra::Options o = soft_opts(sh, ss, 1);
+                o.wireframe = wire;
+                const sr::Image one = softgra(m, s, 61, 67, o);
+                o.threads = 2;
+                const sr::Image two = softgra(m, s, 61, 67, o);
+                o.threads = 3;
+                const sr::Image three = softgra(m, s, 61, 67, o);
+                EXPECT_TRUE(identical(one, two)) << int(sh) << " " << ss << " " << wire;
+                EXPECT_TRUE(identical(one, three)) << int(sh) << " " << ss << " " << wire;
+            }
+}
+
+TEST(SoftgraNumerics, WireframeDrawsVisibleEdgesOnly) {
+    // A red square in front of a larger green one whose top-right corner it hides.
+    Mesh m;
+    m.rect_z(kRed, -0.5, -0.5, 0.5, 0.5, 1);
+    m.rect_z(kGreen, -1.6, -1.6, 0.2, 0.2, 0);
+    Params s = unlit({0, 0, 6}, {0, 0, 0});
+    s.background = rgb(0, 0, 0);
+    const int w = 96, h = 96;
+    const View v(s, w, h);
+    for (int ss : {1, 3}) {
+        sr::softgra::Options o = soft_opts(Shading::Flat, ss);
+        o.wireframe = true;
+        const sr::Image img = softgra(m, s, w, h, o);
+        EXPECT_EQ(bad_pixels(img), 0);
+        auto any_colour = [&](int x, int y, int channel) {
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (img.at(x + dx, y + dy)[channel] > 0.3f) return true;
+            return false;
+        };
+        // The green square's hidden edges (x = 0.2 and y = 0.2 inside the red one) are not
+        // drawn: the red square's inside is empty.
+        const dvec2 r0 = v.project({-0.5, 0.5, 1}), r1 = v.project({0.5, -0.5, 1});
+        for (int y = int(r0.y) + 3; y < int(r1.y) - 3; ++y)
+            for (int x = int(r0.x) + 3; x < int(r1.x) - 3; ++x)
+                EXPECT_EQ(img.at(x, y), glm::vec3(0.0f)) << "inside the red square at " << x << "," << y;
+        // The inside of the green square away from its edges is empty too.
+        const dvec2 g0 = v.project({-1.6, 0.2, 0}), g1 = v.project({0.2, -1.6, 0});
+        for (int y = int(g0.y) + 3; y < int(g1.y) - 3; ++y)
+            for (int x = int(g0.x) + 3; x < int(g1.x) - 3; ++x) {
+                if (x > r0.x - 3 && y < r1.y + 3) continue;  // near the red square's edges
+                EXPECT_EQ(img.at(x, y), glm::vec3(0.0f)) << "inside the green square at " << x << "," << y;
+            }
+        // Visible edges are drawn in their polygon's colour, about a pixel wide.
+        for (double f = 0.1; f < 0.9; f += 0.1) {
+            const dvec2 green_left = v.project({-1.6, -1.6 + 1.8 * f, 0});   // left edge of green
+            const dvec2 green_bottom = v.project({-1.6 + 1.8 * f, -1.6, 0}); // bottom edge of green
+            const dvec2 red_top = v.project({-0.5 + f, 0.5, 1});
+            const dvec2 red_right = v.project({0.5, -0.5 + f, 1});
+            EXPECT_TRUE(any_colour(int(green_left.x), int(green_left.y), 1)) << f;
+            EXPECT_TRUE(any_colour(int(green_bottom.x), int(green_bottom.y), 1)) << f;
+            EXPECT_TRUE(any_colour(int(red_top.x), int(red_top.y), 0)) << f;
+            EXPECT_TRUE(any_colour(int(red_right.x), int(red_right.y), 0)) << f;
+        }
+        // No pixel has a colour that is no polygon's: no blue anywhere.
+        for (const glm::vec3& p : img.pixels) ASSERT_EQ(p.b, 0.0f);
+        dump("softgra_wireframe_" + std::to_string(ss), img);
+    }
+}
+
+TEST(SoftgraNumerics, SuperSamplingGivesTheCoveredFraction) {
+    // A white square whose left edge is at x = 10.4 and top edge at y = 6.7 (pixel units):
+    // of the sample columns at 10 + 1/6, 1/2, 5/6 it covers two, of the sample rows at
+    // 6 + 1/6, 1/2, 5/6 one. So column 10 is 2/3 white, row 6 is 1/3 white, and their corner
+    // pixel 2/9.
+    const int w = 32, h = 24;
+    Params s = unlit();
+    s.background = rgb(51, 102, 153);
+    Mesh m;
+    const dvec3 a = at_pixel(s, w, h, 10.4, 6.7), b = at_pixel(s, w, h, 40, 40);
+    m.rect_z(kWhite, a.x, b.y, b.x, a.y, 0);
+    const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Gouraud, 3));
+    const dvec3 bg = s.background.value, c(1.0);
+    auto expect = [&](int x, int y, double f) {
+        EXPECT_LE(max_channel_diff(px(img, x, y), f * c + (1 - f) * bg), 1e-6) << x << "," << y << " fraction " << f;
+    };
+    expect(10, 6, 2.0 / 9);
+    for (int y = 7; y < h; ++y) expect(10, y, 2.0 / 3);
+    for (int x = 11; x < w; ++x) expect(x, 6, 1.0 / 3);
+    expect(20, 15, 1.0);
+    expect(9, 15, 0.0);
+    expect(20, 5, 0.0);
+}
+
+TEST(SoftgraNumerics, FanVertexOnThePixelCentreIsNeverAHole) {
+    // Eight triangles around a vertex on the optical axis, their edges along the axes and
+    // diagonals: the middle pixel's centre is the shared vertex, the middle row and column
+    // and the diagonals lie on shared edges. No pixel inside the fan is background.
+    Mesh m;
+    const Color cols[2] = {kRed, kGreen};
+    // The rim, exactly: neighbouring triangles share these very numbers.
+    const dvec3 rim[8] = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}, {1, -1, 0}};
+    for (int i = 0; i < 8; ++i) m.poly(cols[i % 2], {{0, 0, 0}, rim[i], rim[(i + 1) % 8]});
+    Params s = unlit();
+    const int w = 31, h = 31;
+    const View v(s, w, h);
+    const dvec2 lo = v.project({-1, 1, 0}), hi = v.project({1, -1, 0});
+    for (Shading sh : {Shading::Flat, Shading::Phong}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(sh));
+        EXPECT_NE(img.at(15, 15), glm::vec3(0.0f));
+        for (int y = int(lo.y) + 1; y < int(hi.y); ++y)
+            for (int x = int(lo.x) + 1; x < int(hi.x); ++x) {
+                const glm::vec3 p = img.at(x, y);
+                EXPECT_TRUE(p == glm::vec3(1, 0, 0) || p == glm::vec3(0, 1, 0)) << x << "," << y;
+            }
+    }
+}
+
+TEST(SoftgraNumerics, EyeInsideAClosedCube) {
+    // Looking at the inside walls: every wall crosses the eye plane; every pixel is a wall,
+    // shaded with the normal turned toward the eye.
+    const Mesh m = cube({0, 0, 0}, 1, rgb(220, 80, 60), rgb(80, 200, 90), rgb(90, 110, 230));
+    Params s;
+    s.eye = {0.2, 0.1, 0.3};
+    s.look = {0.5, 0.2, -1};
+    s.fov = 100;
+    s.lights = {{{-0.3, 0.5, 0.2}, 0.8}};
+    const int w = 64, h = 48;
+    const View v(s, w, h);
+    sr::softgra::Counts c;
+    const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong), &c);
+    EXPECT_GE(c.clipped, 4u);
+    int checked = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            EXPECT_NE(img.at(x, y), glm::vec3(s.background.value)) << x << "," << y;
+            if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
+            ++checked;
+            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, false)), 1e-4) << x << "," << y;
+        }
+    EXPECT_GT(checked, w * h * 9 / 10);
+    dump("softgra_inside_cube", img);
+}
+
+}  // namespace

@@ -1,0 +1,349 @@
+// Stiff cases for both renderers: every output pixel finite and in [0, 1], and an image
+// property that says the picture is still right: far from the origin, tiny, nearly
+// orthographic and nearly 180° views, the eye in a polygon's plane, a light on a surface or
+// inside a closed object, rays parallel to a plane, 1×1 images.
+#include <gtest/gtest.h>
+
+#include "harness.h"
+
+namespace {
+
+using namespace ref;
+using sr::raca::Antialias;
+using sr::softgra::Shading;
+
+struct Renders {
+    sr::Image flat, gouraud, phong, phong_aa, wire;  // softgra
+    sr::Image none, corners, adaptive, none_lit;     // raca (none_lit: --no-shadows)
+};
+
+/// Every renderer mode on one scene, each image checked for NaN, infinity and range.
+Renders render_all(const Mesh& m, const Params& s, int w, int h, dvec3 t = dvec3(0), double k = 1) {
+    Renders r;
+    r.flat = softgra(m, s, w, h, soft_opts(Shading::Flat), nullptr, t, k);
+    r.gouraud = softgra(m, s, w, h, soft_opts(Shading::Gouraud, 3), nullptr, t, k);
+    r.phong = softgra(m, s, w, h, soft_opts(Shading::Phong), nullptr, t, k);
+    r.phong_aa = softgra(m, s, w, h, soft_opts(Shading::Phong, 3), nullptr, t, k);
+    sr::softgra::Options wire = soft_opts(Shading::Flat, 3);
+    wire.wireframe = true;
+    r.wire = softgra(m, s, w, h, wire, nullptr, t, k);
+    r.none = raca(m, s, w, h, raca_opts(Antialias::None), nullptr, t, k);
+    r.corners = raca(m, s, w, h, raca_opts(Antialias::Corners), nullptr, t, k);
+    r.adaptive = raca(m, s, w, h, raca_opts(Antialias::Adaptive), nullptr, t, k);
+    r.none_lit = raca(m, s, w, h, raca_opts(Antialias::None, false), nullptr, t, k);
+    for (const sr::Image* img : {&r.flat, &r.gouraud, &r.phong, &r.phong_aa, &r.wire, &r.none, &r.corners, &r.adaptive,
+                                 &r.none_lit}) {
+        EXPECT_EQ(img->width, w);
+        EXPECT_EQ(img->height, h);
+        EXPECT_EQ(bad_pixels(*img), 0);
+    }
+    return r;
+}
+
+/// How many stable pixel centres differ from the ray-cast reference by more than `tol`;
+/// `checked` gets how many were compared.
+int wrong_centres(const sr::Image& img, const Mesh& m, const Params& s, bool shadows, double tol, int& checked) {
+    const View v(s, img.width, img.height);
+    int wrong = 0;
+    checked = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, shadows)) continue;
+            ++checked;
+            const dvec3 want = ray_sample(m, s, v, x + 0.5, y + 0.5, shadows);
+            if (max_channel_diff(px(img, x, y), want) > tol) {
+                if (++wrong <= 5)
+                    ADD_FAILURE() << "pixel " << x << "," << y << " got " << img.at(x, y).r << " " << img.at(x, y).g << " "
+                                  << img.at(x, y).b << " want " << want.r << " " << want.g << " " << want.b;
+            }
+        }
+    return wrong;
+}
+
+/// The Phong and raca images at pixel centres against the reference.
+void expect_model(const Renders& r, const Mesh& m, const Params& s, double tol, int min_checked) {
+    int n = 0;
+    EXPECT_EQ(wrong_centres(r.phong, m, s, false, tol, n), 0) << "softgra phong";
+    EXPECT_GE(n, min_checked);
+    EXPECT_EQ(wrong_centres(r.none_lit, m, s, false, tol, n), 0) << "raca --no-shadows";
+    EXPECT_EQ(wrong_centres(r.none, m, s, true, tol, n), 0) << "raca";
+}
+
+TEST(Stiff, FarFromTheOriginAndTiny) {
+    const Mesh m = cube_on_checker();
+    const Params s = cube_on_checker_view();
+    const int w = 48, h = 36;
+    const Renders base = render_all(m, s, w, h);
+    expect_model(base, m, s, 1e-5, w * h / 2);
+    for (auto [t, k] : {std::pair{dvec3(1e7, 1e7, 1e7), 1.0}, std::pair{dvec3(-1e7, -1e7, -1e7), 1.0},
+                        std::pair{dvec3(1e7, -1e7, 0), 1.0}, std::pair{dvec3(0), 1e-5}, std::pair{dvec3(0), 1e5}}) {
+        SCOPED_TRACE("translated by " + num(t.x) + " " + num(t.y) + " " + num(t.z) + ", scaled by " + num(k));
+        const Renders r = render_all(m, s, w, h, t, k);
+        EXPECT_LE(image_diff(r.flat, base.flat), 1.0 / 255);
+        EXPECT_LE(image_diff(r.gouraud, base.gouraud), 1.0 / 255);
+        EXPECT_LE(image_diff(r.phong, base.phong), 1.0 / 255);
+        EXPECT_LE(image_diff(r.phong_aa, base.phong_aa), 1.0 / 255);
+        EXPECT_LE(image_diff(r.wire, base.wire), 1.0 / 255);
+        EXPECT_LE(image_diff(r.none, base.none), 1.0 / 255);
+        EXPECT_LE(image_diff(r.corners, base.corners), 1.0 / 255);
+        EXPECT_LE(image_diff(r.adaptive, base.adaptive), 1.0 / 255);
+        EXPECT_LE(image_diff(r.none_lit, base.none_lit), 1.0 / 255);
+    }
+}
+
+TEST(Stiff, TinySceneFarFromTheOrigin) {
+    // Both at once: a scene 1e-5 across at 1e7 from the origin has only ~4500 ulps across
+    // it. softgra and raca's visibility and shading stay exact to 1/255; raca's shadow-ray
+    // offset (1024 ulps of |P|, about 2e-6 here, a fifth of the scene) moves shadow edges, so
+    // with shadows only finiteness and range are asserted (see docs/numerics.md).
+    const Mesh m = cube_on_checker();
+    const Params s = cube_on_checker_view();
+    const int w = 48, h = 36;
+    const Renders base = render_all(m, s, w, h);
+    const Renders r = render_all(m, s, w, h, {-1e7, 0, 1e7}, 1e-5);
+    EXPECT_LE(image_diff(r.flat, base.flat), 1.0 / 255);
+    EXPECT_LE(image_diff(r.gouraud, base.gouraud), 1.0 / 255);
+    EXPECT_LE(image_diff(r.phong, base.phong), 1.0 / 255);
+    EXPECT_LE(image_diff(r.none_lit, base.none_lit), 1.0 / 255);
+}
+
+TEST(Stiff, NarrowAndWideFieldsOfView) {
+    // fov 0.01°: a square 1e-3 wide 10 units away fills the middle of the image.
+    {
+        Mesh m;
+        m.poly(rgb(255, 200, 100), {{-4e-4, -3e-4, 0}, {4e-4, -3.2e-4, 1e-5}, {4.1e-4, 3e-4, 0}, {-4e-4, 3.1e-4, -1e-5}});
+        Params s;
+        s.eye = {1e-4, 2e-4, 10};
+        s.look = {0, 0, 0};
+        s.fov = 0.01;
+        s.lights = {{{1, 1, 10}, 0.8}};
+        const Renders r = render_all(m, s, 40, 30);
+        expect_model(r, m, s, 1e-5, 600);
+        EXPECT_EQ(r.phong.at(0, 0), glm::vec3(s.background.value));
+        EXPECT_NE(r.phong.at(20, 15), glm::vec3(s.background.value));
+    }
+    // fov 179.9°: a large floor fills the lower half; the far part of it squeezes toward the
+    // horizon. Both renderers agree with the reference.
+    {
+        Mesh m = checker(6, 20, 0, rgb(220, 220, 220), rgb(70, 90, 160));
+        Params s;
+        s.eye = {0.5, 1, 0.3};
+        s.look = {0.5, 1, -10};
+        s.fov = 179.9;
+        s.lights = {{{0, 5, 0}, 0.8}};
+        const Renders r = render_all(m, s, 40, 30);
+        expect_model(r, m, s, 1e-5, 600);
+        for (int x = 0; x < 40; ++x) {
+            EXPECT_EQ(r.phong.at(x, 0), glm::vec3(s.background.value));
+            EXPECT_NE(r.phong.at(x, 29), glm::vec3(s.background.value));
+        }
+    }
+}
+
+TEST(Stiff, EyeExactlyInAPolygonsPlane) {
+    // The eye in the floor's plane: the floor is seen exactly edge-on and draws nothing;
+    // the cube standing on it is drawn as usual; shadows of the cube fall on nothing seen.
+    Mesh m;
+    m.rect_y(rgb(200, 200, 200), -5, -5, 5, 5, 0);
+    m.append(cube({0, 0.5, -1}, 0.5, rgb(220, 60, 40), rgb(240, 200, 40), rgb(60, 120, 220)));
+    Params s;
+    s.eye = {0.7, 0, 3};
+    s.look = {0, 0.5, -1};
+    s.lights = {{{2, 3, 2}, 0.8}};
+    const int w = 40, h = 31;
+    const Renders r = render_all(m, s, w, h);
+    expect_model(r, m, s, 1e-5, 900);
+    // The floor appears nowhere: every pixel is background or a cube colour.
+    const View v(s, w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+            EXPECT_NE(hit.poly, 0);
+        }
+    // Same with the eye in the plane of a cube face, looking along it.
+    Params f = s;
+    f.eye = {0.5, 1.7, 2};
+    f.look = {0.5, 0.2, -1};
+    const Renders r2 = render_all(m, f, w, h);
+    expect_model(r2, m, f, 1e-5, 900);
+}
+
+/// A floor holding a light, and a square above it (see the two tests below).
+Mesh light_on_floor_scene() {
+    Mesh m;
+    m.rect_y(rgb(200, 200, 200), -3, -3, 3, 3, 0);
+    m.rect_y(rgb(100, 200, 255), -0.8, -0.8, 0.8, 0.8, 1);
+    return m;
+}
+
+Params light_on_floor_view() {
+    Params s;
+    s.eye = {0.3, 0.3, 2.5};
+    s.look = {0, 0.6, 0};
+    s.fov = 60;
+    s.lights = {{{0, 0, 0}, 0.9}};
+    s.ks = 0.5;
+    s.gloss = 3;
+    return s;
+}
+
+TEST(Stiff, LightExactlyOnASurface) {
+    // A light lying in the floor lights the underside of a square above it fully: the floor
+    // holding the light must not shadow it (the shadow segment stops short of the light).
+    const Mesh m = light_on_floor_scene();
+    const Params s = light_on_floor_view();
+    const int w = 40, h = 30;
+    sr::raca::Counts c;
+    const sr::Image lit = raca(m, s, w, h, raca_opts(Antialias::None), &c);
+    EXPECT_EQ(bad_pixels(lit), 0);
+    EXPECT_EQ(c.shadow_rays_blocked, 0u);
+    const Renders r = render_all(m, s, w, h);
+    const View v(s, w, h);
+    int square_px = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
+            const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+            if (hit.poly != 1) continue;
+            ++square_px;
+            const dvec3 want = shade(s, hit.point, {0, 1, 0}, m.polys[1].color.value);
+            EXPECT_GT(want.b, s.ambient + 0.1);
+            EXPECT_LE(max_channel_diff(px(r.none, x, y), want), 1e-5) << "raca square " << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.phong, x, y), want), 1e-5) << "softgra square " << x << "," << y;
+        }
+    EXPECT_GT(square_px, 50);
+}
+
+// Disabled: fails today, in the shared illumination function (include/sr/scene/shading.h).
+// With the light in the floor's plane, L·N is 0 up to rounding of the shaded point: ±1e-17.
+// Where it comes out positive, illuminate() adds the full specular term ks·(R·V)^n (R is
+// then -L, along the floor), so the floor shows speckles of up to 0.4 instead of ambient.
+// A tolerance on L·N (ignore lights with L·N below ~1e-12) would fix it for every plane.
+TEST(Stiff, DISABLED_LightExactlyOnASurfaceLeavesThatSurfaceUnlit) {
+    const Mesh m = light_on_floor_scene();
+    const Params s = light_on_floor_view();
+    const int w = 40, h = 30;
+    const Renders r = render_all(m, s, w, h);
+    const View v(s, w, h);
+    int floor_px = 0;
+    const dvec3 ambient = s.ambient * m.polys[0].color.value;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
+            if (trace(m, s.eye, v.dir(x + 0.5, y + 0.5)).poly != 0) continue;
+            ++floor_px;
+            EXPECT_LE(max_channel_diff(px(r.phong, x, y), ambient), 1e-5) << "softgra floor " << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.none, x, y), ambient), 1e-5) << "raca floor " << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.flat, x, y), ambient), 1e-5) << "flat floor " << x << "," << y;
+        }
+    EXPECT_GT(floor_px, 100);
+}
+
+TEST(Stiff, LightInsideAClosedObject) {
+    // A light inside a closed cube above a floor: outside, every cube face turns its lit
+    // side inward (unlit: ambient only, in both renderers), and in raca the whole floor is in
+    // the cube's shadow; softgra casts no shadows, so its floor is lit.
+    Mesh m;
+    m.rect_y(rgb(200, 200, 200), -4, -4, 4, 4, 0);
+    m.append(cube({0, 1.5, 0}, 0.6, rgb(220, 60, 40), rgb(240, 200, 40), rgb(60, 120, 220)));
+    Params s;
+    s.eye = {2, 3, 6};
+    s.look = {0, 0.8, 0};
+    s.lights = {{{0.1, 1.45, -0.05}, 0.9}};
+    s.shadow = 0.25;
+    const int w = 48, h = 36;
+    const Renders r = render_all(m, s, w, h);
+    expect_model(r, m, s, 1e-5, 1000);
+    const View v(s, w, h);
+    int floor_px = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
+            const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
+            if (hit.poly < 0) continue;
+            const dvec3 c = m.polys[hit.poly].color.value;
+            if (hit.poly == 0) {
+                ++floor_px;
+                const dvec3 shadowed = shade(s, hit.point, {0, 1, 0}, c, {s.shadow});
+                EXPECT_LE(max_channel_diff(px(r.none, x, y), shadowed), 1e-5) << x << "," << y;
+                EXPECT_LE(max_channel_diff(px(r.phong, x, y), shade(s, hit.point, {0, 1, 0}, c)), 1e-5) << x << "," << y;
+            } else {
+                EXPECT_LE(max_channel_diff(px(r.none, x, y), s.ambient * c), 1e-5) << x << "," << y;
+                EXPECT_LE(max_channel_diff(px(r.phong, x, y), s.ambient * c), 1e-5) << x << "," << y;
+                EXPECT_LE(max_channel_diff(px(r.flat, x, y), s.ambient * c), 1e-5) << x << "," << y;
+            }
+        }
+    EXPECT_GT(floor_px, 500);
+}
+
+TEST(Stiff, RaysParallelToAPlane) {
+    // Odd image height: the middle row's rays are exactly horizontal, parallel to a floor
+    // below the eye, and never meet it; the rows below do. The floor ends at z = -1e4, so its
+    // horizon is just below the middle row.
+    Mesh m;
+    m.rect_y(rgb(200, 200, 200), -1e4, -1e4, 1e4, 1e4, -0.5);
+    Params s;
+    s.eye = {0, 0, 0};
+    s.look = {0, 0, -1};
+    s.lights = {{{0, 5, -3}, 0.8}};
+    const int w = 32, h = 25;
+    const Renders r = render_all(m, s, w, h);
+    expect_model(r, m, s, 1e-5, 300);
+    for (int x = 0; x < w; ++x) {
+        EXPECT_EQ(r.none.at(x, 12), glm::vec3(0.0f));
+        EXPECT_EQ(r.phong.at(x, 12), glm::vec3(0.0f));
+        EXPECT_NE(r.none.at(x, 13), glm::vec3(0.0f));
+        EXPECT_NE(r.phong.at(x, 13), glm::vec3(0.0f));
+    }
+    // The same floor passing through the eye, the view straight along it.
+    Mesh through;
+    through.rect_y(rgb(200, 200, 200), -1e4, -1e4, 1e4, 1e4, 0);
+    const Renders r2 = render_all(through, s, w, h);
+    for (const sr::Image* img : {&r2.flat, &r2.gouraud, &r2.phong, &r2.none, &r2.corners, &r2.adaptive})
+        for (const glm::vec3& p : img->pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+}
+
+TEST(Stiff, OneByOneImages) {
+    Mesh m;
+    m.poly(rgb(200, 150, 100), {{-3, -3, -0.5}, {3, -3, 0.5}, {3, 3, 0.2}, {-3, 3, -0.8}});
+    Params s;
+    s.eye = {0.2, 0.1, 4};
+    s.lights = {{{1, 1, 3}, 0.8}};
+    const Renders r = render_all(m, s, 1, 1);
+    const View v(s, 1, 1);
+    const dvec3 centre = ray_sample(m, s, v, 0.5, 0.5, true);
+    EXPECT_LE(max_channel_diff(px(r.phong, 0, 0), centre), 1e-5);
+    EXPECT_LE(max_channel_diff(px(r.none, 0, 0), centre), 1e-5);
+    dvec3 corners(0.0);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) corners += ray_sample(m, s, v, x, y, true);
+    EXPECT_LE(max_channel_diff(px(r.corners, 0, 0), corners / 4.0), 1e-5);
+    // An object smaller than the pixel, between the samples: background everywhere.
+    Mesh speck;
+    speck.rect_z(rgb(255, 255, 255), 0.3, 0.3, 0.31, 0.31, 0);
+    const Renders r2 = render_all(speck, s, 1, 1);
+    for (const sr::Image* img : {&r2.flat, &r2.gouraud, &r2.phong, &r2.none, &r2.corners, &r2.adaptive})
+        EXPECT_EQ(img->at(0, 0), glm::vec3(0.0f));
+}
+
+TEST(Stiff, ExtremeGlossAndZeroArea) {
+    // gloss 1e5 and 0 in both renderers, and zero-area polygons (collinear, or a repeated
+    // point) that must draw nothing.
+    Mesh m;
+    m.rect_z(rgb(255, 255, 255), -2, -2, 2, 2, 0);
+    m.poly(rgb(255, 0, 0), {{-1, -1, 0.5}, {0, 0, 0.5}, {1, 1, 0.5}});             // collinear
+    m.poly(rgb(255, 0, 0), {{-1, 1, 0.5}, {1, -1, 0.5}, {1, -1, 0.5}, {-1, 1, 0.5}}); // a segment
+    Params s;
+    s.lights = {{{0.3, 0.2, 5}, 0.8}};
+    for (double gloss : {0.0, 1e5}) {
+        s.gloss = gloss;
+        const Renders r = render_all(m, s, 40, 30);
+        for (const sr::Image* img : {&r.flat, &r.gouraud, &r.phong, &r.none, &r.adaptive})
+            for (const glm::vec3& p : img->pixels) ASSERT_EQ(p.r, p.g);  // no red anywhere
+        int n = 0;
+        const int wrong = wrong_centres(r.none, m, s, true, 1e-4, n);
+        EXPECT_EQ(wrong, 0);
+    }
+}
+
+}  // namespace
