@@ -214,12 +214,11 @@ TEST(Stiff, LightExactlyOnASurface) {
     EXPECT_GT(square_px, 50);
 }
 
-// Disabled: fails today, in the shared illumination function (include/sr/scene/shading.h).
 // With the light in the floor's plane, L·N is 0 up to rounding of the shaded point: ±1e-17.
-// Where it comes out positive, illuminate() adds the full specular term ks·(R·V)^n (R is
-// then -L, along the floor), so the floor shows speckles of up to 0.4 instead of ambient.
-// A tolerance on L·N (ignore lights with L·N below ~1e-12) would fix it for every plane.
-TEST(Stiff, DISABLED_LightExactlyOnASurfaceLeavesThatSurfaceUnlit) {
+// Were it taken as positive, illuminate() would add the full specular term ks·(R·V)^n (R is
+// then -L, along the floor): speckles of up to 0.4 instead of ambient. illuminate() treats
+// L·N below the rounding of L as zero.
+TEST(Stiff, LightExactlyOnASurfaceLeavesThatSurfaceUnlit) {
     const Mesh m = light_on_floor_scene();
     const Params s = light_on_floor_view();
     const int w = 40, h = 30;

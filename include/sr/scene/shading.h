@@ -1,7 +1,9 @@
 #pragma once
 /// The illumination model of spec §3, one function for both renderers:
 ///   I = Ia·C + Σ_i S_i · Ip_i · Lc_i ⊙ ( kd·C·max(0, L_i·N) + ks·(R_i·V)^n )
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -56,7 +58,13 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
         if (!(dist > 0)) continue;  // a light exactly at the point has no direction
         const glm::dvec3 l = to_light / dist;
         const double ln = glm::dot(l, n);
-        if (ln <= 0) continue;  // the light is behind the surface: no diffuse, no specular
+        // The light behind the surface, or in its plane: no diffuse, no specular. "In its
+        // plane" within the rounding of L, whose direction is off by about the point's and
+        // the light's magnitudes in ulps over their distance (scale-safe, docs/numerics.md);
+        // without it a light lying in a plane lights speckles of full highlight on it.
+        const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
+                                     std::abs(light.position.y), std::abs(light.position.z)});
+        if (ln <= 64 * std::numeric_limits<double>::epsilon() * mag / dist) continue;
         ++counts.diffuse;
         ++counts.shadow_queries;
         const double s = shadow(i, to_light);
