@@ -21,10 +21,13 @@ foreach(part scene softgra raca tools stiff mesh lint cli work)
   endif()
 endforeach()
 
-# cmake --install and find_package(softgra_raca) from another project.
-add_test(NAME Install.FindPackageAndRun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.FindPackageAndRun PROPERTIES TIMEOUT 300)
+# cmake --install and find_package(softgra_raca) from another project. Not in a sanitizer
+# build: the consumer project would link sanitized static libraries without the runtime.
+if(NOT SR_SANITIZE)
+  add_test(NAME Install.FindPackageAndRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.FindPackageAndRun PROPERTIES TIMEOUT 300)
+endif()
 
 # docs/cli.md is generated from --help: fail when it is stale.
 add_test(NAME Docs.CliMatchesHelp
