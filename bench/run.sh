@@ -5,13 +5,14 @@
 # Writes its tables into docs/performance.md (between the <!-- bench:NAME --> markers).
 #
 #   bench/run.sh [--build DIR] [--work DIR] [--runs N] [--sizes "1k 10k 100k 1m"]
-#                [--threads N] [--no-install] [--no-doc]
+#                [--threads N] [--no-install] [--no-doc] [--report-only]
 #
 # --build: the build folder (default build-bench; configured and built here, Release, -j2);
-# --work: scenes, images and raw timings (default BUILD/bench-run); --runs: timed runs of
+# --work: scenes, images and raw timings (default BUILD/bench-run; emptied first); --runs: timed runs of
 # each program (median; default 5), alternated with the peer's run by run; --threads:
 # for every program (default 2); --no-install: skip bench/install-bench-deps.sh;
-# --no-doc: leave docs/performance.md alone (the tables stay in WORK/results).
+# --no-doc: leave docs/performance.md alone (the tables stay in WORK/results);
+# --report-only: measure nothing, rebuild the tables (and the doc) from WORK's raw data.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-bench
@@ -21,6 +22,7 @@ sizes="1k 10k 100k 1m"
 threads=2
 install=1
 write_doc=1
+report_only=0
 doc=$root/docs/performance.md
 while [ $# -gt 0 ]; do
   case $1 in
@@ -31,7 +33,8 @@ while [ $# -gt 0 ]; do
     --threads) threads=$2; shift 2 ;;
     --no-install) install=0; shift ;;
     --no-doc) write_doc=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --report-only) report_only=1; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "bench/run.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -41,26 +44,34 @@ started=$(date +%s)
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 say() { echo "[bench $(( $(date +%s) - started ))s] $*" >&2; }
 
-# --- dependencies and build ----------------------------------------------------------
-if [ "$install" = 1 ]; then "$root/bench/install-bench-deps.sh"; fi
-rm -rf "$work"
-mkdir -p "$work/results" "$work/data"
-say "configuring and building $build (Release, -j2)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSR_BUILD_TESTS=OFF > "$work/build.log" 2>&1
-cmake --build "$build" -j2 >> "$work/build.log" 2>&1 || { tail -20 "$work/build.log" >&2; exit 1; }
 bin=$build/bin
-for t in raca softgra scene2pov check donut sphere; do
-  [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t was not built" >&2; exit 1; }
-done
 have() { [ -x "$bin/$1" ]; }
-for t in embree_rays osmesa_gouraud sr-micro; do have "$t" || say "note: $t not built (its library is missing); its table stays empty"; done
-command -v povray > /dev/null || { echo "bench/run.sh: povray not found" >&2; exit 1; }
-command -v idiff > /dev/null || { echo "bench/run.sh: idiff not found" >&2; exit 1; }
-
-say "generating scenes: $sizes"
-"$root/bench/make-scenes.sh" "$build" "$work/scenes" > /dev/null
-export LP_NUM_THREADS=$threads
 res=$work/results
+export LP_NUM_THREADS=$threads
+
+# --- dependencies and build ----------------------------------------------------------
+if [ "$report_only" = 0 ]; then
+  if [ "$install" = 1 ]; then "$root/bench/install-bench-deps.sh"; fi
+  rm -rf "$work"
+  mkdir -p "$work/results" "$work/data"
+  date -u '+%Y-%m-%d %H:%M UTC' > "$work/date"
+  say "configuring and building $build (Release, -j2)"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSR_BUILD_TESTS=OFF > "$work/build.log" 2>&1
+  cmake --build "$build" -j2 >> "$work/build.log" 2>&1 || { tail -20 "$work/build.log" >&2; exit 1; }
+  echo "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo -)$(git -C "$root" diff --quiet 2>/dev/null || echo ' with uncommitted changes')" > "$work/git"
+  for t in raca softgra scene2pov check donut sphere; do
+    [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t was not built" >&2; exit 1; }
+  done
+  for t in embree_rays osmesa_gouraud sr-micro; do have "$t" || say "note: $t not built (its library is missing); its table stays empty"; done
+  command -v povray > /dev/null || { echo "bench/run.sh: povray not found" >&2; exit 1; }
+  command -v idiff > /dev/null || { echo "bench/run.sh: idiff not found" >&2; exit 1; }
+
+  say "generating scenes: $sizes"
+  "$root/bench/make-scenes.sh" "$build" "$work/scenes" > /dev/null
+elif [ ! -d "$work/data" ]; then
+  echo "bench/run.sh: --report-only: no measurements in $work" >&2
+  exit 2
+fi
 
 # --- helpers ----------------------------------------------------------------------------
 # timed FILE DIR CMD...: runs CMD in DIR; appends "wall_ns maxrss_kib" to FILE, and CMD's
@@ -103,24 +114,58 @@ declare -A cfg_name=([noaa_sh]="no AA, shadows" [noaa_ns]="no AA, no shadows"
 configs="noaa_sh noaa_ns aa_sh aa_ns"
 
 # --- raca against POV-Ray, softgra's whole process --------------------------------------
-for s in $sizes; do
-  d=$work/scenes/$s
-  data=$work/data/$s
-  mkdir -p "$data"
-  "$bin/scene2pov" "$d/scene.obj" "$d/user.txt" > "$d/scene.pov"
-  say "$s: raca vs POV-Ray, $runs alternating runs of 4 modes; softgra none/3x3"
-  for ((r = 1; r <= runs; ++r)); do
-    for c in $configs; do
-      # shellcheck disable=SC2086
-      timed "$data/raca.$c" "$d" "$bin/raca" scene.obj user.txt -o "raca-$c.png" --threads "$threads" --quiet --stats ${raca_opts[$c]}
-      # shellcheck disable=SC2086
-      timed "$data/pov.$c" "$d" povray +Iscene.pov "+Opov-$c.png" +W1024 +H768 "+WT$threads" -D +FN File_Gamma=1.0 ${pov_opts[$c]}
-    done
-    for a in none 3x3; do
-      timed "$data/softgra.$a" "$d" "$bin/softgra" scene.obj user.txt -o "softgra-$a.png" --threads "$threads" --quiet --stats --aa "$a"
+if [ "$report_only" = 0 ]; then
+  for s in $sizes; do
+    d=$work/scenes/$s
+    data=$work/data/$s
+    mkdir -p "$data"
+    "$bin/scene2pov" "$d/scene.obj" "$d/user.txt" > "$d/scene.pov"
+    say "$s: raca vs POV-Ray, $runs alternating runs of 4 modes; softgra none/3x3"
+    for ((r = 1; r <= runs; ++r)); do
+      for c in $configs; do
+        # shellcheck disable=SC2086
+        timed "$data/raca.$c" "$d" "$bin/raca" scene.obj user.txt -o "raca-$c.png" --threads "$threads" --quiet --stats ${raca_opts[$c]}
+        # shellcheck disable=SC2086
+        timed "$data/pov.$c" "$d" povray +Iscene.pov "+Opov-$c.png" +W1024 +H768 "+WT$threads" -D +FN File_Gamma=1.0 ${pov_opts[$c]}
+      done
+      for a in none 3x3; do
+        timed "$data/softgra.$a" "$d" "$bin/softgra" scene.obj user.txt -o "softgra-$a.png" --threads "$threads" --quiet --stats --aa "$a"
+      done
     done
   done
-done
+
+  # --- raca's intersection against Embree ----------------------------------------------
+  echo "| scene | polygons | BVH build ms ours / Embree | primary Mrays/s ours | Embree | ours / Embree | ids agree % | shadow Mrays/s ours | Embree | ours / Embree | agree % |" > "$res/embree.md"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|" >> "$res/embree.md"
+  if have embree_rays; then
+    for s in $sizes; do
+      say "$s: raca Tracer vs Embree"
+      d=$work/scenes/$s
+      "$bin/embree_rays" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/embree.md" \
+        > "$work/data/$s/embree.txt" || say "note: $s: embree_rays reports an agreement below 99.9% (see $work/data/$s/embree.txt)"
+    done
+  fi
+  # --- softgra against llvmpipe --------------------------------------------------------
+  echo "| scene | polygons | AA | samples | softgra render ms | llvmpipe draw + readback + 3x3 filter = total ms | softgra / llvmpipe | RMSE softgra vs llvmpipe |" > "$res/osmesa.md"
+  echo "|---|---:|---|---|---:|---:|---:|---:|" >> "$res/osmesa.md"
+  if have osmesa_gouraud; then
+    for s in $sizes; do
+      say "$s: softgra vs llvmpipe"
+      d=$work/scenes/$s
+      "$bin/osmesa_gouraud" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/osmesa.md" \
+        --images "$d/gl-" > "$work/data/$s/osmesa.txt"
+    done
+  fi
+  # --- micro-benchmarks ----------------------------------------------------------------
+  if have sr-micro; then
+    say "micro-benchmarks"
+    "$bin/sr-micro" --benchmark_min_time=0.2 --benchmark_color=false > "$res/micro.txt" 2> "$res/micro.err"
+  fi
+  echo "$runs $threads" > "$work/settings"
+  echo "$load_start" > "$work/load-start"
+  cut -d' ' -f1-3 /proc/loadavg > "$work/load-end"
+  echo $(( $(date +%s) - started )) > "$work/seconds"
+fi
 
 {
   echo "| scene | polygons | mode | raca s | POV-Ray s | raca / POV | POV / raca | raca MiB | POV MiB |"
@@ -199,43 +244,24 @@ done
   done
 } > "$res/memory.md"
 
-# --- raca's intersection against Embree ----------------------------------------------
-echo "| scene | polygons | BVH build ms ours / Embree | primary Mrays/s ours | Embree | ours / Embree | ids agree % | shadow Mrays/s ours | Embree | ours / Embree | agree % |" > "$res/embree.md"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|" >> "$res/embree.md"
-echo "| scene | polygons | ours ns per primary ray (thread time) | Embree ns per primary ray | ours box tests per ray | ours polygon tests per ray | raca parse + flatten s |" > "$res/scaling.md"
-echo "|---|---:|---:|---:|---:|---:|---:|" >> "$res/scaling.md"
-if have embree_rays; then
+# --- scaling (from embree_rays and raca's --stats) -------------------------------------
+{
+  echo "| scene | polygons | ours ns per primary ray (thread time) | Embree ns per primary ray | ours box tests per ray | ours polygon tests per ray | raca parse + flatten s |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
   for s in $sizes; do
-    say "$s: raca Tracer vs Embree"
-    d=$work/scenes/$s
-    "$bin/embree_rays" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/embree.md" \
-      > "$work/data/$s/embree.txt" || say "note: $s: embree_rays reports an agreement below 99.9% (see $work/data/$s/embree.txt)"
     e=$work/data/$s/embree.txt
+    [ -s "$e" ] || continue
     out=$work/data/$s/raca.aa_sh.out
     awk -v s="$s" -v th="$threads" -v pf="$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.flatten)" 'BEGIN { printf "%.3f", a + b }')" '
       /^polygons:/ { n = $2 } /^primary.rays:/ { rays = $2 } /^primary.embree_s:/ { es = $2 }
       /^primary.ours_ns_per_ray:/ { ns = $2 } /^primary.ours_box_tests_per_ray:/ { bt = $2 }
       /^primary.ours_polygon_tests_per_ray:/ { pt = $2 }
-      END { printf "| %s | %d | %.0f | %.0f | %.1f | %.2f | %s |\n", s, n, ns, 1e9 * es * th / rays, bt, pt, pf }' "$e" >> "$res/scaling.md"
+      END { printf "| %s | %d | %.0f | %.0f | %.1f | %.2f | %s |\n", s, n, ns, 1e9 * es * th / rays, bt, pt, pf }' "$e"
   done
-fi
+} > "$res/scaling.md"
 
-# --- softgra against llvmpipe --------------------------------------------------------
-echo "| scene | polygons | AA | samples | softgra render ms | llvmpipe draw + readback + 3x3 filter = total ms | softgra / llvmpipe | RMSE softgra vs llvmpipe |" > "$res/osmesa.md"
-echo "|---|---:|---|---|---:|---:|---:|---:|" >> "$res/osmesa.md"
-if have osmesa_gouraud; then
-  for s in $sizes; do
-    say "$s: softgra vs llvmpipe"
-    d=$work/scenes/$s
-    "$bin/osmesa_gouraud" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/osmesa.md" \
-      --images "$d/gl-" > "$work/data/$s/osmesa.txt"
-  done
-fi
-
-# --- micro-benchmarks ----------------------------------------------------------------
-if have sr-micro; then
-  say "micro-benchmarks"
-  "$bin/sr-micro" --benchmark_min_time=0.2 --benchmark_color=false > "$res/micro.txt" 2> "$res/micro.err"
+# --- micro-benchmark table ---------------------------------------------------------
+if [ -s "$res/micro.txt" ]; then
   { echo '```'; grep -E "^(BM_|Benchmark|-)" "$res/micro.txt"; echo '```'; } > "$res/micro.md"
 else
   echo "(sr-micro not built: Google Benchmark missing)" > "$res/micro.md"
@@ -249,19 +275,19 @@ fi
     data=$work/data/$s
     [ -f "$data/raca.aa_sh" ] || continue
     sp=$(ratio "$(median "$data/pov.aa_sh" 1)" "$(median "$data/raca.aa_sh" 1)")
-    awk -v s="$s" -v v="$sp" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ 4× | %s |\n", s, v, v >= 4 ? "met" : sprintf("short by %.1f×", 4 / v) }'
+    awk -v s="$s" -v v="$sp" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ 4× | %s |\n", s, v, (v >= 4 ? "met" : sprintf("short by %.1f×", 4 / v)) }'
     if [ -f "$data/embree.txt" ]; then
       for k in primary shadow; do
         v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/embree.txt")
-        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.5 | %s |\n", k, k == "primary" ? "Intersect" : "Occluded", s, v, v >= 0.5 ? "met" : sprintf("short by %.1f×", 0.5 / v) }'
+        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.5 | %s |\n", k, (k == "primary" ? "Intersect" : "Occluded"), s, v, (v >= 0.5 ? "met" : sprintf("short by %.1f×", 0.5 / v)) }'
       done
     fi
     if [ -f "$data/osmesa.txt" ]; then
       sgr=$(awk '$1 == "3x3.softgra_render_s:" { print $2 }' "$data/osmesa.txt")
       glt=$(awk '$1 == "3x3.mesa_total_s:" { print $2 }' "$data/osmesa.txt")
-      awk -v s="$s" -v a="$sgr" -v b="$glt" 'BEGIN { v = a / b; printf "| softgra 3x3 render phase / llvmpipe 3072x2304 + box filter | %s | %.2f | < 1 | %s |\n", s, v, v < 1 ? "met" : sprintf("short by %.1f×", v) }'
+      awk -v s="$s" -v a="$sgr" -v b="$glt" 'BEGIN { v = a / b; printf "| softgra 3x3 render phase / llvmpipe 3072x2304 + box filter | %s | %.2f | < 1 | %s |\n", s, v, (v < 1 ? "met" : sprintf("short by %.1f×", v)) }'
       sgp=$(median "$data/softgra.3x3" 1)
-      awk -v s="$s" -v a="$sgp" -v b="$glt" 'BEGIN { v = a / 1e9 / b; printf "| softgra 3x3 whole process / llvmpipe 3072x2304 + box filter | %s | %.2f | ≤ 2 | %s |\n", s, v, v <= 2 ? "met" : sprintf("short by %.1f×", v / 2) }'
+      awk -v s="$s" -v a="$sgp" -v b="$glt" 'BEGIN { v = a / 1e9 / b; printf "| softgra 3x3 whole process / llvmpipe 3072x2304 + box filter | %s | %.2f | ≤ 2 | %s |\n", s, v, (v <= 2 ? "met" : sprintf("short by %.1f×", v / 2)) }'
     fi
   done
   data=$work/data/1m
@@ -269,17 +295,19 @@ fi
     pr=$(median "$data/pov.aa_sh" 2)
     for p in "raca adaptive AA + shadows:raca.aa_sh" "softgra 3x3:softgra.3x3"; do
       m=$(median "$data/${p#*:}" 2)
-      awk -v n="${p%%:*}" -v m="$m" -v p="$pr" 'BEGIN { printf "| peak memory, %s | 1m | %.0f MiB | < POV-Ray %.0f MiB | %s |\n", n, m / 1024, p / 1024, m < p ? "met" : sprintf("short by %.1f×", m / p) }'
+      awk -v n="${p%%:*}" -v m="$m" -v p="$pr" 'BEGIN { printf "| peak memory, %s | 1m | %.0f MiB | < POV-Ray %.0f MiB | %s |\n", n, m / 1024, p / 1024, (m < p ? "met" : sprintf("short by %.1f×", m / p)) }'
     done
   fi
 } > "$res/targets.md"
 
 # --- environment ---------------------------------------------------------------------
-load_end=$(cut -d' ' -f1-3 /proc/loadavg)
+if [ -s "$work/settings" ]; then read -r runs threads < "$work/settings"; fi
+load_start=$(cat "$work/load-start" 2>/dev/null || echo -)
+load_end=$(cat "$work/load-end" 2>/dev/null || echo -)
 {
   echo "| | |"
   echo "|---|---|"
-  echo "| date | $(date -u '+%Y-%m-%d %H:%M UTC') |"
+  echo "| measured | $(cat "$work/date" 2>/dev/null || echo -) |"
   echo "| CPU | $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), $(nproc) cores |"
   echo "| threads (every program) | $threads (\`--threads $threads\`, POV-Ray \`+WT$threads\`, Embree \`threads=$threads\`, \`LP_NUM_THREADS=$threads\`) |"
   echo "| runs | median of $runs, ours and the peer alternating run by run |"
@@ -288,8 +316,8 @@ load_end=$(cut -d' ' -f1-3 /proc/loadavg)
   echo "| Embree | $(dpkg-query -W -f='${Version}' libembree-dev 2>/dev/null || echo -) |"
   echo "| Mesa (OSMesa) | $(awk -F': ' '/^renderer:/ { print $2; exit }' "$work"/data/*/osmesa.txt 2>/dev/null || echo -), libosmesa6 $(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null || echo -) |"
   echo "| compiler | $(c++ --version | head -1) |"
-  echo "| git | $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo -)$(git -C "$root" diff --quiet 2>/dev/null || echo ' (with local changes)') |"
-  echo "| bench/run.sh took | $(( $(date +%s) - started )) s |"
+  echo "| source (when measured) | $(cat "$work/git" 2>/dev/null || echo -) |"
+  echo "| bench/run.sh took | $(cat "$work/seconds" 2>/dev/null || echo -) s (build included) |"
 } > "$res/environment.md"
 
 # --- into docs/performance.md --------------------------------------------------------
