@@ -64,7 +64,7 @@ void import_mesh(const std::string& path, const std::string& name, ObjectBuilder
             const aiVector3D& p = mesh->mVertices[v];
             auto [it, fresh] = by_position.emplace(std::make_tuple(p.x, p.y, p.z), std::string());
             if (fresh) {
-                it->second = "V" + std::to_string(++next_vertex);
+                it->second.assign(1, 'V').append(std::to_string(++next_vertex));
                 b.vertex(it->second, glm::dvec3(p.x, p.y, p.z), at);
             }
             names[v] = &it->second;

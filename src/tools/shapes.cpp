@@ -30,8 +30,12 @@ Mesh checkerboard(int nx, int nz, double size, const std::string& color1, const 
     // Coordinates (2i − NX)·size/2 are symmetric about 0 and exact for small integers.
     auto coord = [size](int i, int n) { return static_cast<double>(2 * static_cast<long long>(i) - n) * size / 2; };
     for (int i = 0; i <= nx; ++i)
-        for (int k = 0; k <= nz; ++k)
-            m.add_vertex("V" + std::to_string(i) + "_" + std::to_string(k), {coord(i, nx), 0.0, coord(k, nz)});
+        for (int k = 0; k <= nz; ++k) {
+            // Built by appending: GCC 12 warns (-Wrestrict, falsely) on "V" + std::string.
+            std::string name(1, 'V');
+            name.append(std::to_string(i)).append(1, '_').append(std::to_string(k));
+            m.add_vertex(std::move(name), {coord(i, nx), 0.0, coord(k, nz)});
+        }
     auto at = [nz](int i, int k) { return static_cast<std::uint32_t>(i * (nz + 1) + k); };
     for (int i = 0; i < nx; ++i)
         for (int k = 0; k < nz; ++k)
@@ -54,7 +58,7 @@ Mesh revolve(const std::vector<ProfilePoint>& input, const RevolveOptions& o) {
     // first[j]: index of vertex (j, 0); a point on the axis has the one vertex first[j].
     std::vector<std::uint32_t> first(pts.size());
     for (std::size_t j = 0; j < pts.size(); ++j) {
-        const std::string base = "V" + std::to_string(j);
+        const std::string base = std::string(1, 'V').append(std::to_string(j));
         if (pts[j].r == 0) {
             first[j] = m.add_vertex(base, {0.0, pts[j].y, 0.0});
             continue;
