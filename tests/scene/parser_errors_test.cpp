@@ -157,6 +157,9 @@ OBJECT_ERROR(EmptyFile, "", "1:1: error: no object defined: nothing to render")
 OBJECT_ERROR(OnlyComments, "// nothing\n\n   // here\n", "1:1: error: no object defined: nothing to render")
 OBJECT_ERROR(RootWithoutPolygons, "define empty\n  V1 0 0 0;\ndefend;\n",
              "1:1: error: object 'empty' has no polygons: nothing to render")
+OBJECT_ERROR(RootWithoutPolygonsAtItsDefine,
+             "define tri V1 0 0 0; V2 1 0 0; V3 0 1 0; P red V1 V2 V3; defend;\n// the root\n  define group V1 0 0 0; defend;\n",
+             "3:3: error: object 'group' has no polygons: nothing to render")
 
 // --- CRLF files report the same positions ---
 OBJECT_ERROR(CrlfFilePositions, "define a\r\n  V1 0 0 0;\r\n  V2 1 0 0;\r\n  P red V1 V2 V7;\r\ndefend;\r\n",
