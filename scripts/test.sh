@@ -9,5 +9,6 @@ jobs=$(nproc)
 (cd build && ctest --output-on-failure -j"$jobs")
 if [ "${SR_SKIP_SANITIZERS:-0}" != 1 ]; then
   SR_SANITIZE=1 scripts/build.sh
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/../tests/lsan.supp" \
+     UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
 fi
