@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "checks.h"
+#include "sr/render/command_line.h"
 #include "sr/scene/parser.h"
 #include "sr/scene/user_file.h"
 
@@ -22,18 +23,7 @@ int main(int argc, char** argv) {
         "precision; gloss 0 or above 10^4. Warnings go to stdout as FILE:LINE:COL: warning: WHAT,\n"
         "the count to stderr. Exit status: 0 (also with warnings), 1 warnings with --werror, 2 bad input.\n"
         "Example:\n  lint scene.obj user.txt --werror\nWhat each warning means: docs/lint.md");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "lint: error: " << e.what() << " (see lint --help)\n";
-        return 2;
-    }
+    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
     try {
         sr::lint::RecordingLibrary rec;
         sr::lint::read_objects(scene, rec);
