@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the build and the tests need (run as root; a no-op when present).
+# Installs the Debian 12 packages the build and the tests need, plus any package names given
+# as arguments (run as root; a no-op when present).
 set -euo pipefail
 packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev openimageio-tools libcli11-dev
-          libgtest-dev googletest libassimp-dev assimp-testmodels)
+          libgtest-dev googletest libassimp-dev assimp-testmodels "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
