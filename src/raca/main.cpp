@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
         opt.shadows = !no_shadows;
         opt.smooth = normals == "interpolated";
         opt.threads = job.threads;
+        opt.window = job.window;
         opt.progress = job.progress;
         sr::raca::Counts counts;
         std::vector<int> depths;
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
                                          aa_map.empty() ? nullptr : &depths);
         sr::raca::report(counts, job.input.scene.polygons.size(), stats);
         if (!aa_map.empty()) {
-            sr::Image map(job.width, job.height);
+            sr::Image map(job.window.width(), job.window.height());
             for (std::size_t i = 0; i < depths.size(); ++i)
                 map.pixels[i] = glm::vec3(static_cast<float>(depths[i]) / static_cast<float>(opt.depth));
             sr::write_image(aa_map, map, sr::WriteOptions{});

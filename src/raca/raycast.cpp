@@ -24,7 +24,7 @@ struct Worker {
 class Caster {
 public:
     Caster(const Scene& s, const UserSettings& u, int w, int h, const Options& o)
-        : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), tracer_(s, o.accel), w_(w), h_(h) {
+        : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), tracer_(s, o.accel), win_(o.window.or_whole(w, h)) {
         const Sphere& world = s.nodes[0].sphere;
         scene_size_ = world.radius + glm::length(world.center - u.eye);
         convex_ = is_convex(s, world.radius);
@@ -71,46 +71,49 @@ public:
     Image run(Counts* out, std::vector<int>* depth_map) {
         const int threads = opt_.threads;
         std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, threads)));
-        Image img(w_, h_);
-        if (depth_map) depth_map->assign(static_cast<std::size_t>(w_) * h_, 0);
+        // Window-relative indices i, j; image-plane positions x0 + i, y0 + j of the full image.
+        const int w = win_.width(), h = win_.height(), x0 = win_.x0, y0 = win_.y0;
+        Image img(w, h);
+        if (depth_map) depth_map->assign(static_cast<std::size_t>(w) * h, 0);
         if (opt_.aa == Antialias::None || opt_.aa == Antialias::Grid) {
             // One ray per stratum centre: n = 1 is the pixel centre.
             const int n = opt_.aa == Antialias::None ? 1 : std::max(1, opt_.samples);
             const float norm = 1.0f / static_cast<float>(n * n);
-            Progress progress("raca", static_cast<std::uint64_t>(h_), opt_.progress);
-            parallel_for(h_, threads, [&](int y, int wk) {
-                for (int x = 0; x < w_; ++x) {
+            Progress progress("raca", static_cast<std::uint64_t>(h), opt_.progress);
+            parallel_for(h, threads, [&](int j, int wk) {
+                for (int i = 0; i < w; ++i) {
                     glm::vec3 sum(0.0f);
-                    for (int j = 0; j < n; ++j)
-                        for (int i = 0; i < n; ++i)
-                            sum += sample(x + (i + 0.5) / n, y + (j + 0.5) / n, workers[wk].counts);
-                    img.at(x, y) = sum * norm;
+                    for (int b = 0; b < n; ++b)
+                        for (int a = 0; a < n; ++a)
+                            sum += sample(x0 + i + (a + 0.5) / n, y0 + j + (b + 0.5) / n, workers[wk].counts);
+                    img.at(i, j) = sum * norm;
                 }
                 progress.advance();
             });
         } else {
             // §5: one ray through each of the (w+1)×(h+1) pixel corners, computed once.
-            Progress progress("raca", static_cast<std::uint64_t>(2 * h_ + 1), opt_.progress);
-            const int cw = w_ + 1;
-            std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h_ + 1));
-            parallel_for(h_ + 1, threads, [&](int y, int wk) {
-                for (int x = 0; x <= w_; ++x) corners[static_cast<std::size_t>(y) * cw + x] = sample(x, y, workers[wk].counts);
+            Progress progress("raca", static_cast<std::uint64_t>(2 * h + 1), opt_.progress);
+            const int cw = w + 1;
+            std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h + 1));
+            parallel_for(h + 1, threads, [&](int j, int wk) {
+                for (int i = 0; i <= w; ++i)
+                    corners[static_cast<std::size_t>(j) * cw + i] = sample(x0 + i, y0 + j, workers[wk].counts);
                 progress.advance();
             });
-            parallel_for(h_, threads, [&](int y, int wk) {
+            parallel_for(h, threads, [&](int j, int wk) {
                 Worker& wr = workers[wk];
                 wr.cache.clear();
-                for (int x = 0; x < w_; ++x) {
-                    const std::size_t i = static_cast<std::size_t>(y) * cw + x;
-                    const glm::vec3 c00 = corners[i], c10 = corners[i + 1], c01 = corners[i + cw], c11 = corners[i + cw + 1];
+                for (int i = 0; i < w; ++i) {
+                    const std::size_t c = static_cast<std::size_t>(j) * cw + i;
+                    const glm::vec3 c00 = corners[c], c10 = corners[c + 1], c01 = corners[c + cw], c11 = corners[c + cw + 1];
                     int reached = 0;
                     if (opt_.aa == Antialias::Corners) {
-                        img.at(x, y) = (c00 + c10 + c01 + c11) * 0.25f;
+                        img.at(i, j) = (c00 + c10 + c01 + c11) * 0.25f;
                     } else {
-                        img.at(x, y) = refine(x, y, 1u << opt_.depth, 0, c00, c10, c01, c11, 0, reached, wr);
+                        img.at(i, j) = refine(x0 + i, y0 + j, 1u << opt_.depth, 0, c00, c10, c01, c11, 0, reached, wr);
                         if (reached > 0) ++wr.counts.pixels_subdivided;
                     }
-                    if (depth_map) (*depth_map)[static_cast<std::size_t>(y) * w_ + x] = reached;
+                    if (depth_map) (*depth_map)[static_cast<std::size_t>(j) * w + i] = reached;
                 }
                 progress.advance();
             });
@@ -179,7 +182,7 @@ private:
     Camera cam_;
     Lighting lighting_;
     Tracer tracer_;
-    int w_, h_;
+    PixelWindow win_;
     double scene_size_;
     bool convex_ = false;
 

@@ -39,6 +39,14 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->type_name("W H")
         ->check(CLI::PositiveNumber)
         ->group(image);
+    app.add_option("--crop", opt.crop,
+                   "Render and write only pixels [X0, X1) x [Y0, Y1) of the image (0 0 at the top left): the "
+                   "same values as those pixels of a full render, for tiles rendered apart")
+        ->expected(4)
+        ->allow_extra_args(false)
+        ->type_name("X0 Y0 X1 Y1")
+        ->check(CLI::NonNegativeNumber)
+        ->group(image);
     app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber)
         ->type_name("N")
@@ -80,12 +88,29 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
         job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
         job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
-        // Refuse a size the machine cannot hold before spending anything on it.
-        const std::uint64_t pixels = static_cast<std::uint64_t>(job.width) * static_cast<std::uint64_t>(job.height);
-        if (pixels > (std::uint64_t(1) << 31) || pixels * 48 > physical_memory()) {
-            std::string what = "image size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
+        const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);
+        job.window = PixelWindow{0, 0, job.width, job.height};
+        if (!opt.crop.empty()) {
+            job.window = PixelWindow{opt.crop[0], opt.crop[1], opt.crop[2], opt.crop[3]};
+            const PixelWindow& c = job.window;
+            if (c.empty() || c.x1 > job.width || c.y1 > job.height) {
+                std::cerr << name << ": error: --crop " << c.x0 << " " << c.y0 << " " << c.x1 << " " << c.y1
+                          << " is not a window of the " << size_text
+                          << " image (need X0 < X1 <= width, Y0 < Y1 <= height)\n";
+                return 2;
+            }
+        }
+        // Refuse a size the machine cannot hold before spending anything on it: the pixels
+        // rendered, and a full image whose sides the sample grid can address.
+        const std::uint64_t pixels = static_cast<std::uint64_t>(job.window.width()) * job.window.height();
+        constexpr int kMaxSide = 1 << 20;
+        if (job.width > kMaxSide || job.height > kMaxSide || pixels > (std::uint64_t(1) << 31) ||
+            pixels * 48 > physical_memory()) {
+            std::string what = "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") +
                                " is too large for this machine's memory";
-            if (opt.size.empty()) throw InputError(job.input.user.size_loc, what);
+            if (job.width > kMaxSide || job.height > kMaxSide)
+                what = "image size " + size_text + " exceeds " + std::to_string(kMaxSide) + " pixels a side";
+            if (opt.size.empty() && opt.crop.empty()) throw InputError(job.input.user.size_loc, what);
             std::cerr << name << ": error: " << what << "\n";
             return 2;
         }
@@ -100,6 +125,12 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         stats.set("objects", static_cast<std::uint64_t>(job.input.scene.nodes.size()));
         stats.set("width", job.width);
         stats.set("height", job.height);
+        if (!opt.crop.empty()) {
+            stats.set("crop.x0", job.window.x0);
+            stats.set("crop.y0", job.window.y0);
+            stats.set("crop.x1", job.window.x1);
+            stats.set("crop.y1", job.window.y1);
+        }
         stats.set("threads", job.threads);
         auto t1 = std::chrono::steady_clock::now();
         Image img = render(job, stats);
@@ -112,8 +143,11 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         std::ostringstream secs;
         secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
         // How the image was made, readable with `oiiotool --info -v`.
+        std::string crop;
+        if (!opt.crop.empty())
+            for (int v : opt.crop) crop.append(crop.empty() ? " --crop " : " ").append(std::to_string(v));
         const std::string options = settings() + " --size " + std::to_string(job.width) + " " +
-                                    std::to_string(job.height) + (opt.mono ? " --mono" : "") +
+                                    std::to_string(job.height) + crop + (opt.mono ? " --mono" : "") +
                                     (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "");
         w.attributes = {{"Software", name + " " SR_VERSION},
                         {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + options},

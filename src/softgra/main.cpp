@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     auto render = [&](const sr::RenderJob& job, sr::Stats& stats) {
         opt.supersample = aa == "none" ? 1 : supersample_of(aa);
         opt.threads = job.threads;
+        opt.window = job.window;
         opt.progress = job.progress;
         sr::softgra::Counts counts;
         sr::Image img = sr::softgra::render(job.input.scene, job.input.user, job.width, job.height, opt, &counts);

@@ -69,7 +69,14 @@ class Renderer {
 public:
     Renderer(const Scene& s, const UserSettings& u, int w, int h, const Options& o)
         : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), ss_(std::max(1, o.supersample)),
-          w_(w), h_(h), sw_(w * ss_), sh_(h * ss_) {
+          w_(w), h_(h), sh_(h * ss_), win_(o.window.or_whole(w, h)) {
+        // Sample columns and rows of the window. Wireframe compares each sample with the
+        // samples up to one pixel to its left and above, so it scans that margin too.
+        const int margin = opt_.wireframe ? ss_ : 0;
+        sx0_ = win_.x0 * ss_;
+        sx1_ = win_.x1 * ss_;
+        sy0_ = win_.y0 * ss_;
+        cbase_ = std::max(0, sx0_ - margin);
         const Sphere& world = s.nodes.empty() ? Sphere{} : s.nodes[0].sphere;
         // Near plane: a tiny fraction of the scene's extent seen from the eye, so it scales
         // with the scene and clips only what is practically at the eye.
@@ -83,10 +90,10 @@ public:
         prepare(prep);
         index_of_.assign(scene_.polygons.size(), 0);
         for (std::uint32_t i = 0; i < screen_.size(); ++i) index_of_[screen_[i].polygon] = i;
-        const int bands = (h_ + kBandRows - 1) / kBandRows;
+        const int bands = (win_.height() + kBandRows - 1) / kBandRows;
         bucket(bands);
         const auto t1 = std::chrono::steady_clock::now();
-        Image img(w_, h_, user_.background);
+        Image img(win_.width(), win_.height(), user_.background);
         std::vector<Scratch> scratch(static_cast<std::size_t>(std::min(opt_.threads, bands)));
         Progress progress("softgra", static_cast<std::uint64_t>(bands), opt_.progress);
         parallel_for(bands, opt_.threads, [&](int band, int worker) {
@@ -169,7 +176,11 @@ private:
         }
         std::vector<CamVertex>& in = out.in;
         std::vector<CamVertex>& clipped = out.clipped;
-        const double th = 0.5 * w_ / cam_.scale(), tv = 0.5 * h_ / cam_.scale();
+        // The view is the window (plus the wireframe's margin to its left and above), as
+        // slopes x/z and y/z in camera space.
+        const double m = opt_.wireframe ? 1.0 : 0.0, s = 1.0 / cam_.scale();
+        const double left = (win_.x0 - m - 0.5 * w_) * s, right = (win_.x1 - 0.5 * w_) * s;
+        const double top = (0.5 * h_ - (win_.y0 - m)) * s, bottom = (0.5 * h_ - win_.y1) * s;
         for (std::uint32_t pi = begin; pi < end; ++pi) {
             const Polygon& p = scene_.polygons[pi];
             if (p.degenerate() || p.count < 3) {
@@ -182,10 +193,10 @@ private:
             for (std::uint32_t k = 0; k < p.count; ++k) {
                 glm::dvec3 q = cam_.to_camera(scene_.corner_position(p, k));
                 (q.z >= near_ ? any_front : any_behind) = true;
-                out_r = out_r && q.x > th * q.z;
-                out_l = out_l && q.x < -th * q.z;
-                out_t = out_t && q.y > tv * q.z;
-                out_b = out_b && q.y < -tv * q.z;
+                out_r = out_r && q.x > right * q.z;
+                out_l = out_l && q.x < left * q.z;
+                out_t = out_t && q.y > top * q.z;
+                out_b = out_b && q.y < bottom * q.z;
                 in.push_back({q, glm::dvec3(0.0)});
             }
             if (!any_front) {
@@ -279,28 +290,33 @@ private:
         return true;
     }
 
-    // Each band lists the polygons that reach into it, still in sorted order.
+    // Each band (kBandRows pixel rows of the window) lists the polygons that reach into
+    // it, still in sorted order.
     void bucket(int bands) {
         buckets_.assign(static_cast<std::size_t>(bands), {});
         const int rows = kBandRows * ss_;
         for (std::uint32_t i = 0; i < screen_.size(); ++i) {
-            int first = screen_[i].top / rows;
-            int last = (screen_[i].bottom - 1 + (opt_.wireframe ? ss_ : 0)) / rows;
+            const int last_row = screen_[i].bottom - 1 + (opt_.wireframe ? ss_ : 0);
+            if (last_row < sy0_) continue;  // wholly above the window
+            const int first = std::max(0, screen_[i].top - sy0_) / rows, last = (last_row - sy0_) / rows;
             for (int b = first; b <= std::min(last, bands - 1); ++b) buckets_[b].push_back(i);
         }
     }
 
+    // Rows and columns are those of the full image's sample grid; the scratch rows hold
+    // columns [cbase_, sx1_), the image the window's pixels.
     void scan_band(int band, Scratch& sc, Image& img) const {
-        const int row_begin = band * kBandRows * ss_;
-        const int row_end = std::min(sh_, row_begin + kBandRows * ss_);
+        const int row_begin = sy0_ + band * kBandRows * ss_;
+        const int row_end = std::min(win_.y1 * ss_, row_begin + kBandRows * ss_);
         // Wireframe compares each sample with the ss rows above: scan those first.
         const int pre = opt_.wireframe ? std::min(ss_, row_begin) : 0;
-        sc.iz.resize(sw_);
-        sc.id.resize(sw_);
-        sc.attr.resize(sw_);
-        sc.sum.assign(w_, glm::vec3(0.0f));
+        const std::size_t cols = static_cast<std::size_t>(sx1_ - cbase_);
+        sc.iz.resize(cols);
+        sc.id.resize(cols);
+        sc.attr.resize(cols);
+        sc.sum.assign(static_cast<std::size_t>(win_.width()), glm::vec3(0.0f));
         sc.active.clear();
-        if (opt_.wireframe) sc.history.assign(ss_, std::vector<std::int32_t>(sw_, -1));
+        if (opt_.wireframe) sc.history.assign(ss_, std::vector<std::int32_t>(cols, -1));
         const std::vector<std::uint32_t>& list = buckets_[band];
         std::size_t next = 0;
         for (int row = row_begin - pre; row < row_end; ++row) {
@@ -320,8 +336,8 @@ private:
             }
             if ((row + 1) % ss_ == 0 && row >= row_begin) {
                 const float norm = 1.0f / static_cast<float>(ss_ * ss_);
-                const int y = row / ss_;
-                for (int x = 0; x < w_; ++x) img.at(x, y) = sc.sum[x] * norm;
+                const int y = row / ss_ - win_.y0;
+                for (int x = 0; x < win_.width(); ++x) img.at(x, y) = sc.sum[x] * norm;
                 std::fill(sc.sum.begin(), sc.sum.end(), glm::vec3(0.0f));
             }
         }
@@ -347,8 +363,8 @@ private:
             const Crossing& r = sc.crossings[k + 1];
             if (!(r.x > l.x)) continue;
             // Samples whose centre xc satisfies l.x <= xc < r.x.
-            const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), 0.0, static_cast<double>(sw_)));
-            const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), 0.0, static_cast<double>(sw_)));
+            const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), double(cbase_), double(sx1_)));
+            const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), double(cbase_), double(sx1_)));
             if (c0 >= c1) continue;
             ++sc.counts.spans;
             const double inv = 1.0 / (r.x - l.x);
@@ -357,12 +373,13 @@ private:
             for (int c = c0; c < c1; ++c) {
                 const double t = (c + 0.5) - l.x;
                 const double iz = l.iz + t * diz;
-                const double cur = sc.iz[c];
+                const std::size_t k = static_cast<std::size_t>(c - cbase_);
+                const double cur = sc.iz[k];
                 const double tol = 1e-9 * cur;  // coplanar within rounding: the lower index wins
-                if (iz > cur + tol || (iz >= cur - tol && pid < sc.id[c])) {
-                    sc.iz[c] = iz;
-                    sc.id[c] = pid;
-                    if (interpolate) sc.attr[c] = l.a + t * da;
+                if (iz > cur + tol || (iz >= cur - tol && pid < sc.id[k])) {
+                    sc.iz[k] = iz;
+                    sc.id[k] = pid;
+                    if (interpolate) sc.attr[k] = l.a + t * da;
                 }
             }
             sc.counts.samples_tested += static_cast<std::uint64_t>(c1 - c0);
@@ -373,34 +390,35 @@ private:
 
     void resolve(int row, Scratch& sc) const {
         const double yc = row + 0.5;
-        for (int c = 0; c < sw_; ++c) {
+        for (int c = sx0_; c < sx1_; ++c) {
+            const std::size_t k = static_cast<std::size_t>(c - cbase_);
             glm::vec3 color = user_.background;
-            const std::int32_t id = sc.id[c];
+            const std::int32_t id = sc.id[k];
             if (id >= 0) {
                 const Polygon& p = scene_.polygons[id];
                 switch (opt_.shading) {
                     case Shading::Flat: color = flat_of(id); break;
-                    case Shading::Gouraud: color = glm::vec3(sc.attr[c]); break;
+                    case Shading::Gouraud: color = glm::vec3(sc.attr[k]); break;
                     case Shading::Phong: {
                         // The world point on this sample's ray at the interpolated depth.
                         Ray ray = cam_.ray((c + 0.5) / ss_, yc / ss_);
-                        glm::dvec3 pos = ray.origin + ray.direction / sc.iz[c];
-                        double len = glm::length(sc.attr[c]);
-                        glm::dvec3 n = len > 0 ? sc.attr[c] / len : p.normal;
+                        glm::dvec3 pos = ray.origin + ray.direction / sc.iz[k];
+                        double len = glm::length(sc.attr[k]);
+                        glm::dvec3 n = len > 0 ? sc.attr[k] / len : p.normal;
                         color = shade_point(pos, n, p.color, sc.counts.shade);
                         ++sc.counts.samples_shaded;
                         break;
                     }
                 }
             }
-            sc.sum[c / ss_] += color;
+            sc.sum[static_cast<std::size_t>((c - sx0_) / ss_)] += color;
         }
     }
 
     // A sample is on a visible edge where the visible polygon changes within one pixel's
     // width to its left or above: edges come out about one pixel wide at any --aa.
     void resolve_wireframe(int, Scratch& sc) const {
-        for (int c = 0; c < sw_; ++c) {
+        for (int c = sx0_ - cbase_; c < sx1_ - cbase_; ++c) {  // scratch columns of the window
             std::int32_t id = sc.id[c], other = id;
             for (int k = 1; k <= ss_ && other == id; ++k) {
                 if (c - k >= 0 && sc.id[c - k] != id) other = sc.id[c - k];
@@ -408,7 +426,7 @@ private:
             }
             glm::vec3 color = user_.background;
             if (other != id) color = scene_.polygons[id >= 0 ? id : other].color;
-            sc.sum[c / ss_] += color;
+            sc.sum[static_cast<std::size_t>((c + cbase_ - sx0_) / ss_)] += color;
         }
     }
 
@@ -419,7 +437,10 @@ private:
     Options opt_;
     Camera cam_;
     Lighting lighting_;
-    int ss_, w_, h_, sw_, sh_;
+    int ss_, w_, h_, sh_;
+    PixelWindow win_;
+    int sx0_ = 0, sx1_ = 0, sy0_ = 0;  // the window on the sample grid
+    int cbase_ = 0;                    // the first sample column scanned
     double near_;
     std::vector<ScreenPolygon> screen_;
     std::vector<Prepared> parts_;  // the edges, chunk by chunk

@@ -27,6 +27,7 @@ struct Options {
     bool shadows = true;
     bool smooth = false;     ///< shade with interpolated vertex normals instead of the plane normal
     Accel accel = Accel::Bvh;
+    PixelWindow window;      ///< render only these pixels of the full image (empty: all)
     int threads = 1;
     bool progress = false;
 };
@@ -42,8 +43,9 @@ struct Counts {
     ShadeCounts shade;
 };
 
-/// Renders `scene` into a width×height image. `depth_map`, if given, receives how many
-/// levels each pixel was subdivided (0 .. opt.depth).
+/// Renders `scene` into a width×height image, or into the pixels of `opt.window` of it (the
+/// same values a full render has there: every ray is placed on the full image's grid).
+/// `depth_map`, if given, receives how many levels each pixel was subdivided (0 .. opt.depth).
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 

@@ -17,6 +17,7 @@ namespace sr {
 struct RenderOptions {
     std::string scene_path, user_path, output;
     std::vector<int> size;  ///< --size W H, overriding the user file
+    std::vector<int> crop;  ///< --crop X0 Y0 X1 Y1: render only that window of the image
     int threads = 0;        ///< 0: all cores
     bool quiet = false, stats = false, mono = false;
     std::string stats_json;  ///< --stats-json FILE
@@ -28,7 +29,8 @@ struct RenderOptions {
 struct RenderJob {
     SceneInput input;
     RenderOptions options;
-    int width = 0, height = 0;
+    int width = 0, height = 0;  ///< the full image
+    PixelWindow window;         ///< the pixels to render and write: --crop, else the whole image
     int threads = 1;
     bool progress = false;  ///< show a progress line (stderr is a terminal and not --quiet)
 };

@@ -19,6 +19,17 @@ struct Image {
     const glm::vec3& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
 
+/// A window of pixels [x0, x1) × [y0, y1) of a full image (x right, y down from the top
+/// left corner): what `--crop` renders. The empty default means the whole image.
+struct PixelWindow {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    /// This window, or the whole width×height image where it is empty.
+    PixelWindow or_whole(int width, int height) const { return empty() ? PixelWindow{0, 0, width, height} : *this; }
+};
+
 struct WriteOptions {
     bool mono = false;   ///< one grey channel: 0.2126 R + 0.7152 G + 0.0722 B
     double gamma = 1.0;  ///< 8- and 16-bit output stores round(255 · I^(1/gamma))

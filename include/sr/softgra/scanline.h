@@ -18,6 +18,7 @@ struct Options {
     Shading shading = Shading::Gouraud;
     int supersample = 3;     ///< samples per pixel along each axis: 3 (the paper's 3×3) or 1
     bool wireframe = false;  ///< visible edges only, in each polygon's colour
+    PixelWindow window;      ///< render only these pixels of the full image (empty: all)
     int threads = 1;
     bool progress = false;
 };
@@ -39,7 +40,8 @@ struct Counts {
     double scan_seconds = 0;              ///< the scan lines
 };
 
-/// Renders `scene` as seen with `user`'s camera and lights into a width×height image.
+/// Renders `scene` as seen with `user`'s camera and lights into a width×height image, or
+/// into the pixels of `opt.window` of it: the same values a full render has there.
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr);
 
