@@ -42,7 +42,6 @@ add_library(srscene
   src/scene/camera.cpp
   src/scene/image.cpp
   src/scene/load.cpp
-  src/scene/image_compare.cpp
   src/scene/interpolate.cpp
   src/scene/mesh_import.cpp
   src/scene/hash.cpp
@@ -50,8 +49,27 @@ add_library(srscene
   src/render/progress.cpp)
 target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(srscene PUBLIC glm::glm PkgConfig::OIIO Threads::Threads)
+target_link_libraries(srscene PUBLIC glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
+
+# Image files are read and written by a module loaded at run time (src/image_io/module.h):
+# OpenImageIO's ~260 shared libraries cost a program ~0.35 s of CPU to load, which a
+# program that fails on its input, or a test that writes no image, should not pay.
+add_library(sr_image_io MODULE src/image_io/module.cpp)
+target_link_libraries(sr_image_io PRIVATE glm::glm PkgConfig::OIIO)
+target_include_directories(sr_image_io PRIVATE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(sr_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                                             CXX_VISIBILITY_PRESET hidden)
+set(SR_IMAGE_IO_DIR ${CMAKE_INSTALL_LIBDIR}/softgra_raca)
+file(RELATIVE_PATH SR_IMAGE_IO_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR})
+set_source_files_properties(src/scene/image.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
+add_dependencies(srscene sr_image_io)
+
+# Image differences (RMSE, PSNR, heat maps) through OpenImageIO's ImageBufAlgo, for the
+# comparison and accuracy programs and the tests.
+add_library(srcompare src/scene/image_compare.cpp)
+target_link_libraries(srcompare PUBLIC srscene PRIVATE PkgConfig::OIIO)
 
 # Optional: Assimp lets both renderers (and the import tool) read Wavefront OBJ, PLY, STL.
 option(SR_WITH_ASSIMP "Read other mesh formats through Assimp, when it is installed" ON)
@@ -82,7 +100,7 @@ add_executable(raca src/raca/main.cpp)
 target_link_libraries(raca PRIVATE srraca srcli)
 
 add_executable(compare-renderers src/compare/main.cpp)
-target_link_libraries(compare-renderers PRIVATE srsoftgra srraca CLI11::CLI11)
+target_link_libraries(compare-renderers PRIVATE srsoftgra srraca srcompare CLI11::CLI11)
 
 add_subdirectory(src/tools)
 add_subdirectory(bench)
@@ -95,6 +113,7 @@ target_link_libraries(lint PRIVATE srscene CLI11::CLI11)
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
 install(TARGETS softgra raca compare-renderers import lint check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS sr_image_io LIBRARY DESTINATION ${SR_IMAGE_IO_DIR})
 install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

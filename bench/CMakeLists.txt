@@ -1,6 +1,6 @@
 # Measurement programs; not tests. See docs/accuracy.md and docs/performance.md.
 add_executable(sr-accuracy accuracy.cpp)
-target_link_libraries(sr-accuracy PRIVATE srsoftgra srraca CLI11::CLI11)
+target_link_libraries(sr-accuracy PRIVATE srsoftgra srraca srcompare CLI11::CLI11)
 
 # Side-by-side programs of docs/performance.md, each built only when its peer is installed
 # (bench/install-bench-deps.sh installs them): the project builds without any of them.
@@ -16,7 +16,7 @@ endif()
 pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 if(OSMESA_FOUND)
   add_executable(osmesa_gouraud osmesa_gouraud.cpp)
-  target_link_libraries(osmesa_gouraud PRIVATE srsoftgra CLI11::CLI11 PkgConfig::OSMESA)
+  target_link_libraries(osmesa_gouraud PRIVATE srsoftgra srcompare CLI11::CLI11 PkgConfig::OSMESA)
   message(STATUS "bench: osmesa_gouraud (OSMesa ${OSMESA_VERSION})")
 else()
   message(STATUS "bench: osmesa_gouraud off (no OSMesa)")

@@ -78,14 +78,15 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
     const std::string name = app.get_name();
     if (auto status = parse_command_line(app, argc, argv)) return *status;
     try {
+        auto t0 = std::chrono::steady_clock::now();
+        preload_image_io();  // on a thread of its own, while the scene loads
+        RenderJob job;
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
         std::string why;
         if (!check_output_name(opt.output, why)) {
             std::cerr << name << ": error: " << why << "\n";
             return 1;
         }
-        auto t0 = std::chrono::steady_clock::now();
-        RenderJob job;
-        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
         job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
         job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
         const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);

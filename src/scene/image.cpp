@@ -1,24 +1,82 @@
 #include "sr/scene/image.h"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
+#include <cstdlib>
 #include <filesystem>
-#include <memory>
+#include <future>
+#include <mutex>
 
-#include <glm/common.hpp>
-#include <glm/exponential.hpp>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
-
+#include "../image_io/module.h"
 #include "sr/scene/error.h"
 
 namespace sr {
 namespace fs = std::filesystem;
 
 namespace {
+
+/// The loaded module, or the reason it could not be loaded.
+struct Loaded {
+    const image_io::Module* module = nullptr;
+    std::string error;
+};
+
+/// Where the module may be: $SR_IMAGE_IO_MODULE; beside the program (the build tree); in
+/// the library folder of an installed tree, relative to the program and absolute.
+std::vector<std::string> module_candidates() {
+    std::vector<std::string> paths;
+    if (const char* env = std::getenv("SR_IMAGE_IO_MODULE")) paths.emplace_back(env);
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        paths.push_back((exe.parent_path() / SR_IMAGE_IO_NAME).string());
+        paths.push_back((exe.parent_path() / SR_IMAGE_IO_RELATIVE / SR_IMAGE_IO_NAME).lexically_normal().string());
+    }
+    paths.emplace_back(SR_IMAGE_IO_INSTALLED);
+    return paths;
+}
+
+Loaded load_module() {
+    Loaded r;
+    for (const std::string& path : module_candidates()) {
+        if (!fs::exists(path)) continue;
+        void* handle = ::dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
+        if (!handle) {
+            r.error = ::dlerror();
+            return r;
+        }
+        using Entry = const image_io::Module* (*)();
+        auto entry = reinterpret_cast<Entry>(::dlsym(handle, image_io::kSymbol));
+        const image_io::Module* m = entry ? entry() : nullptr;
+        if (!m || m->version != image_io::kVersion) {
+            r.error = path + " is not this build's image module";
+            return r;
+        }
+        r.module = m;  // kept loaded for the life of the process
+        return r;
+    }
+    r.error = "the image module " SR_IMAGE_IO_NAME " is not beside the program nor in " SR_IMAGE_IO_INSTALLED;
+    return r;
+}
+
+std::mutex loader_mutex;
+std::shared_future<Loaded> loader;
+
+/// Starts loading the module once; `background` runs it on its own thread.
+std::shared_future<Loaded> start_loading(bool background) {
+    std::lock_guard<std::mutex> lock(loader_mutex);
+    if (!loader.valid())
+        loader = std::async(background ? std::launch::async : std::launch::deferred, load_module).share();
+    return loader;
+}
+
+const image_io::Module& module() {
+    const Loaded& l = start_loading(false).get();
+    if (!l.module) throw RuntimeFailure("cannot load the image reader and writer: " + l.error);
+    return *l.module;
+}
 
 std::string lower_extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
@@ -36,22 +94,22 @@ bool is_float_format(const std::string& ext) { return ext == ".exr" || ext == ".
 
 }  // namespace
 
+void preload_image_io() { start_loading(true); }
+
 bool check_output_name(const std::string& path, std::string& why) {
     std::string fmt = format_for(path);
     if (fmt.empty()) {
         why = "output '" + path + "' has no extension to choose a format by (.png, .exr, .img, ...)";
         return false;
     }
-    auto out = OIIO::ImageOutput::create(fmt);
-    if (!out) {
-        why = "unknown output format '." + fmt + "' for '" + path + "'";
-        OIIO::geterror();  // clear the global error
-        return false;
-    }
     fs::path parent = fs::path(path).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec)) {
         why = "output folder '" + parent.string() + "' does not exist";
+        return false;
+    }
+    if (!module().can_write(fmt)) {
+        why = "unknown output format '." + fmt + "' for '" + path + "'";
         return false;
     }
     return true;
@@ -61,30 +119,8 @@ void write_image(const std::string& path, const Image& img, const WriteOptions& 
     std::string why;
     if (!check_output_name(path, why)) throw RuntimeFailure(why);
     const std::string ext = lower_extension(path);
-    const bool mono = opt.mono || ext == ".pgm";
-    const bool float_out = is_float_format(ext);
-    const int channels = mono ? 1 : 3;
-
-    OIIO::ImageSpec spec(img.width, img.height, channels, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf buf(spec);
-    std::vector<float> row(static_cast<std::size_t>(img.width) * channels);
-    const bool encode = !float_out && opt.gamma != 1.0;
-    for (int y = 0; y < img.height; ++y) {
-        for (int x = 0; x < img.width; ++x) {
-            glm::vec3 c = glm::clamp(img.at(x, y), 0.0f, 1.0f);
-            if (encode) c = glm::pow(c, glm::vec3(static_cast<float>(1.0 / opt.gamma)));
-            if (mono) {
-                row[x] = std::clamp(luminance(c), 0.0f, 1.0f);
-            } else {
-                row[3 * x] = c.r;
-                row[3 * x + 1] = c.g;
-                row[3 * x + 2] = c.b;
-            }
-        }
-        buf.set_pixels(OIIO::ROI(0, img.width, y, y + 1), OIIO::TypeDesc::FLOAT, row.data());
-    }
-    for (const auto& [k, v] : opt.attributes) buf.specmod().attribute(k, v);
-    if (encode) buf.specmod().attribute("oiio:Gamma", static_cast<float>(opt.gamma));
+    WriteOptions o = opt;
+    o.mono = opt.mono || ext == ".pgm";
 
     // Temporary file beside the output, with the same extension so the format matches.
     fs::path target(path);
@@ -92,22 +128,25 @@ void write_image(const std::string& path, const Image& img, const WriteOptions& 
     tmp_name.append(target.stem().string()).append(".tmp").append(std::to_string(::getpid()));
     tmp_name.append(target.extension().string());
     const fs::path tmp = target.parent_path() / tmp_name;
-    const std::string fmt = format_for(path);
-    // 8-bit quantization: round(255 * I), as spec §3 states, done by OIIO's float->uint8 conversion.
-    bool ok = buf.write(tmp.string(), float_out ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, fmt);
-    if (!ok) {
-        std::string err = buf.geterror();
-        std::string global = OIIO::geterror();
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw RuntimeFailure("cannot write '" + path + "': " + (err.empty() ? global : err));
-    }
     std::error_code ec;
+    if (!module().write(tmp.string(), format_for(path), is_float_format(ext), img, o, why)) {
+        fs::remove(tmp, ec);
+        throw RuntimeFailure("cannot write '" + path + "': " + why);
+    }
     fs::rename(tmp, target, ec);
     if (ec) {
         fs::remove(tmp, ec);
         throw RuntimeFailure("cannot write '" + path + "': " + ec.message());
     }
+}
+
+Image read_image(const std::string& path, int* channels) {
+    Image img;
+    int n = 0;
+    std::string why;
+    if (!module().read(path, img, n, why)) throw RuntimeFailure("cannot read '" + path + "': " + why);
+    if (channels) *channels = n;
+    return img;
 }
 
 }  // namespace sr

@@ -1,1 +1,2 @@
 sr_test(mesh_import_test mesh_import_test.cpp)
+target_link_libraries(mesh_import_test PRIVATE srcompare)

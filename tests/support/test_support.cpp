@@ -10,8 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
-
 #include "sr/scene/library.h"
 #include "sr/scene/parser.h"
 
@@ -62,21 +60,7 @@ sr::Scene scene_from_text(const std::string& object_text) {
 
 sr::UserSettings user_from_text(const std::string& user_text) { return sr::parse_user_text(user_text, "user.txt"); }
 
-sr::Image read_image(const std::string& path, int* channels) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw std::runtime_error("cannot read image " + path + ": " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-        throw std::runtime_error("cannot read pixels of " + path);
-    sr::Image img(spec.width, spec.height);
-    for (int i = 0; i < spec.width * spec.height; ++i) {
-        const float* p = &data[static_cast<std::size_t>(i) * spec.nchannels];
-        img.pixels[i] = spec.nchannels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
-    }
-    if (channels) *channels = spec.nchannels;
-    return img;
-}
+sr::Image read_image(const std::string& path, int* channels) { return sr::read_image(path, channels); }
 
 bool file_exists(const std::string& path) { return fs::exists(path); }
 

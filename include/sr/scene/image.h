@@ -1,5 +1,5 @@
 #pragma once
-/// The linear float RGB image both renderers fill, and its one writer (OpenImageIO).
+/// The linear float RGB image both renderers fill, and its one reader and writer (OpenImageIO).
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +37,11 @@ struct WriteOptions {
     std::vector<std::pair<std::string, std::string>> attributes;
 };
 
+/// Starts loading the image reader and writer (OpenImageIO, a shared module) on a thread
+/// of its own, so that it is ready by the time the image is: call it as soon as an image
+/// will be written. Without it, the first call below loads it.
+void preload_image_io();
+
 /// Whether OUT names a format this writer can produce; a message says why not. Call it
 /// before rendering so that a bad name fails fast.
 bool check_output_name(const std::string& path, std::string& why);
@@ -45,6 +50,10 @@ bool check_output_name(const std::string& path, std::string& why);
 /// temporary file in the same folder renamed on success: a failure leaves `path` as it was.
 /// Throws RuntimeFailure on failure.
 void write_image(const std::string& path, const Image& img, const WriteOptions& opt);
+
+/// Reads an image file as linear floats (a grey file: three equal channels; extra channels
+/// dropped); `channels`, if given, gets the file's channel count. Throws RuntimeFailure.
+Image read_image(const std::string& path, int* channels = nullptr);
 
 /// Luminance of spec §4.
 inline float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
