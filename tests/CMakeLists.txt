@@ -12,7 +12,8 @@ target_compile_definitions(srtestsupport PUBLIC SR_BIN_DIR="${CMAKE_BINARY_DIR}/
 function(sr_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE srtestsupport GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # SR_FP_TRAP=1: a NaN or infinity made anywhere in a render stops the test (fp_flags.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT SR_FP_TRAP=1)
 endfunction()
 
 foreach(part scene softgra raca tools stiff mesh lint cli work crop)

@@ -187,10 +187,17 @@ private:
     bool convex_ = false;
 
     /// Whether every vertex lies on or behind every polygon's plane (within rounding):
-    /// then the scene is one convex solid. Checked only where it is cheap (≤ 10^8 pairs).
+    /// then the scene is one convex solid (or one flat sheet). Checked in O(vertices) when
+    /// every vertex lies in the first polygon's plane (a floor of any size), else only where
+    /// it is cheap (≤ 10^8 polygon-vertex pairs).
     static bool is_convex(const Scene& s, double radius) {
-        if (static_cast<double>(s.polygons.size()) * static_cast<double>(s.positions.size()) > 1e8) return false;
         const double tol = 1e-9 * radius;
+        auto first = std::find_if(s.polygons.begin(), s.polygons.end(), [](const Polygon& p) { return !p.degenerate(); });
+        if (first == s.polygons.end()) return true;
+        if (std::all_of(s.positions.begin(), s.positions.end(),
+                        [&](const glm::dvec3& v) { return std::abs(glm::dot(first->normal, v) - first->offset) <= tol; }))
+            return true;
+        if (static_cast<double>(s.polygons.size()) * static_cast<double>(s.positions.size()) > 1e8) return false;
         for (const Polygon& p : s.polygons) {
             if (p.degenerate()) continue;
             for (const glm::dvec3& v : s.positions)

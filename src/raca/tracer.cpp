@@ -22,8 +22,13 @@ struct Tracer::RaySpace {
                                                      : (std::abs(d.y) < std::abs(d.z) ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
         u = glm::normalize(glm::cross(d, a));
         v = glm::normalize(glm::cross(d, u));
-        inv_dir = 1.0 / d;
+        // A zero component has no inverse: its slab is tested by position (flat_axis).
+        for (int a = 0; a < 3; ++a) {
+            flat_axis[a] = d[a] == 0;
+            inv_dir[a] = flat_axis[a] ? 0.0 : 1.0 / d[a];
+        }
     }
+    bool flat_axis[3];  ///< the direction is parallel to this axis's slabs
 };
 
 namespace {
@@ -120,10 +125,12 @@ void Tracer::walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, Tra
         // Slab test; the far bound is widened by a few ulps so rounding never culls a hit.
         double t0 = 0, t1 = tmax;
         for (int a = 0; a < 3; ++a) {
+            if (rs.flat_axis[a]) {  // parallel to the slabs: inside them or a miss
+                if (o[a] < n.lo[a] || o[a] > n.hi[a]) t1 = -1;  // below t0 >= 0: culled
+                continue;
+            }
             double lo = (n.lo[a] - o[a]) * inv[a], hi = (n.hi[a] - o[a]) * inv[a];
             if (lo > hi) std::swap(lo, hi);
-            if (std::isnan(lo)) lo = -std::numeric_limits<double>::infinity();
-            if (std::isnan(hi)) hi = std::numeric_limits<double>::infinity();
             t0 = std::max(t0, lo);
             t1 = std::min(t1, hi * (1 + 4 * std::numeric_limits<double>::epsilon()));
         }

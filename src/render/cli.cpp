@@ -134,8 +134,13 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         }
         stats.set("threads", job.threads);
         auto t1 = std::chrono::steady_clock::now();
-        Image img = render(job, stats);
+        Image img;
+        const int fp = watch_fp([&] { img = render(job, stats); });
         auto t2 = std::chrono::steady_clock::now();
+        // Any NaN or infinity made anywhere in the render (docs/numerics.md).
+        stats.set("fp.invalid", (fp & FE_INVALID) ? 1 : 0);
+        stats.set("fp.divide_by_zero", (fp & FE_DIVBYZERO) ? 1 : 0);
+        stats.set("fp.overflow", (fp & FE_OVERFLOW) ? 1 : 0);
         stats.set_seconds("time.render", std::chrono::duration<double>(t2 - t1).count());
 
         WriteOptions w;

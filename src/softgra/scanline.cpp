@@ -118,7 +118,11 @@ public:
 
 private:
     glm::vec3 shade_point(const glm::dvec3& p, const glm::dvec3& n, const glm::vec3& color, ShadeCounts& c) const {
-        return illuminate(lighting_, p, n, glm::normalize(user_.eye - p), color, NoShadows{}, c);
+        // The eye on the point itself (a polygon through the eye, shaded flat at its centre):
+        // no direction to it, so the view is taken along the normal.
+        const glm::dvec3 to_eye = user_.eye - p;
+        const double len = glm::length(to_eye);
+        return illuminate(lighting_, p, n, len > 0 ? to_eye / len : n, color, NoShadows{}, c);
     }
 
     // Projection, culling, near clipping and edge set-up, in scene order.

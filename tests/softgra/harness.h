@@ -3,19 +3,34 @@
 /// through the same parser and flattening the programs use; and a few shared test scenes.
 #include <cstdint>
 
+#include <gtest/gtest.h>
+
 #include "reference.h"
+#include "sr/render/fp_flags.h"
 #include "sr/raca/raycast.h"
 #include "sr/softgra/scanline.h"
 #include "test_support.h"
 
 namespace ref {
 
+/// Runs a render and fails the test if it made a NaN or an infinity anywhere (not only in
+/// its output): floating-point exception flags, on every thread (sr/render/fp_flags.h).
+template <class Fn>
+sr::Image no_fp_exceptions(Fn&& render) {
+    sr::Image img;
+    const int fp = sr::watch_fp([&] { img = render(); });
+    if (fp != 0)
+        ADD_FAILURE() << "floating-point exceptions raised:" << ((fp & FE_INVALID) ? " invalid (NaN)" : "")
+                      << ((fp & FE_DIVBYZERO) ? " divide-by-zero" : "") << ((fp & FE_OVERFLOW) ? " overflow" : "");
+    return img;
+}
+
 /// softgra on mesh `m` seen with `s`; both mapped p -> p·scale + t first.
 inline sr::Image softgra(const Mesh& m, const Params& s, int w, int h, sr::softgra::Options o,
                          sr::softgra::Counts* counts = nullptr, dvec3 t = dvec3(0), double scale = 1) {
     const sr::Scene scene = srtest::scene_from_text(m.text(t, scale));
     const sr::UserSettings user = srtest::user_from_text(s.text(t, scale));
-    return sr::softgra::render(scene, user, w, h, o, counts);
+    return no_fp_exceptions([&] { return sr::softgra::render(scene, user, w, h, o, counts); });
 }
 
 inline sr::softgra::Options soft_opts(sr::softgra::Shading sh, int supersample = 1, int threads = 1) {
@@ -32,7 +47,7 @@ inline sr::Image raca(const Mesh& m, const Params& s, int w, int h, sr::raca::Op
                       std::vector<int>* depth_map = nullptr) {
     const sr::Scene scene = srtest::scene_from_text(m.text(t, scale));
     const sr::UserSettings user = srtest::user_from_text(s.text(t, scale));
-    return sr::raca::render(scene, user, w, h, o, counts, depth_map);
+    return no_fp_exceptions([&] { return sr::raca::render(scene, user, w, h, o, counts, depth_map); });
 }
 
 inline sr::raca::Options raca_opts(sr::raca::Antialias aa, bool shadows = true, int threads = 1,

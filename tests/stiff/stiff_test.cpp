@@ -346,3 +346,112 @@ TEST(Stiff, ExtremeGlossAndZeroArea) {
 }
 
 }  // namespace
+
+// ---- Scale: 1,000,000 polygons, and an 8000×8000 image ----------------------------------
+
+namespace big {
+
+/// A white floor y = 0 lit from straight above by one light; no specular term. At floor point
+/// P the model (spec §3) gives I = ambient + kd · (L − P)_y / |L − P|.
+Params floor_view(dvec3 eye, dvec3 look, double fov) {
+    Params s;
+    s.eye = eye;
+    s.look = look;
+    s.fov = fov;
+    s.lights = {{{0, 3000, 0}, 1.0}};
+    s.ambient = 0.2;
+    s.kd = 0.7;
+    s.ks = 0;
+    return s;
+}
+
+/// The model's value where the ray through image point (x, y) meets the floor, or -1 if
+/// it does not.
+double expected(const Params& s, const View& v, double x, double y) {
+    const dvec3 d = v.dir(x, y);
+    if (d.y >= 0) return -1;
+    const dvec3 p = s.eye + (-s.eye.y / d.y) * d;
+    const dvec3 l = s.lights[0].position - p;
+    return s.ambient + s.kd * l.y / glm::length(l);
+}
+
+/// Pixels whose centre value is further than `tol` from the model (every channel).
+int off_model(const sr::Image& img, const Params& s, double tol) {
+    const View v(s, img.width, img.height);
+    int bad = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const double e = expected(s, v, x + 0.5, y + 0.5);
+            const glm::vec3 p = img.at(x, y);
+            bad += std::abs(p.r - e) > tol || std::abs(p.g - e) > tol || std::abs(p.b - e) > tol;
+        }
+    return bad;
+}
+
+}  // namespace big
+
+// A 1000 × 1000 floor of unit squares: one row of 1000 squares sharing vertices, placed
+// 1000 times — 1,000,000 polygons after flattening. Every pixel must show the floor (a
+// crack anywhere between the million squares would show the black background) at the
+// model's value; both renderers, each mode that matters at this size.
+TEST(Stiff, MillionPolygons) {
+    std::string text = "define row\n";
+    for (int i = 0; i <= 1000; ++i) {
+        text.append("V").append(std::to_string(2 * i + 1)).append(" ").append(std::to_string(i - 500)).append(" 0 0;\n");
+        text.append("V").append(std::to_string(2 * i + 2)).append(" ").append(std::to_string(i - 500)).append(" 0 1;\n");
+    }
+    for (int i = 0; i < 1000; ++i)  // counter-clockwise seen from +y: facing up
+        text.append("P white V").append(std::to_string(2 * i + 1)).append(" V").append(std::to_string(2 * i + 2))
+            .append(" V").append(std::to_string(2 * i + 4)).append(" V").append(std::to_string(2 * i + 3)).append(";\n");
+    text += "defend;\ndefine floor\n";
+    for (int k = 0; k < 1000; ++k) text.append("call row translate 0 0 ").append(std::to_string(k - 500)).append(";\n");
+    text += "defend;\n";
+    const sr::Scene scene = srtest::scene_from_text(text);
+    ASSERT_EQ(scene.polygons.size(), 1000000u);
+    ASSERT_EQ(scene.degenerate_polygons, 0u);
+    // Looking down at 53° from 1000 units: the whole view is floor.
+    const Params s = big::floor_view({0, 800, 600}, {0, 0, 0}, 24);
+    const sr::UserSettings user = srtest::user_from_text(s.text());
+    const int w = 96, h = 72;
+    // Tolerance: 8-bit-free float images; flat and Gouraud shade at the square's centre or
+    // corners, at most 0.71 units from the pixel's point, where I changes by < 2e-4.
+    const double tol = 1e-3;
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        sr::softgra::Counts c;
+        const sr::Image img =
+            no_fp_exceptions([&] { return sr::softgra::render(scene, user, w, h, soft_opts(sh, 1, 2), &c); });
+        EXPECT_EQ(bad_pixels(img), 0);
+        EXPECT_EQ(big::off_model(img, s, tol), 0) << "softgra shading " << static_cast<int>(sh);
+        EXPECT_GT(c.culled_outside, 500000u);  // most of the floor is outside this view
+    }
+    for (Antialias aa : {Antialias::None, Antialias::Corners}) {
+        sr::raca::Counts c;
+        const sr::Image img = no_fp_exceptions([&] { return sr::raca::render(scene, user, w, h, raca_opts(aa, true, 2), &c); });
+        EXPECT_EQ(bad_pixels(img), 0);
+        // Corners: the mean of 4 corner values, within tol of the centre's on this smooth floor.
+        EXPECT_EQ(big::off_model(img, s, tol), 0) << "raca aa " << static_cast<int>(aa);
+        EXPECT_EQ(c.shadow_rays, 0u);  // a flat floor alone cannot shadow itself
+    }
+}
+
+// 8000 × 8000 pixels (64 M; 8001² corner rays): no overflow in any index or count, and the
+// image right at its centre, corners and edges.
+TEST(Stiff, Image8000By8000) {
+    Mesh m;
+    m.rect_y(rgb(255, 255, 255), -2000, -2000, 2000, 2000, 0);
+    const Params s = big::floor_view({0, 800, 600}, {0, 0, 0}, 24);
+    const int n = 8000;
+    const View v(s, n, n);
+    auto check = [&](const sr::Image& img, const char* what) {
+        ASSERT_EQ(img.width, n);
+        ASSERT_EQ(img.height, n);
+        EXPECT_EQ(bad_pixels(img), 0) << what;
+        for (int y : {0, 1, n / 2, n - 2, n - 1})
+            for (int x : {0, 1, n / 3, n / 2, n - 2, n - 1})
+                EXPECT_NEAR(img.at(x, y).g, big::expected(s, v, x + 0.5, y + 0.5), 1e-4) << what << " " << x << " " << y;
+    };
+    check(softgra(m, s, n, n, soft_opts(Shading::Phong, 1, 2)), "softgra phong");
+    sr::raca::Counts c;
+    check(raca(m, s, n, n, raca_opts(Antialias::Corners, true, 2), &c), "raca corners");
+    EXPECT_EQ(c.primary_rays, static_cast<std::uint64_t>(n + 1) * (n + 1));
+}

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "sr/render/fp_flags.h"
+
 namespace sr {
 
 /// The thread count to use for a `--threads` value (0: all cores).
@@ -24,8 +26,14 @@ void parallel_for(int count, int threads, Fn&& fn) {
     std::exception_ptr failure;
     std::mutex failure_mutex;
     auto work = [&](int worker) {
+        // This thread's floating-point flags are set aside, then what fn raised is collected.
+        const int before = std::fetestexcept(kFpWatched);
+        std::feclearexcept(kFpWatched);
         try {
             for (int i; (i = next.fetch_add(1)) < count;) fn(i, worker);
+            fp_raised_by_workers |= std::fetestexcept(kFpWatched);
+            std::feclearexcept(kFpWatched);
+            std::feraiseexcept(before);
         } catch (...) {
             std::lock_guard<std::mutex> lock(failure_mutex);
             if (!failure) failure = std::current_exception();
