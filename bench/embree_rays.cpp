@@ -131,7 +131,9 @@ int main(int argc, char** argv) {
         for (int x = 0; x < cw; ++x) rays[static_cast<std::size_t>(y) * cw + x] = cam.ray(x, y);
     std::vector<sr::raca::Hit> ours(nprimary);
     std::vector<std::int64_t> theirs(nprimary);
-    std::vector<sr::raca::TraceCounts> counts(static_cast<std::size_t>(threads));
+    // One cache line per worker's counters: adjacent counters would be falsely shared.
+    struct alignas(64) PaddedCounts : sr::raca::TraceCounts {};
+    std::vector<PaddedCounts> counts(static_cast<std::size_t>(threads));
     constexpr int kChunk = 256;  // rays per unit of parallel work (both engines)
     const int chunks = static_cast<int>((nprimary + kChunk - 1) / kChunk);
 

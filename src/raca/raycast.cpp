@@ -16,7 +16,7 @@ namespace sr::raca {
 
 namespace {
 
-struct Worker {
+struct alignas(64) Worker {  // a cache line of its own: no false sharing of the counters
     Counts counts;
     std::unordered_map<std::uint64_t, glm::vec3> cache;  // sub-pixel samples of one row
 };

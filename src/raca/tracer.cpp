@@ -51,10 +51,10 @@ Tracer::Tracer(const Scene& scene, Accel accel) : scene_(scene), accel_(accel) {
     if (accel_ == Accel::Bvh) build_bvh();
 }
 
-bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, TraceCounts& c) const {
+bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const {
     const Polygon& p = scene_.polygons[index];
     if (p.degenerate()) return false;
-    ++c.polygon_tests;
+    ++tests;
     const double denom = glm::dot(p.normal, rs.ray.direction);
     if (denom == 0) return false;  // parallel to the plane (edge-on): never hit
     const double tt = (p.offset - glm::dot(p.normal, rs.ray.origin)) / denom;
@@ -114,19 +114,24 @@ void Tracer::walk_spheres(const RaySpace& rs, double tmin, const double& tmax, V
 template <class Visit>
 void Tracer::walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, TraceCounts& c) const {
     if (bvh_.empty()) return;
-    std::uint32_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
     const glm::dvec3& o = rs.ray.origin;
     const glm::dvec3& inv = rs.inv_dir;
-    while (top > 0) {
-        const BvhNode& n = bvh_[stack[--top]];
-        ++c.box_tests;
-        // Slab test; the far bound is widened by a few ulps so rounding never culls a hit.
+    // Where the ray enters node n's box, or +inf if it misses it before tmax. The far slab
+    // bound is widened by a few ulps so rounding never culls a hit.
+    constexpr double kMiss = std::numeric_limits<double>::infinity();
+    // Counted here and added once at the end: a counter kept in memory through the loop
+    // costs a store per box.
+    struct Tally {
+        std::uint64_t boxes = 0;
+        TraceCounts& c;
+        ~Tally() { c.box_tests += boxes; }
+    } tally{0, c};
+    auto enter = [&](const BvhNode& n) {
+        ++tally.boxes;
         double t0 = 0, t1 = tmax;
         for (int a = 0; a < 3; ++a) {
             if (rs.flat_axis[a]) {  // parallel to the slabs: inside them or a miss
-                if (o[a] < n.lo[a] || o[a] > n.hi[a]) t1 = -1;  // below t0 >= 0: culled
+                if (o[a] < n.lo[a] || o[a] > n.hi[a]) return kMiss;
                 continue;
             }
             double lo = (n.lo[a] - o[a]) * inv[a], hi = (n.hi[a] - o[a]) * inv[a];
@@ -134,17 +139,41 @@ void Tracer::walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, Tra
             t0 = std::max(t0, lo);
             t1 = std::min(t1, hi * (1 + 4 * std::numeric_limits<double>::epsilon()));
         }
-        if (t0 > t1) continue;
+        return t0 <= t1 ? t0 : kMiss;
+    };
+    // Both children's boxes are tested at their parent: the nearer is entered at once, the
+    // farther waits on the stack with its entry t, dropped if a hit has come nearer since.
+    struct Pending {
+        std::uint32_t node;
+        double t;
+    } stack[128];
+    int top = 0;
+    if (enter(bvh_[0]) == kMiss) return;
+    std::uint32_t node = 0;
+    for (;;) {
+        const BvhNode& n = bvh_[node];
         if (n.count > 0) {
             for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
                 if (!visit(order_[i])) return;
         } else {
-            // Front to back along the split axis, so the nearest hit shrinks tmax early.
-            const std::uint32_t left = static_cast<std::uint32_t>(&n - bvh_.data()) + 1;
-            const bool flip = rs.ray.direction[n.axis] < 0;
-            stack[top++] = flip ? left : n.first;
-            stack[top++] = flip ? n.first : left;
+            const std::uint32_t left = node + 1, right = n.first;
+            const double tl = enter(bvh_[left]), tr = enter(bvh_[right]);
+            if (tl != kMiss && tr != kMiss) {
+                const bool left_first = tl <= tr;
+                stack[top++] = {left_first ? right : left, left_first ? tr : tl};
+                node = left_first ? left : right;
+                continue;
+            }
+            if (tl != kMiss || tr != kMiss) {
+                node = tl != kMiss ? left : right;
+                continue;
+            }
         }
+        do {  // the next waiting node still in front of the nearest hit
+            if (top == 0) return;
+            --top;
+        } while (stack[top].t > tmax);
+        node = stack[top].node;
     }
 }
 
@@ -152,9 +181,10 @@ Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
     RaySpace rs(ray);
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
+    std::uint64_t tests = 0;  // in a register; added to c once
     auto visit = [&](std::uint32_t i) {
         double t;
-        if (hit_polygon(rs, i, tmin, t, c)) {
+        if (hit_polygon(rs, i, tmin, t, tests)) {
             const double tol = 1e-9 * best.t;
             if (best.polygon < 0 || t < best.t - tol || (t <= best.t + tol && i < best.polygon)) {
                 best.t = t;
@@ -166,19 +196,22 @@ Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
     };
     if (accel_ == Accel::Spheres) walk_spheres(rs, tmin, tmax, visit, c);
     else walk_bvh(rs, tmax, visit, c);
+    c.polygon_tests += tests;
     return best;
 }
 
 bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const {
     RaySpace rs(ray);
     bool found = false;
+    std::uint64_t tests = 0;
     auto visit = [&](std::uint32_t i) {
         double t;
-        if (static_cast<std::int64_t>(i) != skip && hit_polygon(rs, i, tmin, t, c) && t < tmax) found = true;
+        if (static_cast<std::int64_t>(i) != skip && hit_polygon(rs, i, tmin, t, tests) && t < tmax) found = true;
         return !found;
     };
     if (accel_ == Accel::Spheres) walk_spheres(rs, tmin, tmax, visit, c);
     else walk_bvh(rs, tmax, visit, c);
+    c.polygon_tests += tests;
     return found;
 }
 

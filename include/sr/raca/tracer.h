@@ -47,7 +47,7 @@ public:
 
 private:
     struct RaySpace;  // the ray's frame for the watertight inside test
-    bool hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, TraceCounts& c) const;
+    bool hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const;
     template <class Visit>
     void walk_spheres(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
     template <class Visit>
