@@ -28,6 +28,7 @@ public:
         const Sphere& world = s.nodes[0].sphere;
         scene_size_ = world.radius + glm::length(world.center - u.eye);
         convex_ = is_convex(s, world.radius);
+        if (opt_.shadows && !convex_) find_unoccludable(world.radius);
     }
 
     /// The colour seen along the ray through image point (x, y).
@@ -54,6 +55,10 @@ public:
         const glm::dvec3 origin = point + offset * n;
         auto shadow = [&](std::size_t i, const glm::dvec3&) {
             const Light& light = lighting_.lights[i];
+            if (side > 0 && !unoccludable_.empty() && unoccludable_[i * scene_.nodes.size() + p.node]) {
+                ++c.shadow_rays_unoccludable;
+                return 1.0;
+            }
             ++c.shadow_rays;
             // The segment to the light, stopping just short of it (a light on a surface
             // is not shadowed by that surface).
@@ -124,6 +129,7 @@ public:
                 out->primary_rays += wr.counts.primary_rays;
                 out->shadow_rays += wr.counts.shadow_rays;
                 out->shadow_rays_blocked += wr.counts.shadow_rays_blocked;
+                out->shadow_rays_unoccludable += wr.counts.shadow_rays_unoccludable;
                 out->pixels_subdivided += wr.counts.pixels_subdivided;
                 out->trace.add(wr.counts.trace);
                 out->shade.add(wr.counts.shade);
@@ -131,6 +137,7 @@ public:
             out->shadow_rays_skipped = out->shade.evaluations * lighting_.lights.size() - out->shadow_rays;
             if (!opt_.shadows) out->shadow_rays_skipped = 0;
             out->convex_scene = convex_;
+            out->unoccludable_pairs = static_cast<std::uint64_t>(std::count(unoccludable_.begin(), unoccludable_.end(), 1));
         }
         return img;
     }
@@ -185,6 +192,134 @@ private:
     PixelWindow win_;
     double scene_size_;
     bool convex_ = false;
+    /// [light · nodes + node]: 1 where no polygon can lie between that light and a point on
+    /// that placed object's front side (empty: not computed).
+    std::vector<std::uint8_t> unoccludable_;
+
+    /// The convex hull of a light and a ball: where the segment from the light to any
+    /// point of the ball lies. Its distance to a point is worked out in the plane through
+    /// the light, the ball's centre and the point: the hull is the ball and the cone from
+    /// the light tangent to it.
+    struct Shadowed {
+        glm::dvec3 light, axis;  // axis: unit, from the light to the ball's centre
+        double d, r, tan_a = 0, x_t = 0, y_t = 0, slack;  // (x_t, y_t): the tangent point
+        glm::dvec3 centre;
+        Shadowed(const glm::dvec3& l, const Sphere& ball) : light(l), r(ball.radius), centre(ball.center) {
+            d = glm::length(centre - light);
+            axis = d > 0 ? (centre - light) / d : glm::dvec3(0.0);
+            if (d > r) {
+                const double l_t = std::sqrt(d * d - r * r);
+                x_t = l_t * l_t / d;
+                y_t = l_t * r / d;
+                tan_a = y_t / x_t;
+            }
+            slack = 1e-9 * (d + r);
+        }
+        double distance(const glm::dvec3& q) const {
+            const double to_ball = std::max(0.0, glm::length(q - centre) - r);
+            if (!(d > r)) return to_ball;  // the light within the ball: the hull is the ball
+            const glm::dvec3 lq = q - light;
+            const double x = glm::dot(lq, axis), y = glm::length(lq - x * axis);
+            if (x >= 0 && x <= x_t && y <= x * tan_a) return 0;  // inside the cone
+            // Else the nearest of the ball and the cone's side, the segment (0,0)-(x_t,y_t).
+            const double t = std::clamp((x * x_t + y * y_t) / (x_t * x_t + y_t * y_t), 0.0, 1.0);
+            return std::min(to_ball, std::hypot(x - t * x_t, y - t * y_t));
+        }
+    };
+
+    /// Whether the polygons [first, first + count) are one convex solid or flat sheet: every
+    /// corner on or behind every plane. Checked only where it is cheap (≤ 10^7 pairs).
+    bool polygons_convex(std::uint32_t first, std::uint32_t count, double tol) const {
+        std::vector<std::uint32_t> verts;
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            const Polygon& p = scene_.polygons[i];
+            verts.insert(verts.end(), scene_.corners.begin() + p.first, scene_.corners.begin() + p.first + p.count);
+        }
+        std::sort(verts.begin(), verts.end());
+        verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+        if (static_cast<double>(count) * static_cast<double>(verts.size()) > 1e7) return false;
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            const Polygon& p = scene_.polygons[i];
+            if (p.degenerate()) continue;
+            for (std::uint32_t v : verts)
+                if (glm::dot(p.normal, scene_.positions[v]) - p.offset > tol) return false;
+        }
+        return true;
+    }
+
+    /// For each light and each placed object whose own polygons are convex: whether any
+    /// other object could lie between the light and the object. A point P on the object's
+    /// front side, lit from in front of its polygon's plane, sees the light past its own
+    /// object (it is convex); and the segment from P to the light lies inside the convex
+    /// hull of the light and the object's sphere (Shadowed). If no other object's polygon
+    /// sphere meets that hull, no shadow ray from that object to that light
+    /// can be blocked. Objects are walked down the sphere tree (a subtree whose sphere misses
+    /// the hull is skipped; an object whose sphere meets it has its polygons' spheres
+    /// tested), with a budget of sphere tests so that it stays cheap.
+    void find_unoccludable(double radius) {
+        const std::vector<Node>& nodes = scene_.nodes;
+        const std::size_t nn = nodes.size(), nl = lighting_.lights.size();
+        if (nl == 0 || nn == 0) return;
+        std::vector<Sphere> own(nn);  // each node's own polygons
+        std::vector<int> convex(nn, 0);
+        std::unordered_map<std::uint32_t, bool> convex_object;  // convexity is affine-invariant: once per definition
+        for (std::size_t k = 0; k < nn; ++k) {
+            const Node& n = nodes[k];
+            if (n.polygon_count == 0) continue;
+            // About the corners' box centre, as far as the farthest corner: a ball's own size.
+            glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+            auto each_corner = [&](auto&& f) {
+                for (std::uint32_t i = n.first_polygon; i < n.first_polygon + n.polygon_count; ++i) {
+                    const Polygon& p = scene_.polygons[i];
+                    for (std::uint32_t c = 0; c < p.count; ++c) f(scene_.corner_position(p, c));
+                }
+            };
+            each_corner([&](const glm::dvec3& v) {
+                lo = glm::min(lo, v);
+                hi = glm::max(hi, v);
+            });
+            own[k].center = 0.5 * (lo + hi);
+            each_corner([&](const glm::dvec3& v) { own[k].radius = std::max(own[k].radius, glm::length(v - own[k].center)); });
+            own[k].radius *= 1 + 1e-12;  // the rounding of the lengths
+            auto it = convex_object.find(n.object);
+            if (it == convex_object.end())
+                it = convex_object.emplace(n.object, polygons_convex(n.first_polygon, n.polygon_count, 1e-9 * radius)).first;
+            convex[k] = it->second;
+        }
+        std::uint64_t budget = 50'000'000;  // sphere tests in all (some 0.1 s at most)
+        std::vector<std::uint8_t> result(nl * nn, 0);
+        std::vector<std::uint32_t> stack;
+        for (std::size_t li = 0; li < nl; ++li) {
+            const glm::dvec3 light = lighting_.lights[li].position;
+            for (std::size_t k = 0; k < nn; ++k) {
+                if (!convex[k]) continue;
+                const Shadowed hull(light, own[k]);
+                auto meets = [&](const Sphere& q) { return hull.distance(q.center) <= q.radius * (1 + 1e-9) + hull.slack; };
+                bool clear = true;
+                stack.assign(1, 0);
+                while (clear && !stack.empty()) {
+                    if (budget == 0) return;  // too costly here: cast every shadow ray
+                    --budget;
+                    const Node& n = nodes[stack.back()];
+                    const std::size_t j = stack.back();
+                    stack.pop_back();
+                    if (!meets(n.sphere)) continue;
+                    if (j != k && n.polygon_count > 0 && meets(own[j])) {
+                        // The paper's second level: the object's polygons' own spheres.
+                        for (std::uint32_t i = n.first_polygon; clear && i < n.first_polygon + n.polygon_count; ++i) {
+                            if (budget == 0) return;
+                            --budget;
+                            const Polygon& q = scene_.polygons[i];
+                            if (!q.degenerate() && meets(q.sphere)) clear = false;
+                        }
+                    }
+                    for (std::uint32_t c = 0; c < n.child_count; ++c) stack.push_back(n.first_child + c);
+                }
+                result[li * nn + k] = clear ? 1 : 0;
+            }
+        }
+        unoccludable_ = std::move(result);
+    }
 
     /// Whether every vertex lies on or behind every polygon's plane (within rounding):
     /// then the scene is one convex solid (or one flat sheet). Checked in O(vertices) when
@@ -220,6 +355,8 @@ void report(const Counts& c, std::uint64_t polygons, Stats& s) {
     s.set("raca.rays.shadow", c.shadow_rays);
     s.set("raca.rays.shadow_blocked", c.shadow_rays_blocked);
     s.set("raca.rays.shadow_skipped", c.shadow_rays_skipped);
+    s.set("raca.rays.shadow_unoccludable", c.shadow_rays_unoccludable);
+    s.set("raca.lights.unoccludable_objects", c.unoccludable_pairs);
     s.set("raca.pixels.subdivided", c.pixels_subdivided);
     s.set("raca.scene.convex", c.convex_scene ? 1 : 0);
     s.set("raca.tests.object_sphere", c.trace.object_sphere_tests);

@@ -51,6 +51,42 @@ TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
     EXPECT_GT(floor.shadow_rays, 0u);
 }
 
+// Two balls side by side, the light straight above one: neither ball can shadow the
+// other (each lies outside the other's cone to the light), and neither shadows itself (it is
+// convex), so no shadow ray is cast although the scene is not convex. A third, small ball
+// between the light and the first one puts it back in the cone: rays are cast there, and they
+// find the shadow.
+TEST(SkippedWork, NoShadowRaysFromObjectsNothingCanOcclude) {
+    srtest::RunResult ball = srtest::run_program("sphere", "1 12 24");
+    ASSERT_EQ(ball.status, 0);
+    const std::string two = ball.out + "define scene call sphere translate -3 0 0; call sphere translate 3 0 0; defend;\n";
+    const sr::UserSettings u = srtest::user_from_text("eye 0 2 10\nlook 0 0 0\nlight -3 10 0 1\n");
+    sr::raca::Options lit, unlit;
+    unlit.shadows = false;
+    sr::raca::Counts c;
+    const sr::Scene scene = srtest::scene_from_text(two);
+    const sr::Image img = sr::raca::render(scene, u, 48, 32, lit, &c);
+    EXPECT_FALSE(c.convex_scene);
+    EXPECT_EQ(c.unoccludable_pairs, 2u);
+    EXPECT_EQ(c.shadow_rays, 0u);
+    EXPECT_GT(c.shadow_rays_unoccludable, 100u);
+    EXPECT_LE(c.shadow_rays_unoccludable, c.shadow_rays_skipped);
+    const sr::Image plain = sr::raca::render(scene, u, 48, 32, unlit);
+    EXPECT_EQ(img.pixels, plain.pixels);  // nothing was in shadow to begin with
+
+    const std::string three = ball.out + "define scene call sphere translate -3 0 0; call sphere translate 3 0 0;"
+                                         " call sphere scale 0.5 translate -3 4 0; defend;\n";
+    const sr::Scene blocked_scene = srtest::scene_from_text(three);
+    const sr::Image shadowed = sr::raca::render(blocked_scene, u, 48, 32, lit, &c);
+    EXPECT_EQ(c.unoccludable_pairs, 2u);  // the right ball, and the small ball itself
+    EXPECT_GT(c.shadow_rays, 0u);
+    EXPECT_GT(c.shadow_rays_blocked, 0u);  // the left ball's top is in the small ball's shadow
+    const sr::Image unshadowed = sr::raca::render(blocked_scene, u, 48, 32, unlit);
+    int darker = 0;
+    for (std::size_t i = 0; i < shadowed.pixels.size(); ++i) darker += shadowed.pixels[i].g < unshadowed.pixels[i].g;
+    EXPECT_GT(darker, 5);
+}
+
 TEST(SkippedWork, TheInsideOfAConvexObjectIsStillShadowed) {
     srtest::RunResult ball = srtest::run_program("sphere", "1 12 24");
     ASSERT_EQ(ball.status, 0);

@@ -36,8 +36,10 @@ struct Counts {
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;          ///< cast
     std::uint64_t shadow_rays_blocked = 0;  ///< of those, that found an occluder
-    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface, or a convex scene
+    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface, a convex scene, or:
+    std::uint64_t shadow_rays_unoccludable = 0;  ///< of those, a convex object nothing else can shadow from that light
     bool convex_scene = false;              ///< the scene is one convex solid: nothing can shadow it
+    std::uint64_t unoccludable_pairs = 0;   ///< (light, placed object) pairs with no possible occluder
     std::uint64_t pixels_subdivided = 0;
     TraceCounts trace;
     ShadeCounts shade;
