@@ -149,6 +149,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         std::ostringstream secs;
         secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
         // How the image was made, readable with `oiiotool --info -v`.
+        const std::string scene_digest = hex64(scene_hash(job.input.scene));
         std::string crop;
         if (!opt.crop.empty())
             for (int v : opt.crop) crop.append(crop.empty() ? " --crop " : " ").append(std::to_string(v));
@@ -160,9 +161,9 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
                         {"sr:Renderer", name},
                         {"sr:Options", options},
                         {"sr:RenderSeconds", secs.str()},
-                        {"sr:SceneHash", hex64(scene_hash(job.input.scene))},
+                        {"sr:SceneHash", scene_digest},
                         {"sr:SettingsHash", hex64(settings_hash(job.input.user, options))}};
-        stats.set_text("hash.scene", hex64(scene_hash(job.input.scene)));
+        stats.set_text("hash.scene", scene_digest);
         write_image(opt.output, img, w);
         auto t3 = std::chrono::steady_clock::now();
         stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());

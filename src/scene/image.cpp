@@ -94,7 +94,15 @@ bool is_float_format(const std::string& ext) { return ext == ".exr" || ext == ".
 
 }  // namespace
 
-void preload_image_io() { start_loading(true); }
+void preload_image_io() {
+#ifndef __SANITIZE_ADDRESS__
+    start_loading(true);
+#else
+    // LeakSanitizer (GCC 12) misreads the dynamic TLS that a module loaded on another thread
+    // gives the main thread ("DTLS ... Tracer caught signal 11" at exit): under the
+    // sanitizers the module is loaded on first use, on the thread that uses it.
+#endif
+}
 
 bool check_output_name(const std::string& path, std::string& why) {
     std::string fmt = format_for(path);

@@ -1,7 +1,9 @@
 #include "sr/softgra/scanline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -27,7 +29,8 @@ struct Edge {
     int row0, row1;     ///< sample rows whose centres it crosses: [row0, row1)
     double y0, x0, dx;  ///< top vertex; dx/dy
     double iz0, diz;    ///< 1/depth, linear in screen space
-    glm::dvec3 a0, da;  ///< attribute (screen-space linear, as the paper interpolates)
+    glm::vec3 a0, da;   ///< attribute (screen-space linear, as the paper interpolates); float
+                        ///< is ample for an intensity or a normal and keeps edges small
 };
 
 /// A polygon ready for scanning.
@@ -48,14 +51,14 @@ struct SVtx {
 
 struct Crossing {
     double x, iz;
-    glm::dvec3 a;
+    glm::vec3 a;
 };
 
 /// Per-thread scratch: one sample row of depth, polygon and attribute, and a pixel row sum.
 struct Scratch {
     std::vector<double> iz;
     std::vector<std::int32_t> id;
-    std::vector<glm::dvec3> attr;
+    std::vector<glm::vec3> attr;
     std::vector<std::vector<std::int32_t>> history;  // wireframe: the previous rows' ids
     std::vector<glm::vec3> sum;
     std::vector<std::uint32_t> active;  // the active polygon list
@@ -138,6 +141,8 @@ private:
     // Chunks of polygons are prepared in parallel, then joined in chunk order, so the
     // result is the same for any thread count.
     void prepare(Counts& c) {
+        if (opt_.shading == Shading::Gouraud && !opt_.wireframe)
+            vertex_shade_ = std::make_unique<VertexShade[]>(scene_.positions.size());
         constexpr std::uint32_t kChunk = 8192;
         const std::uint32_t n = static_cast<std::uint32_t>(scene_.polygons.size());
         const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
@@ -163,6 +168,7 @@ private:
             part.clipped = {};
             part.sv = {};
         }
+        vertex_shade_.reset();
         // The paper's sort: by the polygon's top row (its maximum y), ties in scene order.
         std::sort(screen_.begin(), screen_.end(), [](const ScreenPolygon& a, const ScreenPolygon& b) {
             return a.top != b.top ? a.top < b.top : a.polygon < b.polygon;
@@ -212,19 +218,16 @@ private:
                 continue;
             }
             // Two-sided lighting: the side the eye sees decides which way normals turn.
-            const double facing = glm::dot(p.normal, user_.eye) - p.offset >= 0 ? 1.0 : -1.0;
+            const double facing = facing_of(p);
             ScreenPolygon sp{0, 0, 0, 0, chunk, pi, p.color, facing};
             if (opt_.wireframe) {
                 sp.flat = p.color;
             } else if (opt_.shading == Shading::Flat) {
                 sp.flat = shade_point(p.sphere.center, facing * p.normal, p.color, c.shade);
+            } else if (opt_.shading == Shading::Gouraud) {
+                for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = glm::dvec3(vertex_intensity(p, pi, k, facing, c.shade));
             } else {
-                for (std::uint32_t k = 0; k < p.count; ++k) {
-                    glm::dvec3 n = facing * scene_.corner_normal(p, k);
-                    in[k].attr = opt_.shading == Shading::Gouraud
-                                     ? glm::dvec3(shade_point(scene_.corner_position(p, k), n, p.color, c.shade))
-                                     : n;
-                }
+                for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = facing * scene_.corner_normal(p, k);
             }
             const std::vector<CamVertex>* poly = &in;
             if (any_behind) {
@@ -237,6 +240,33 @@ private:
                 ++c.drawn;
             }
         }
+    }
+
+    /// Which side of polygon p the eye sees: +1 the front, -1 the back.
+    double facing_of(const Polygon& p) const { return glm::dot(p.normal, user_.eye) - p.offset >= 0 ? 1.0 : -1.0; }
+
+    /// Gouraud: the intensity at corner k of polygon p (scene index pi). A vertex is shared
+    /// by several polygons, so it is shaded once and kept, for the polygons that agree with
+    /// the one that shaded it in colour and side; the others shade it themselves. Chunks
+    /// prepared in parallel may race to fill an entry: the first claims it, any other just
+    /// computes — the value is the same bits either way.
+    glm::vec3 vertex_intensity(const Polygon& p, std::uint32_t pi, std::uint32_t k, double facing, ShadeCounts& c) const {
+        const std::uint32_t v = scene_.corners[p.first + k];
+        const glm::dvec3& pos = scene_.positions[v];
+        if (scene_.normals[v] == glm::dvec3(0.0)) return shade_point(pos, facing * p.normal, p.color, c);
+        VertexShade& e = vertex_shade_[v];
+        if (e.state.load(std::memory_order_acquire) == 2) {
+            const Polygon& q = scene_.polygons[e.polygon];
+            if (q.color == p.color && facing_of(q) == facing) return e.value;
+        }
+        const glm::vec3 value = shade_point(pos, facing * scene_.normals[v], p.color, c);
+        std::uint8_t unclaimed = 0;
+        if (e.state.compare_exchange_strong(unclaimed, 1, std::memory_order_relaxed)) {
+            e.polygon = pi;
+            e.value = value;
+            e.state.store(2, std::memory_order_release);
+        }
+        return value;
     }
 
     // Sutherland–Hodgman against depth = near. The crossing point of an edge is computed
@@ -279,8 +309,8 @@ private:
             const int r1 = static_cast<int>(std::clamp(std::ceil(b->y - 0.5), 0.0, static_cast<double>(sh_)));
             if (r0 >= r1) continue;
             const double inv = 1.0 / (b->y - a->y);
-            edges.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, a->a,
-                              (b->a - a->a) * inv});
+            edges.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv,
+                              glm::vec3(a->a), glm::vec3((b->a - a->a) * inv)});
             top = std::min(top, r0);
             bottom = std::max(bottom, r1);
         }
@@ -357,7 +387,7 @@ private:
             const Edge& ed = edges[e];
             if (row < ed.row0 || row >= ed.row1) continue;
             const double t = yc - ed.y0;
-            sc.crossings.push_back({ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, ed.a0 + t * ed.da});
+            sc.crossings.push_back({ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, ed.a0 + static_cast<float>(t) * ed.da});
         }
         std::sort(sc.crossings.begin(), sc.crossings.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
         const bool interpolate = !opt_.wireframe && opt_.shading != Shading::Flat;
@@ -373,7 +403,7 @@ private:
             ++sc.counts.spans;
             const double inv = 1.0 / (r.x - l.x);
             const double diz = (r.iz - l.iz) * inv;
-            const glm::dvec3 da = (r.a - l.a) * inv;
+            const glm::vec3 da = (r.a - l.a) * static_cast<float>(inv);
             for (int c = c0; c < c1; ++c) {
                 const double t = (c + 0.5) - l.x;
                 const double iz = l.iz + t * diz;
@@ -383,7 +413,7 @@ private:
                 if (iz > cur + tol || (iz >= cur - tol && pid < sc.id[k])) {
                     sc.iz[k] = iz;
                     sc.id[k] = pid;
-                    if (interpolate) sc.attr[k] = l.a + t * da;
+                    if (interpolate) sc.attr[k] = l.a + static_cast<float>(t) * da;
                 }
             }
             sc.counts.samples_tested += static_cast<std::uint64_t>(c1 - c0);
@@ -407,8 +437,9 @@ private:
                         // The world point on this sample's ray at the interpolated depth.
                         Ray ray = cam_.ray((c + 0.5) / ss_, yc / ss_);
                         glm::dvec3 pos = ray.origin + ray.direction / sc.iz[k];
-                        double len = glm::length(sc.attr[k]);
-                        glm::dvec3 n = len > 0 ? sc.attr[k] / len : p.normal;
+                        const glm::dvec3 a(sc.attr[k]);
+                        const double len = glm::length(a);
+                        glm::dvec3 n = len > 0 ? a / len : p.normal;
                         color = shade_point(pos, n, p.color, sc.counts.shade);
                         ++sc.counts.samples_shaded;
                         break;
@@ -446,6 +477,12 @@ private:
     int sx0_ = 0, sx1_ = 0, sy0_ = 0;  // the window on the sample grid
     int cbase_ = 0;                    // the first sample column scanned
     double near_;
+    struct VertexShade {
+        std::atomic<std::uint8_t> state{0};  // 0 free, 1 being filled, 2 ready
+        std::uint32_t polygon = 0;           // the polygon that shaded it
+        glm::vec3 value{0.0f};
+    };
+    std::unique_ptr<VertexShade[]> vertex_shade_;  // Gouraud, during preparation
     std::vector<ScreenPolygon> screen_;
     std::vector<Prepared> parts_;  // the edges, chunk by chunk
     std::vector<std::vector<std::uint32_t>> buckets_;

@@ -21,11 +21,19 @@ inline std::atomic<int> fp_raised_by_workers{0};
 /// on the workers of any parallel_for inside it.
 /// With SR_FP_TRAP=1 in the environment the first one stops the program with SIGFPE
 /// instead (threads started inside inherit the trap), to find it in a debugger.
+/// The trap covers fn() only: the environment is restored after it, so code outside
+/// (OpenImageIO writing the image, the sanitizers' exit checks) runs as usual.
 template <class Fn>
 int watch_fp(Fn&& fn) {
+    std::fenv_t saved;
+    std::fegetenv(&saved);
     if (const char* trap = std::getenv("SR_FP_TRAP"); trap && trap[0] == '1') feenableexcept(kFpWatched);
     std::feclearexcept(kFpWatched);
     fp_raised_by_workers = 0;
+    struct Restore {
+        std::fenv_t& env;
+        ~Restore() { std::fesetenv(&env); }  // also when fn throws
+    } restore{saved};
     fn();
     return std::fetestexcept(kFpWatched) | fp_raised_by_workers.exchange(0);
 }
