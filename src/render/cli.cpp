@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -73,9 +74,36 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.positionals_at_end(false);
 }
 
+namespace {
+
+/// Runs this program again with glibc's malloc asked to back its large blocks with
+/// transparent huge pages (the `glibc.malloc.hugetlb=1` tunable, read only at start-up),
+/// unless the environment already says anything about it. A large scene's vertex, polygon
+/// and edge arrays are hundreds of MB: in 4 KiB pages, touching them costs a page fault
+/// each — a quarter of softgra's time on the 1M-polygon scene — and in 2 MiB pages 512×
+/// fewer. If the exec fails, nothing changes. `GLIBC_TUNABLES=glibc.malloc.hugetlb=0`
+/// turns it off. (Not under the sanitizers, whose allocator does not use glibc's.)
+void restart_with_huge_pages(char** argv) {
+#ifndef __SANITIZE_ADDRESS__
+    const char* current = std::getenv("GLIBC_TUNABLES");
+    std::string tunables = current ? current : "";
+    if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+    tunables.append(tunables.empty() ? "" : ":").append("glibc.malloc.hugetlb=1");
+    if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+    ::execv("/proc/self/exe", argv);
+    if (current) ::setenv("GLIBC_TUNABLES", current, 1);  // exec failed: carry on as we are
+    else ::unsetenv("GLIBC_TUNABLES");
+#else
+    (void)argv;
+#endif
+}
+
+}  // namespace
+
 int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
                  const std::function<std::string()>& settings) {
     const std::string name = app.get_name();
+    restart_with_huge_pages(argv);
     if (auto status = parse_command_line(app, argc, argv)) return *status;
     try {
         auto t0 = std::chrono::steady_clock::now();

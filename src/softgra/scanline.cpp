@@ -182,7 +182,9 @@ private:
         if (begin < end) {
             const Polygon& last = scene_.polygons[end - 1];
             out.screen.reserve(end - begin);
-            out.edges.reserve(last.first + last.count - scene_.polygons[begin].first + 2 * (end - begin));
+            // At most one edge per corner, plus one for each polygon the near plane clips
+            // (rare: those grow the vector). No more: reserved memory can become resident.
+            out.edges.reserve(last.first + last.count - scene_.polygons[begin].first);
         }
         std::vector<CamVertex>& in = out.in;
         std::vector<CamVertex>& clipped = out.clipped;
