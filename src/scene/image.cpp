@@ -104,6 +104,14 @@ void preload_image_io() {
 #endif
 }
 
+const std::vector<std::string>& formats_always_writable() {
+    // OpenImageIO's core plugins, in every build of it (tests/scene/image_test.cpp writes
+    // each): for these, checking an output name need not wait for the module.
+    static const std::vector<std::string> formats{"png", "pnm", "ppm", "pgm", "pbm", "tif", "tiff",
+                                                  "exr", "jpg", "jpeg", "hdr", "bmp", "tga"};
+    return formats;
+}
+
 bool check_output_name(const std::string& path, std::string& why) {
     std::string fmt = format_for(path);
     if (fmt.empty()) {
@@ -116,7 +124,8 @@ bool check_output_name(const std::string& path, std::string& why) {
         why = "output folder '" + parent.string() + "' does not exist";
         return false;
     }
-    if (!module().can_write(fmt)) {
+    const auto& known = formats_always_writable();
+    if (std::find(known.begin(), known.end(), fmt) == known.end() && !module().can_write(fmt)) {
         why = "unknown output format '." + fmt + "' for '" + path + "'";
         return false;
     }

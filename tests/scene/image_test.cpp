@@ -181,6 +181,22 @@ TEST(ImageWriter, TargetThatIsAFolderFailsCleanly) {
     EXPECT_EQ(srtest::read_text(dir.file("o.png/inside")), "x");
 }
 
+// The formats check_output_name accepts without asking OpenImageIO: each must really be
+// writable (and readable back at its size), or the list would let a run render for nothing.
+TEST(ImageWriter, FormatsKnownWithoutLoadingAreWritable) {
+    srtest::TempDir dir;
+    sr::Image img(3, 2, glm::vec3(0.25f, 0.5f, 0.75f));
+    for (const std::string& fmt : sr::formats_always_writable()) {
+        const std::string path = dir.file("a." + (fmt == "pnm" ? std::string("img") : fmt));
+        std::string why;
+        ASSERT_TRUE(sr::check_output_name(path, why)) << fmt << ": " << why;
+        ASSERT_NO_THROW(sr::write_image(path, img, {})) << fmt;
+        const sr::Image back = sr::read_image(path);
+        EXPECT_EQ(back.width, 3) << fmt;
+        EXPECT_EQ(back.height, 2) << fmt;
+    }
+}
+
 TEST(ImageWriter, CheckOutputName) {
     srtest::TempDir dir;
     std::string why;

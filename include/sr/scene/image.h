@@ -42,6 +42,10 @@ struct WriteOptions {
 /// will be written. Without it, the first call below loads it.
 void preload_image_io();
 
+/// Formats (lower-case extensions, "pnm" for `.img`) that every OpenImageIO build writes, so
+/// that checking such an output name does not wait for the image module to load.
+const std::vector<std::string>& formats_always_writable();
+
 /// Whether OUT names a format this writer can produce; a message says why not. Call it
 /// before rendering so that a bad name fails fast.
 bool check_output_name(const std::string& path, std::string& why);
