@@ -33,20 +33,29 @@ struct Edge {
                         ///< is ample for an intensity or a normal and keeps edges small
 };
 
-/// A polygon ready for scanning.
-struct ScreenPolygon {
-    int top, bottom;  ///< sample rows [top, bottom)
-    std::uint32_t first_edge, edge_count;  ///< in the edge list of its chunk
-    std::uint32_t chunk;                   ///< which chunk of preparation holds its edges
-    std::uint32_t polygon;  ///< index in the scene (tie rule: the lower index wins)
-    glm::vec3 flat;         ///< flat intensity, or the polygon's colour for wireframe
-    double facing;          ///< +1 if the eye sees the front, -1 the back
-};
-
 /// A corner on the sample grid: position, 1/depth, attribute.
 struct SVtx {
     double x, y, iz;
     glm::dvec3 a;
+};
+
+/// The projection of a scene vertex onto the sample grid, shared by its polygons.
+struct Projected {
+    double x, y, iz;
+};
+
+constexpr std::uint32_t kNoExtra = ~0u;
+
+/// A polygon ready for scanning. Its edges are made when it enters a band's active list,
+/// from its vertices' shared projections — or, if the near plane clipped it, from the
+/// clipped outline kept with its chunk — so no edge list of the whole scene is kept.
+struct ScreenPolygon {
+    int top, bottom;  ///< sample rows [top, bottom)
+    std::uint32_t polygon;      ///< index in the scene (tie rule: the lower index wins)
+    std::uint32_t extra;        ///< a clipped outline's first corner in extra_, or kNoExtra
+    std::uint32_t extra_count;  ///< and its corner count
+    glm::vec3 flat;             ///< flat intensity, or the polygon's colour for wireframe
+    float facing;               ///< +1 if the eye sees the front, -1 the back
 };
 
 struct Crossing {
@@ -61,7 +70,13 @@ struct Scratch {
     std::vector<glm::vec3> attr;
     std::vector<std::vector<std::int32_t>> history;  // wireframe: the previous rows' ids
     std::vector<glm::vec3> sum;
-    std::vector<std::uint32_t> active;  // the active polygon list
+    struct Active {
+        std::uint32_t polygon;             // in screen_
+        std::uint32_t first_edge, count;   // in edges
+    };
+    std::vector<Active> active;  // the active polygon list
+    std::vector<Edge> edges;     // the active polygons' edges (this band's)
+    std::vector<SVtx> sv;        // one polygon's corners while its edges are made
     std::vector<Crossing> crossings;    // the active edges of one polygon on this row
     Counts counts;
 };
@@ -132,30 +147,48 @@ private:
     /// What preparing one chunk of polygons produces, and its scratch space.
     struct Prepared {
         std::vector<ScreenPolygon> screen;
-        std::vector<Edge> edges;
+        std::vector<SVtx> extra;  // the outlines of the polygons the near plane clipped
         Counts counts;
         std::vector<CamVertex> in, clipped;
-        std::vector<SVtx> sv;
     };
 
     // Chunks of polygons are prepared in parallel, then joined in chunk order, so the
     // result is the same for any thread count.
     void prepare(Counts& c) {
-        if (opt_.shading == Shading::Gouraud && !opt_.wireframe)
+        const bool gouraud = opt_.shading == Shading::Gouraud && !opt_.wireframe;
+        if (gouraud) {
             vertex_shade_ = std::make_unique<VertexShade[]>(scene_.positions.size());
+            corner_intensity_.resize(scene_.corners.size());
+        }
+        // Every vertex projected once (those behind the near plane are never read).
+        const std::size_t nv = scene_.positions.size();
+        constexpr std::size_t kVertexChunk = 65536;
+        projected_.resize(nv);
+        parallel_for(static_cast<int>((nv + kVertexChunk - 1) / kVertexChunk), opt_.threads, [&](int k, int) {
+            for (std::size_t v = k * kVertexChunk; v < std::min(nv, (k + 1) * kVertexChunk); ++v) {
+                const glm::dvec3 q = cam_.to_camera(scene_.positions[v]);
+                if (!(q.z >= near_)) continue;
+                const glm::dvec2 sxy = cam_.to_image(q) * static_cast<double>(ss_);
+                projected_[v] = {sxy.x, sxy.y, 1.0 / q.z};
+            }
+        });
         constexpr std::uint32_t kChunk = 8192;
         const std::uint32_t n = static_cast<std::uint32_t>(scene_.polygons.size());
         const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
         parts_.resize(static_cast<std::size_t>(chunks));
         parallel_for(chunks, opt_.threads, [&](int k, int) {
-            prepare_range(k * kChunk, std::min(n, (k + 1) * kChunk), static_cast<std::uint32_t>(k), parts_[k]);
+            prepare_range(k * kChunk, std::min(n, (k + 1) * kChunk), parts_[k]);
         });
-        // The edges stay in their chunks (no copy); the polygons are joined in chunk order.
+        // The polygons and clipped outlines are joined in chunk order.
         std::size_t polys = 0;
         for (const Prepared& part : parts_) polys += part.screen.size();
         screen_.reserve(polys);
         c.polygons_in = n;
         for (Prepared& part : parts_) {
+            const std::uint32_t offset = static_cast<std::uint32_t>(extra_.size());
+            extra_.insert(extra_.end(), part.extra.begin(), part.extra.end());
+            for (ScreenPolygon& sp : part.screen)
+                if (sp.extra != kNoExtra) sp.extra += offset;
             screen_.insert(screen_.end(), part.screen.begin(), part.screen.end());
             c.culled_degenerate += part.counts.culled_degenerate;
             c.culled_behind += part.counts.culled_behind;
@@ -163,10 +196,7 @@ private:
             c.clipped += part.counts.clipped;
             c.drawn += part.counts.drawn;
             c.shade.add(part.counts.shade);
-            part.screen = {};
-            part.in = {};
-            part.clipped = {};
-            part.sv = {};
+            part = {};
         }
         vertex_shade_.reset();
         // The paper's sort: by the polygon's top row (its maximum y), ties in scene order.
@@ -175,17 +205,11 @@ private:
         });
     }
 
-    // Projection, culling, near clipping, vertex shading and edge set-up of polygons
-    // [begin, end), in scene order.
-    void prepare_range(std::uint32_t begin, std::uint32_t end, std::uint32_t chunk, Prepared& out) const {
+    // Culling, near clipping, vertex shading and the rows of polygons [begin, end), in
+    // scene order.
+    void prepare_range(std::uint32_t begin, std::uint32_t end, Prepared& out) {
         Counts& c = out.counts;
-        if (begin < end) {
-            const Polygon& last = scene_.polygons[end - 1];
-            out.screen.reserve(end - begin);
-            // At most one edge per corner, plus one for each polygon the near plane clips
-            // (rare: those grow the vector). No more: reserved memory can become resident.
-            out.edges.reserve(last.first + last.count - scene_.polygons[begin].first);
-        }
+        out.screen.reserve(end - begin);
         std::vector<CamVertex>& in = out.in;
         std::vector<CamVertex>& clipped = out.clipped;
         // The view is the window (plus the wireframe's margin to its left and above), as
@@ -221,51 +245,82 @@ private:
             }
             // Two-sided lighting: the side the eye sees decides which way normals turn.
             const double facing = facing_of(p);
-            ScreenPolygon sp{0, 0, 0, 0, chunk, pi, p.color, facing};
+            ScreenPolygon sp{0, 0, pi, kNoExtra, 0, p.color, static_cast<float>(facing)};
             if (opt_.wireframe) {
                 sp.flat = p.color;
             } else if (opt_.shading == Shading::Flat) {
                 sp.flat = shade_point(p.sphere.center, facing * p.normal, p.color, c.shade);
             } else if (opt_.shading == Shading::Gouraud) {
                 for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = glm::dvec3(vertex_intensity(p, pi, k, facing, c.shade));
-            } else {
+            } else if (any_behind) {  // Phong normals: read from the scene, but for clipping
                 for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = facing * scene_.corner_normal(p, k);
             }
-            const std::vector<CamVertex>* poly = &in;
+            double y_lo, y_hi;
             if (any_behind) {
                 clip_near(in, clipped);
-                poly = &clipped;
                 ++c.clipped;
+                sp.extra = static_cast<std::uint32_t>(out.extra.size());
+                sp.extra_count = static_cast<std::uint32_t>(clipped.size());
+                for (const CamVertex& v : clipped) {
+                    const glm::dvec2 sxy = cam_.to_image(v.cam) * static_cast<double>(ss_);
+                    out.extra.push_back({sxy.x, sxy.y, 1.0 / v.cam.z, v.attr});
+                }
+                y_lo = y_hi = out.extra[sp.extra].y;
+                for (std::uint32_t k = 1; k < sp.extra_count; ++k) {
+                    y_lo = std::min(y_lo, out.extra[sp.extra + k].y);
+                    y_hi = std::max(y_hi, out.extra[sp.extra + k].y);
+                }
+            } else {
+                y_lo = y_hi = projected_[scene_.corners[p.first]].y;
+                for (std::uint32_t k = 1; k < p.count; ++k) {
+                    y_lo = std::min(y_lo, projected_[scene_.corners[p.first + k]].y);
+                    y_hi = std::max(y_hi, projected_[scene_.corners[p.first + k]].y);
+                }
             }
-            if (add_edges(*poly, sp, out)) {
+            // Sample rows whose centre lies in [y_lo, y_hi): the rows its edges will cross.
+            sp.top = row_of(y_lo);
+            sp.bottom = row_of(y_hi);
+            if (sp.top < sp.bottom) {
                 out.screen.push_back(sp);
                 ++c.drawn;
+            } else if (sp.extra != kNoExtra) {
+                out.extra.resize(sp.extra);
             }
         }
     }
 
+    /// The first sample row whose centre is at or below y (the top-left fill rule), in [0, sh_].
+    int row_of(double y) const { return static_cast<int>(std::clamp(std::ceil(y - 0.5), 0.0, static_cast<double>(sh_))); }
+
     /// Which side of polygon p the eye sees: +1 the front, -1 the back.
     double facing_of(const Polygon& p) const { return glm::dot(p.normal, user_.eye) - p.offset >= 0 ? 1.0 : -1.0; }
 
-    /// Gouraud: the intensity at corner k of polygon p (scene index pi). A vertex is shared
+    /// Gouraud: the intensity at corner k of polygon p (scene index pi), also stored at that
+    /// corner in corner_intensity_. A vertex is shared
     /// by several polygons, so it is shaded once and kept, for the polygons that agree with
     /// the one that shaded it in colour and side; the others shade it themselves. Chunks
     /// prepared in parallel may race to fill an entry: the first claims it, any other just
     /// computes — the value is the same bits either way.
-    glm::vec3 vertex_intensity(const Polygon& p, std::uint32_t pi, std::uint32_t k, double facing, ShadeCounts& c) const {
+    glm::vec3 vertex_intensity(const Polygon& p, std::uint32_t pi, std::uint32_t k, double facing, ShadeCounts& c) {
         const std::uint32_t v = scene_.corners[p.first + k];
         const glm::dvec3& pos = scene_.positions[v];
-        if (scene_.normals[v] == glm::dvec3(0.0)) return shade_point(pos, facing * p.normal, p.color, c);
+        glm::vec3& mine = corner_intensity_[p.first + k];  // read by others only once published
+        if (scene_.normals[v] == glm::dvec3(0.0)) return mine = shade_point(pos, facing * p.normal, p.color, c);
         VertexShade& e = vertex_shade_[v];
         if (e.state.load(std::memory_order_acquire) == 2) {
             const Polygon& q = scene_.polygons[e.polygon];
-            if (q.color == p.color && facing_of(q) == facing) return e.value;
+            if (q.color == p.color && facing_of(q) == facing) {
+                // The value is kept at that polygon's corner on this vertex.
+                std::uint32_t j = 0;
+                while (scene_.corners[q.first + j] != v) ++j;
+                return mine = corner_intensity_[q.first + j];
+            }
         }
         const glm::vec3 value = shade_point(pos, facing * scene_.normals[v], p.color, c);
+        mine = value;
         std::uint8_t unclaimed = 0;
         if (e.state.compare_exchange_strong(unclaimed, 1, std::memory_order_relaxed)) {
             e.polygon = pi;
-            e.value = value;
             e.state.store(2, std::memory_order_release);
         }
         return value;
@@ -291,39 +346,38 @@ private:
         }
     }
 
-    bool add_edges(const std::vector<CamVertex>& poly, ScreenPolygon& sp, Prepared& out) const {
-        std::vector<SVtx>& sv = out.sv;
-        std::vector<Edge>& edges = out.edges;
+    /// Appends polygon sp's edges to `edges`; returns how many.
+    std::uint32_t make_edges(const ScreenPolygon& sp, std::vector<SVtx>& sv, std::vector<Edge>& edges) const {
         sv.clear();
-        for (const CamVertex& v : poly) {
-            glm::dvec2 s = cam_.to_image(v.cam) * static_cast<double>(ss_);
-            sv.push_back({s.x, s.y, 1.0 / v.cam.z, v.attr});
+        const Polygon& p = scene_.polygons[sp.polygon];
+        if (sp.extra != kNoExtra) {
+            const SVtx* first = extra_.data() + sp.extra;
+            sv.assign(first, first + sp.extra_count);
+        } else {
+            const bool gouraud = !opt_.wireframe && opt_.shading == Shading::Gouraud;
+            const bool phong = !opt_.wireframe && opt_.shading == Shading::Phong;
+            for (std::uint32_t k = 0; k < p.count; ++k) {
+                const Projected& q = projected_[scene_.corners[p.first + k]];
+                const glm::dvec3 a = gouraud ? glm::dvec3(corner_intensity_[p.first + k])
+                                     : phong ? static_cast<double>(sp.facing) * scene_.corner_normal(p, k)
+                                             : glm::dvec3(0.0);
+                sv.push_back({q.x, q.y, q.iz, a});
+            }
         }
-        sp.first_edge = static_cast<std::uint32_t>(edges.size());
-        int top = sh_, bottom = 0;
+        const std::size_t first_edge = edges.size();
         for (std::size_t i = 0; i < sv.size(); ++i) {
             const auto* a = &sv[i];
             const auto* b = &sv[(i + 1) % sv.size()];
             if (a->y == b->y) continue;  // horizontal: crosses no row centre
             if (a->y > b->y) std::swap(a, b);
             // Rows whose centre yc satisfies a.y <= yc < b.y: the top-left fill rule.
-            const int r0 = static_cast<int>(std::clamp(std::ceil(a->y - 0.5), 0.0, static_cast<double>(sh_)));
-            const int r1 = static_cast<int>(std::clamp(std::ceil(b->y - 0.5), 0.0, static_cast<double>(sh_)));
+            const int r0 = row_of(a->y), r1 = row_of(b->y);
             if (r0 >= r1) continue;
             const double inv = 1.0 / (b->y - a->y);
             edges.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv,
-                              glm::vec3(a->a), glm::vec3((b->a - a->a) * inv)});
-            top = std::min(top, r0);
-            bottom = std::max(bottom, r1);
+                             glm::vec3(a->a), glm::vec3((b->a - a->a) * inv)});
         }
-        sp.edge_count = static_cast<std::uint32_t>(edges.size()) - sp.first_edge;
-        sp.top = top;
-        sp.bottom = bottom;
-        if (sp.edge_count < 2 || top >= bottom) {
-            edges.resize(sp.first_edge);
-            return false;
-        }
-        return true;
+        return static_cast<std::uint32_t>(edges.size() - first_edge);
     }
 
     // Each band (kBandRows pixel rows of the window) lists the polygons that reach into
@@ -352,17 +406,23 @@ private:
         sc.attr.resize(cols);
         sc.sum.assign(static_cast<std::size_t>(win_.width()), glm::vec3(0.0f));
         sc.active.clear();
+        sc.edges.clear();
         if (opt_.wireframe) sc.history.assign(ss_, std::vector<std::int32_t>(cols, -1));
         const std::vector<std::uint32_t>& list = buckets_[band];
         std::size_t next = 0;
         for (int row = row_begin - pre; row < row_end; ++row) {
             ++sc.counts.sub_lines;
-            // Active polygon list: enter at the top row, leave after the bottom row.
-            while (next < list.size() && screen_[list[next]].top <= row) sc.active.push_back(list[next++]);
-            std::erase_if(sc.active, [&](std::uint32_t i) { return screen_[i].bottom <= row; });
+            // Active polygon list: enter at the top row (its edges are made then), leave
+            // after the bottom row.
+            while (next < list.size() && screen_[list[next]].top <= row) {
+                const std::uint32_t i = list[next++];
+                const std::uint32_t first = static_cast<std::uint32_t>(sc.edges.size());
+                sc.active.push_back({i, first, make_edges(screen_[i], sc.sv, sc.edges)});
+            }
+            std::erase_if(sc.active, [&](const Scratch::Active& a) { return screen_[a.polygon].bottom <= row; });
             std::fill(sc.iz.begin(), sc.iz.end(), 0.0);  // 1/depth 0: infinitely far
             std::fill(sc.id.begin(), sc.id.end(), -1);
-            for (std::uint32_t i : sc.active) fill_spans(screen_[i], row, sc);
+            for (const Scratch::Active& a : sc.active) fill_spans(screen_[a.polygon], sc.edges.data() + a.first_edge, a.count, row, sc);
             if (opt_.wireframe) {
                 if (row >= row_begin) resolve_wireframe(row, sc);
                 std::rotate(sc.history.rbegin(), sc.history.rbegin() + 1, sc.history.rend());
@@ -381,11 +441,10 @@ private:
 
     // The active edges of one polygon on this row, paired left to right into spans
     // (even–odd, so concave polygons and notches are right).
-    void fill_spans(const ScreenPolygon& sp, int row, Scratch& sc) const {
+    void fill_spans(const ScreenPolygon& sp, const Edge* edges, std::uint32_t count, int row, Scratch& sc) const {
         const double yc = row + 0.5;
         sc.crossings.clear();
-        const Edge* edges = parts_[sp.chunk].edges.data() + sp.first_edge;
-        for (std::uint32_t e = 0; e < sp.edge_count; ++e) {
+        for (std::uint32_t e = 0; e < count; ++e) {
             const Edge& ed = edges[e];
             if (row < ed.row0 || row >= ed.row1) continue;
             const double t = yc - ed.y0;
@@ -481,12 +540,14 @@ private:
     double near_;
     struct VertexShade {
         std::atomic<std::uint8_t> state{0};  // 0 free, 1 being filled, 2 ready
-        std::uint32_t polygon = 0;           // the polygon that shaded it
-        glm::vec3 value{0.0f};
+        std::uint32_t polygon = 0;           // the polygon that shaded it (its corner holds the value)
     };
     std::unique_ptr<VertexShade[]> vertex_shade_;  // Gouraud, during preparation
     std::vector<ScreenPolygon> screen_;
-    std::vector<Prepared> parts_;  // the edges, chunk by chunk
+    std::vector<Prepared> parts_;          // during preparation, chunk by chunk
+    std::vector<SVtx> extra_;              // the outlines of the polygons the near plane clipped
+    std::vector<Projected> projected_;     // per scene vertex
+    std::vector<glm::vec3> corner_intensity_;  // Gouraud: per scene corner
     std::vector<std::vector<std::uint32_t>> buckets_;
     std::vector<std::uint32_t> index_of_;  // scene polygon -> its entry in screen_
 };
