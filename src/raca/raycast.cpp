@@ -27,7 +27,9 @@ public:
         : scene_(s), user_(u), opt_(o), cam_(u, w, h), lighting_(u), tracer_(s, o.accel), win_(o.window.or_whole(w, h)) {
         const Sphere& world = s.nodes[0].sphere;
         scene_size_ = world.radius + glm::length(world.center - u.eye);
-        convex_ = is_convex(s, world.radius);
+        // The whole scene one convex solid (or flat): nothing in it can shadow its outside.
+        convex_ = convex(0, static_cast<std::uint32_t>(s.polygons.size()), s.positions.size(),
+                         [&](std::size_t i) -> const glm::dvec3& { return s.positions[i]; }, 1e-9 * world.radius, 1e8);
         if (opt_.shadows && !convex_) find_unoccludable(world.radius);
     }
 
@@ -227,8 +229,30 @@ private:
         }
     };
 
-    /// Whether the polygons [first, first + count) are one convex solid or flat sheet: every
-    /// corner on or behind every plane. Checked only where it is cheap (≤ 10^7 pairs).
+    /// Whether polygons [first, first + count) are one convex solid or flat sheet: every one
+    /// of `n` vertices (`vertex(i)`: their corners) on or behind every polygon's plane,
+    /// within `tol`. Checked in O(vertices) when every vertex lies in the first polygon's
+    /// plane (a floor of any size), else only where it is cheap (polygons × vertices ≤
+    /// max_pairs).
+    template <class Vertex>
+    bool convex(std::uint32_t first, std::uint32_t count, std::size_t n, Vertex&& vertex, double tol,
+                double max_pairs) const {
+        const auto begin = scene_.polygons.begin() + first, end = begin + count;
+        const auto plane = std::find_if(begin, end, [](const Polygon& p) { return !p.degenerate(); });
+        if (plane == end) return true;
+        bool flat = true;
+        for (std::size_t i = 0; i < n && flat; ++i) flat = std::abs(glm::dot(plane->normal, vertex(i)) - plane->offset) <= tol;
+        if (flat) return true;
+        if (static_cast<double>(count) * static_cast<double>(n) > max_pairs) return false;
+        for (auto p = begin; p != end; ++p) {
+            if (p->degenerate()) continue;
+            for (std::size_t i = 0; i < n; ++i)
+                if (glm::dot(p->normal, vertex(i)) - p->offset > tol) return false;
+        }
+        return true;
+    }
+
+    /// convex() of one placed object's own polygons, over their distinct vertices.
     bool polygons_convex(std::uint32_t first, std::uint32_t count, double tol) const {
         std::vector<std::uint32_t> verts;
         for (std::uint32_t i = first; i < first + count; ++i) {
@@ -237,14 +261,8 @@ private:
         }
         std::sort(verts.begin(), verts.end());
         verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-        if (static_cast<double>(count) * static_cast<double>(verts.size()) > 1e7) return false;
-        for (std::uint32_t i = first; i < first + count; ++i) {
-            const Polygon& p = scene_.polygons[i];
-            if (p.degenerate()) continue;
-            for (std::uint32_t v : verts)
-                if (glm::dot(p.normal, scene_.positions[v]) - p.offset > tol) return false;
-        }
-        return true;
+        return convex(first, count, verts.size(), [&](std::size_t i) -> const glm::dvec3& { return scene_.positions[verts[i]]; },
+                      tol, 1e7);
     }
 
     /// For each light and each placed object whose own polygons are convex: whether any
@@ -319,26 +337,6 @@ private:
             }
         }
         unoccludable_ = std::move(result);
-    }
-
-    /// Whether every vertex lies on or behind every polygon's plane (within rounding):
-    /// then the scene is one convex solid (or one flat sheet). Checked in O(vertices) when
-    /// every vertex lies in the first polygon's plane (a floor of any size), else only where
-    /// it is cheap (≤ 10^8 polygon-vertex pairs).
-    static bool is_convex(const Scene& s, double radius) {
-        const double tol = 1e-9 * radius;
-        auto first = std::find_if(s.polygons.begin(), s.polygons.end(), [](const Polygon& p) { return !p.degenerate(); });
-        if (first == s.polygons.end()) return true;
-        if (std::all_of(s.positions.begin(), s.positions.end(),
-                        [&](const glm::dvec3& v) { return std::abs(glm::dot(first->normal, v) - first->offset) <= tol; }))
-            return true;
-        if (static_cast<double>(s.polygons.size()) * static_cast<double>(s.positions.size()) > 1e8) return false;
-        for (const Polygon& p : s.polygons) {
-            if (p.degenerate()) continue;
-            for (const glm::dvec3& v : s.positions)
-                if (glm::dot(p.normal, v) - p.offset > tol) return false;
-        }
-        return true;
     }
 };
 
