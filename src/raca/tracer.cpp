@@ -340,7 +340,6 @@ std::uint32_t Tracer::build_node(std::uint32_t begin, std::uint32_t end, int dep
     const std::uint32_t right = build_node(mid, end, depth + 1);
     bvh_[index].first = right;
     bvh_[index].count = 0;
-    bvh_[index].axis = static_cast<std::uint16_t>(axis);
     return index;
 }
 

@@ -48,7 +48,7 @@ constexpr std::uint32_t kNoExtra = ~0u;
 
 /// A polygon ready for scanning. Its edges are made when it enters a band's active list,
 /// from its vertices' shared projections — or, if the near plane clipped it, from the
-/// clipped outline kept with its chunk — so no edge list of the whole scene is kept.
+/// clipped outline kept for it (Renderer::extra_) — so no edge list of the whole scene is kept.
 struct ScreenPolygon {
     int top, bottom;  ///< sample rows [top, bottom)
     std::uint32_t polygon;      ///< index in the scene (tie rule: the lower index wins)

@@ -59,7 +59,6 @@ private:
         glm::dvec3 lo, hi;
         std::uint32_t first;  ///< leaf: first index in order_; inner: right child (left is next)
         std::uint16_t count;  ///< leaf: polygon count; inner: 0
-        std::uint16_t axis;   ///< inner: the split axis, for front-to-back order
     };
     const Scene& scene_;
     Accel accel_;
