@@ -133,12 +133,12 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         // rendered, and a full image whose sides the sample grid can address.
         const std::uint64_t pixels = static_cast<std::uint64_t>(job.window.width()) * job.window.height();
         constexpr int kMaxSide = 1 << 20;
-        if (job.width > kMaxSide || job.height > kMaxSide || pixels > (std::uint64_t(1) << 31) ||
-            pixels * 48 > physical_memory()) {
-            std::string what = "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") +
+        const bool too_wide = job.width > kMaxSide || job.height > kMaxSide;
+        if (too_wide || pixels > (std::uint64_t(1) << 31) || pixels * 48 > physical_memory()) {
+            const std::string what =
+                too_wide ? "image size " + size_text + " exceeds " + std::to_string(kMaxSide) + " pixels a side"
+                         : "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") +
                                " is too large for this machine's memory";
-            if (job.width > kMaxSide || job.height > kMaxSide)
-                what = "image size " + size_text + " exceeds " + std::to_string(kMaxSide) + " pixels a side";
             if (opt.size.empty() && opt.crop.empty()) throw InputError(job.input.user.size_loc, what);
             std::cerr << name << ": error: " << what << "\n";
             return 2;
