@@ -5,10 +5,15 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <iostream>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "sr/scene/error.h"
+#include "sr/scene/load.h"
 #include "sr/scene/scene.h"
 
 namespace bench {
@@ -33,6 +38,16 @@ inline double median_time(int runs, const std::function<void()>& fn) {
         t.push_back(now_seconds() - t0);
     }
     return median(t);
+}
+
+/// The scene and user file, or nothing after printing the input error (exit status 2).
+inline std::optional<sr::SceneInput> load(const std::string& scene, const std::string& user) {
+    try {
+        return sr::load_scene(scene, user, sr::Limits{});
+    } catch (const sr::InputError& e) {
+        std::cerr << e.report() << "\n";
+        return std::nullopt;
+    }
 }
 
 /// One fan triangle of a scene polygon (corner k of polygon p is scene.corners[p.first + k]).

@@ -73,13 +73,9 @@ int main(int argc, char** argv) {
     app.add_option("--table", table, "Append a markdown table row to this file");
     CLI11_PARSE(app, argc, argv);
 
-    sr::SceneInput in;
-    try {
-        in = sr::load_scene(obj, user_path, sr::Limits{});
-    } catch (const sr::InputError& e) {
-        std::cerr << e.report() << "\n";
-        return 2;
-    }
+    const std::optional<sr::SceneInput> loaded = bench::load(obj, user_path);
+    if (!loaded) return 2;
+    const sr::SceneInput& in = *loaded;
     const sr::Scene& scene = in.scene;
     const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
     const sr::Camera cam(in.user, w, h);

@@ -129,13 +129,9 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
 
-    sr::SceneInput in;
-    try {
-        in = sr::load_scene(obj, user_path, sr::Limits{});
-    } catch (const sr::InputError& e) {
-        std::cerr << e.report() << "\n";
-        return 2;
-    }
+    const std::optional<sr::SceneInput> loaded = bench::load(obj, user_path);
+    if (!loaded) return 2;
+    const sr::SceneInput& in = *loaded;
     const sr::Scene& scene = in.scene;
     const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
 
