@@ -13,10 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SR_BUILD_TESTS "Build the test suite" ON)
 
-# -ffp-contract=off: no fused multiply-adds behind our back, so that an expression
-# evaluated for two neighbouring polygons rounds the same way (watertight edges) and
-# images are bit-identical across compilers' contraction choices.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+add_compile_options(-Wall -Wextra -Wpedantic)
 if(SR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -30,46 +27,44 @@ find_package(PkgConfig REQUIRED)
 # OpenImageIO's own CMake package is broken on Debian 12 (it names /usr/include/opencv4).
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# The scene library: lexer, parser, object library, flattening, user file, camera,
-# illumination, image output.
-add_library(srscene
-  src/scene/error.cpp
-  src/scene/lexer.cpp
-  src/scene/parser.cpp
-  src/scene/library.cpp
-  src/scene/flatten.cpp
-  src/scene/user_file.cpp
-  src/scene/camera.cpp
-  src/scene/image.cpp
-  src/scene/load.cpp
-  src/scene/interpolate.cpp
-  src/scene/mesh_import.cpp
-  src/scene/hash.cpp
-  src/render/stats.cpp
-  src/render/progress.cpp)
-target_include_directories(srscene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(srscene PUBLIC glm::glm Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
-target_compile_definitions(srscene PUBLIC SR_VERSION="${PROJECT_VERSION}")
+# The libraries, by layer; each uses only those above it in this list (docs/architecture.md,
+# and tests/layers_test.sh checks the #include lines):
+#   srutil      errors, images, limits, memory, statistics, progress, threads, FP flags
+#   srfile      the file layer: lexer, parser, object library, user file, mesh import
+#   srgeometry  the geometry layer: flattened scene, camera, illumination
+#   srsoftgra, srraca  the two renderers
+#   srapp, srcompare, srcli, srtools  the application layer: loading, image files, command lines
+add_library(srutil
+  src/util/error.cpp
+  src/util/memory.cpp
+  src/util/stats.cpp
+  src/util/progress.cpp)
+target_include_directories(srutil PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(srutil PUBLIC glm::glm Threads::Threads)
+target_compile_definitions(srutil PUBLIC SR_VERSION="${PROJECT_VERSION}")
+# -ffp-contract=off: no fused multiply-adds behind our back, so that an expression
+# evaluated for two neighbouring polygons rounds the same way (watertight edges) and
+# images are bit-identical across compilers' contraction choices. PUBLIC, so that code
+# compiled against the installed headers (the inline camera and illumination functions)
+# gets it too.
+target_compile_options(srutil PUBLIC -ffp-contract=off)
 
-# Image files are read and written by a module loaded at run time (src/image_io/module.h):
-# OpenImageIO's ~260 shared libraries cost a program ~0.35 s of CPU to load, which a
-# program that fails on its input, or a test that writes no image, should not pay.
-add_library(sr_image_io MODULE src/image_io/module.cpp)
-target_link_libraries(sr_image_io PRIVATE glm::glm PkgConfig::OIIO)
-target_include_directories(sr_image_io PRIVATE ${PROJECT_SOURCE_DIR}/include)
-set_target_properties(sr_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
-                                             CXX_VISIBILITY_PRESET hidden)
-set(SR_IMAGE_IO_DIR ${CMAKE_INSTALL_LIBDIR}/softgra_raca)
-file(RELATIVE_PATH SR_IMAGE_IO_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR})
-set_source_files_properties(src/scene/image.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
-add_dependencies(srscene sr_image_io)
+add_library(srfile
+  src/file/lexer.cpp
+  src/file/parser.cpp
+  src/file/library.cpp
+  src/file/user_file.cpp
+  src/file/mesh_import.cpp
+  src/file/read_objects.cpp)
+target_link_libraries(srfile PUBLIC srutil)
 
-# Image differences (RMSE, PSNR, heat maps) through OpenImageIO's ImageBufAlgo, for the
-# comparison and accuracy programs and the tests.
-add_library(srcompare src/scene/image_compare.cpp)
-target_link_libraries(srcompare PUBLIC srscene PRIVATE PkgConfig::OIIO)
+add_library(srgeometry
+  src/geometry/flatten.cpp
+  src/geometry/camera.cpp
+  src/geometry/interpolate.cpp
+  src/geometry/hash.cpp)
+target_link_libraries(srgeometry PUBLIC srfile)
 
 # Optional: Assimp lets both renderers (and the import tool) read Wavefront OBJ, PLY, STL.
 option(SR_WITH_ASSIMP "Read other mesh formats through Assimp, when it is installed" ON)
@@ -77,8 +72,8 @@ if(SR_WITH_ASSIMP)
   find_package(assimp CONFIG QUIET)
 endif()
 if(SR_WITH_ASSIMP AND assimp_FOUND)
-  target_link_libraries(srscene PRIVATE assimp::assimp)
-  target_compile_definitions(srscene PRIVATE SR_HAVE_ASSIMP)
+  target_link_libraries(srfile PRIVATE assimp::assimp)
+  target_compile_definitions(srfile PRIVATE SR_HAVE_ASSIMP)
   message(STATUS "mesh import: Assimp ${assimp_VERSION}")
   set(SR_HAVE_ASSIMP TRUE)
 else()
@@ -87,36 +82,63 @@ else()
 endif()
 
 add_library(srsoftgra src/softgra/scanline.cpp)
-target_link_libraries(srsoftgra PUBLIC srscene)
+target_link_libraries(srsoftgra PUBLIC srgeometry)
 add_library(srraca src/raca/tracer.cpp src/raca/raycast.cpp)
-target_link_libraries(srraca PUBLIC srscene)
+target_link_libraries(srraca PUBLIC srgeometry)
 
-add_library(srcli src/render/cli.cpp)
-target_link_libraries(srcli PUBLIC srscene CLI11::CLI11)
+# The application layer. Image files are read and written by a module loaded at run time
+# (src/image_io/module.h): OpenImageIO's ~260 shared libraries cost a program ~0.35 s of
+# CPU to load, which a program that fails on its input, or a test that writes no image,
+# should not pay.
+add_library(sr_image_io MODULE src/image_io/module.cpp)
+target_link_libraries(sr_image_io PRIVATE glm::glm PkgConfig::OIIO)
+target_include_directories(sr_image_io PRIVATE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(sr_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                                             CXX_VISIBILITY_PRESET hidden)
+set(SR_IMAGE_IO_DIR ${CMAKE_INSTALL_LIBDIR}/softgra_raca)
+file(RELATIVE_PATH SR_IMAGE_IO_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR})
+set_source_files_properties(src/app/image_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
 
-add_executable(softgra src/softgra/main.cpp)
+# Loading both files of a scene, image files (through the module).
+add_library(srapp src/app/load.cpp src/app/image_file.cpp)
+target_link_libraries(srapp PUBLIC srgeometry PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(srapp sr_image_io)
+
+# Image differences (RMSE, PSNR, heat maps) through OpenImageIO's ImageBufAlgo, for the
+# comparison and accuracy programs and the tests.
+add_library(srcompare src/app/image_compare.cpp)
+target_link_libraries(srcompare PUBLIC srapp PRIVATE PkgConfig::OIIO)
+
+# The renderers' shared command line (CLI11; its header is not installed).
+add_library(srcli src/app/cli.cpp)
+target_link_libraries(srcli PUBLIC srapp CLI11::CLI11)
+
+add_executable(softgra src/cmd/softgra.cpp)
 target_link_libraries(softgra PRIVATE srsoftgra srcli)
-add_executable(raca src/raca/main.cpp)
+add_executable(raca src/cmd/raca.cpp)
 target_link_libraries(raca PRIVATE srraca srcli)
 
-add_executable(compare-renderers src/compare/main.cpp)
+add_executable(compare-renderers src/cmd/compare_renderers.cpp)
 target_link_libraries(compare-renderers PRIVATE srsoftgra srraca srcompare CLI11::CLI11)
 
 add_subdirectory(src/tools)
 add_subdirectory(bench)
 
-add_executable(import src/import/main.cpp)
+add_executable(import src/cmd/import.cpp)
 target_link_libraries(import PRIVATE srtools)
 add_executable(lint src/lint/main.cpp src/lint/checks.cpp)
-target_link_libraries(lint PRIVATE srscene CLI11::CLI11)
+target_link_libraries(lint PRIVATE srgeometry srapp CLI11::CLI11)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
-# (find_package(softgra_raca) gives softgra_raca::srscene, ::srsoftgra, ::srraca), the scenes.
+# (find_package(softgra_raca) gives softgra_raca::srutil, ::srfile, ::srgeometry, ::srsoftgra,
+# ::srraca, ::srapp), the scenes. The command-line headers (CLI11) are the programs' own.
 install(TARGETS softgra raca compare-renderers import lint check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sr_image_io LIBRARY DESTINATION ${SR_IMAGE_IO_DIR})
-install(TARGETS srscene srsoftgra srraca EXPORT softgra_raca_targets
+install(TARGETS srutil srfile srgeometry srsoftgra srraca srapp EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN cli.h EXCLUDE PATTERN command_line.h EXCLUDE)
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/softgra_raca/scenes)
 install(EXPORT softgra_raca_targets NAMESPACE softgra_raca::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgra_raca)

@@ -14,9 +14,9 @@
 #include <CLI/CLI.hpp>
 
 #include "sr/raca/raycast.h"
-#include "sr/render/parallel.h"
-#include "sr/scene/image_compare.h"
-#include "sr/scene/load.h"
+#include "sr/util/parallel.h"
+#include "sr/app/image_compare.h"
+#include "sr/app/load.h"
 #include "sr/softgra/scanline.h"
 
 namespace {

@@ -12,9 +12,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "sr/scene/error.h"
-#include "sr/scene/load.h"
-#include "sr/scene/scene.h"
+#include "sr/util/error.h"
+#include "sr/app/load.h"
+#include "sr/geometry/scene.h"
 
 namespace bench {
 

@@ -19,8 +19,8 @@
 
 #include "bench_util.h"
 #include "sr/raca/tracer.h"
-#include "sr/render/parallel.h"
-#include "sr/scene/load.h"
+#include "sr/util/parallel.h"
+#include "sr/app/load.h"
 
 namespace {
 

@@ -11,9 +11,11 @@
 #include <benchmark/benchmark.h>
 
 #include "sr/raca/raycast.h"
+#include "sr/geometry/flatten.h"
+#include "sr/file/parser.h"
 #include "sr/raca/tracer.h"
-#include "sr/scene/library.h"
-#include "sr/scene/user_file.h"
+#include "sr/file/library.h"
+#include "sr/file/user_file.h"
 #include "sr/softgra/scanline.h"
 
 namespace {

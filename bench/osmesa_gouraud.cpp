@@ -24,10 +24,11 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
-#include "sr/render/parallel.h"
-#include "sr/scene/image_compare.h"
-#include "sr/scene/load.h"
-#include "sr/scene/shading.h"
+#include "sr/util/parallel.h"
+#include "sr/app/image_compare.h"
+#include "sr/app/image_file.h"
+#include "sr/app/load.h"
+#include "sr/geometry/shading.h"
 #include "sr/softgra/scanline.h"
 
 namespace {

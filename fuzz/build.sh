@@ -11,7 +11,7 @@ CXX="${CXX:-clang++}"
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" \
   "$root/fuzz/parse_fuzzer.cpp" \
-  "$root/src/scene/error.cpp" "$root/src/scene/lexer.cpp" "$root/src/scene/parser.cpp" \
-  "$root/src/scene/library.cpp" "$root/src/scene/flatten.cpp" "$root/src/scene/user_file.cpp" \
+  "$root/src/util/error.cpp" "$root/src/util/memory.cpp" "$root/src/file/lexer.cpp" "$root/src/file/parser.cpp" \
+  "$root/src/file/library.cpp" "$root/src/geometry/flatten.cpp" "$root/src/file/user_file.cpp" \
   -o "$out"
 echo "built $out"

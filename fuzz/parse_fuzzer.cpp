@@ -6,11 +6,12 @@
 #include <cstdint>
 #include <string_view>
 
-#include "sr/scene/error.h"
-#include "sr/scene/library.h"
-#include "sr/scene/parser.h"
-#include "sr/scene/scene.h"
-#include "sr/scene/user_file.h"
+#include "sr/util/error.h"
+#include "sr/geometry/flatten.h"
+#include "sr/file/library.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/scene.h"
+#include "sr/file/user_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

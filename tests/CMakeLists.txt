@@ -4,7 +4,7 @@ include(GoogleTest)
 # Shared helpers for tests: temporary files, running the programs, scenes from strings.
 add_library(srtestsupport STATIC support/test_support.cpp)
 target_include_directories(srtestsupport PUBLIC support)
-target_link_libraries(srtestsupport PUBLIC srsoftgra srraca GTest::gtest)
+target_link_libraries(srtestsupport PUBLIC srsoftgra srraca srapp GTest::gtest)
 target_compile_definitions(srtestsupport PUBLIC SR_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 SR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -33,3 +33,6 @@ endif()
 # docs/cli.md is generated from --help: fail when it is stale.
 add_test(NAME Docs.CliMatchesHelp
          COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/gen-cli-doc.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli.md && diff -u ${PROJECT_SOURCE_DIR}/docs/cli.md ${CMAKE_CURRENT_BINARY_DIR}/cli.md")
+
+# The libraries are layers: no header or source includes one of a layer above its own.
+add_test(NAME Layers.NoLowerLayerIncludesAHigherOne COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,7 @@
 /// not wait for it. See docs/architecture.md.
 #include <string>
 
-#include "sr/scene/image.h"
+#include "sr/app/image_file.h"
 
 namespace sr::image_io {
 

@@ -13,9 +13,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
-#include "sr/scene/lexer.h"
-#include "sr/scene/mesh_import.h"
-#include "sr/scene/scene.h"
+#include "sr/file/lexer.h"
+#include "sr/file/mesh_import.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/scene.h"
 
 namespace sr::lint {
 
@@ -83,7 +84,7 @@ void RecordingLibrary::defend(const FileLoc& loc) {
 }
 
 void read_objects(const std::string& path, RecordingLibrary& rec) {
-    // As the renderers do (sr::load_objects): the paper's format, or a mesh by its content.
+    // As the renderers do (sr::read_objects): the paper's format, or a mesh by its content.
     std::string head(4096, '\0');
     {
         std::ifstream in(path, std::ios::binary);

@@ -12,7 +12,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "sr/scene/library.h"
+#include "sr/file/library.h"
 
 namespace sr::lint {
 

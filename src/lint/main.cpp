@@ -5,9 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "checks.h"
-#include "sr/render/command_line.h"
-#include "sr/scene/parser.h"
-#include "sr/scene/user_file.h"
+#include "sr/app/command_line.h"
+#include "sr/file/parser.h"
+#include "sr/file/user_file.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"lint: warns about what renders badly in an object file (and a user file)", "lint"};

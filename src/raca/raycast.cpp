@@ -8,9 +8,9 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "sr/render/parallel.h"
-#include "sr/render/progress.h"
-#include "sr/scene/interpolate.h"
+#include "sr/util/parallel.h"
+#include "sr/util/progress.h"
+#include "sr/geometry/interpolate.h"
 
 namespace sr::raca {
 

@@ -8,9 +8,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "sr/render/parallel.h"
-#include "sr/render/progress.h"
-#include "sr/scene/camera.h"
+#include "sr/util/parallel.h"
+#include "sr/util/progress.h"
+#include "sr/geometry/camera.h"
 
 namespace sr::softgra {
 

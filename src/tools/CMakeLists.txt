@@ -6,8 +6,8 @@ add_library(srtools STATIC
   profile.cpp
   tool_cli.cpp)
 target_include_directories(srtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# srscene for parse_color, parse_decimal, the lexer (profile files) and newell_normal.
-target_link_libraries(srtools PUBLIC srscene CLI11::CLI11)
+# srgeometry for parse_color, parse_decimal, the lexer (profile files) and newell_normal.
+target_link_libraries(srtools PUBLIC srgeometry CLI11::CLI11)
 
 foreach(tool check donut cylinder sphere lathe)
   add_executable(${tool} ${tool}/main.cpp)

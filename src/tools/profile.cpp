@@ -1,6 +1,6 @@
 #include "profile.h"
 
-#include "sr/scene/lexer.h"
+#include "sr/file/lexer.h"
 
 namespace sr::tools {
 

@@ -9,11 +9,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "sr/scene/error.h"
-#include "sr/render/command_line.h"
-#include "sr/scene/lexer.h"
-#include "sr/scene/parser.h"
-#include "sr/scene/scene.h"
+#include "sr/util/error.h"
+#include "sr/app/command_line.h"
+#include "sr/file/lexer.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/scene.h"
 
 namespace sr::tools {
 

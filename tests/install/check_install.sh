@@ -7,10 +7,17 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 test -x "$tmp/prefix/bin/softgra" && test -x "$tmp/prefix/bin/raca" && test -x "$tmp/prefix/bin/sphere"
-test -f "$tmp/prefix/include/sr/scene/scene.h"
+test -f "$tmp/prefix/include/sr/geometry/scene.h"
+# The command-line headers (CLI11) are the programs' own, not part of the package.
+test ! -e "$tmp/prefix/include/sr/app/cli.h" && test ! -e "$tmp/prefix/include/sr/app/command_line.h"
 test -f "$tmp/prefix/share/softgra_raca/scenes/default/scene.obj"
-cmake -S "$src/tests/install/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" >/dev/null
+cmake -S "$src/tests/install/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" \
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
 cmake --build "$tmp/consumer" >/dev/null
+# The images depend on -ffp-contract=off (no fused multiply-adds in the inline camera and
+# shading code of the installed headers): the package must hand it to its consumers.
+grep -q -- "-ffp-contract=off" "$tmp/consumer/compile_commands.json" ||
+  { echo "install: the consumer was not compiled with -ffp-contract=off" >&2; exit 1; }
 "$tmp/consumer/consumer"
 "$tmp/prefix/bin/softgra" "$tmp/prefix/share/softgra_raca/scenes/default/scene.obj" \
   "$tmp/prefix/share/softgra_raca/scenes/default/user.txt" -o "$tmp/out.png" --size 32 24 --quiet

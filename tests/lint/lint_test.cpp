@@ -7,7 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "checks.h"
-#include "sr/scene/mesh_import.h"
+#include "sr/file/mesh_import.h"
+#include "sr/file/parser.h"
 #include "test_support.h"
 
 namespace {

@@ -5,9 +5,10 @@
 #include <filesystem>
 
 #include "sr/raca/raycast.h"
-#include "sr/scene/image_compare.h"
-#include "sr/scene/load.h"
-#include "sr/scene/mesh_import.h"
+#include "sr/app/image_compare.h"
+#include "sr/app/load.h"
+#include "sr/file/read_objects.h"
+#include "sr/file/mesh_import.h"
 #include "sr/softgra/scanline.h"
 #include "test_support.h"
 
@@ -61,7 +62,7 @@ TEST(MeshImport, StlVerticesAreSharedSoGouraudIsSmooth) {
     REQUIRE_MESHES();
     // STL stores three unshared corners per triangle; merging by position must make a
     // closed surface: on Wuson every vertex is used by several triangles.
-    sr::ObjectLibrary lib = sr::load_objects(kModels + "/STL/Wuson.stl", sr::Limits{});
+    sr::ObjectLibrary lib = sr::read_objects(kModels + "/STL/Wuson.stl", sr::Limits{});
     const sr::Definition& d = lib.definitions().at(0);
     EXPECT_LT(d.positions.size() * 3, d.polygons.size() * 3);  // far fewer vertices than corners
     EXPECT_LT(d.positions.size(), d.polygons.size());

@@ -8,7 +8,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "scene_test_util.h"
-#include "sr/scene/image.h"
+#include "sr/app/image_file.h"
 
 namespace {
 

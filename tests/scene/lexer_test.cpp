@@ -2,7 +2,7 @@
 // the byte-order mark, and the number syntax of spec §1.
 #include <gtest/gtest.h>
 
-#include "sr/scene/lexer.h"
+#include "sr/file/lexer.h"
 
 namespace {
 

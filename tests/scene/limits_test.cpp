@@ -2,6 +2,7 @@
 // polygons after flattening (--max-polygons, default 20 million), and the memory the
 // flattened scene would take. Each is an input error found before memory is spent.
 #include <gtest/gtest.h>
+#include "sr/geometry/flatten.h"
 
 #include "scene_test_util.h"
 

@@ -1,6 +1,7 @@
 // Well-formed object files (spec §1): free layout, comments, CRLF, byte-order mark,
 // colours, names, includes (relative, read once, cycles), and which object is rendered.
 #include <gtest/gtest.h>
+#include "sr/geometry/flatten.h"
 
 #include "scene_test_util.h"
 

@@ -8,11 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include "sr/scene/error.h"
-#include "sr/scene/library.h"
-#include "sr/scene/parser.h"
-#include "sr/scene/scene.h"
-#include "sr/scene/user_file.h"
+#include "sr/util/error.h"
+#include "sr/geometry/flatten.h"
+#include "sr/file/library.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/scene.h"
+#include "sr/file/user_file.h"
 #include "test_support.h"
 
 namespace scenetest {

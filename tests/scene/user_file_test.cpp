@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene_test_util.h"
-#include "sr/scene/camera.h"
+#include "sr/geometry/camera.h"
 
 namespace {
 

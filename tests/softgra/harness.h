@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "reference.h"
-#include "sr/render/fp_flags.h"
+#include "sr/util/fp_flags.h"
 #include "sr/raca/raycast.h"
 #include "sr/softgra/scanline.h"
 #include "test_support.h"

@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "sr/scene/image.h"
+#include "sr/app/image_file.h"
 
 namespace ref {
 

@@ -10,8 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sr/scene/library.h"
-#include "sr/scene/parser.h"
+#include "sr/file/library.h"
+#include "sr/geometry/flatten.h"
+#include "sr/file/parser.h"
 
 namespace srtest {
 namespace fs = std::filesystem;

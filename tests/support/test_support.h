@@ -3,9 +3,9 @@
 /// programs in build/bin, and scenes parsed from strings.
 #include <string>
 
-#include "sr/scene/image.h"
-#include "sr/scene/scene.h"
-#include "sr/scene/user_file.h"
+#include "sr/app/image_file.h"
+#include "sr/geometry/scene.h"
+#include "sr/file/user_file.h"
 
 namespace srtest {
 

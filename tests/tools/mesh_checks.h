@@ -13,9 +13,10 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "sr/scene/library.h"
-#include "sr/scene/parser.h"
-#include "sr/scene/scene.h"
+#include "sr/file/library.h"
+#include "sr/geometry/flatten.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/scene.h"
 #include "test_support.h"
 
 namespace toolstest {

@@ -8,7 +8,7 @@
 
 #include "mesh_writer.h"
 #include "shapes.h"
-#include "sr/scene/lexer.h"
+#include "sr/file/lexer.h"
 #include "test_support.h"
 
 using sr::tools::format_number;

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sr/scene/load.h"
+#include "sr/app/load.h"
 #include "test_support.h"
 
 namespace {

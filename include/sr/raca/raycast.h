@@ -5,10 +5,10 @@
 #include <cstdint>
 
 #include "sr/raca/tracer.h"
-#include "sr/render/stats.h"
-#include "sr/scene/image.h"
-#include "sr/scene/shading.h"
-#include "sr/scene/user_file.h"
+#include "sr/util/stats.h"
+#include "sr/util/image.h"
+#include "sr/geometry/shading.h"
+#include "sr/file/user_file.h"
 
 namespace sr::raca {
 

@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "sr/scene/camera.h"
-#include "sr/scene/scene.h"
+#include "sr/geometry/camera.h"
+#include "sr/geometry/scene.h"
 
 namespace sr::raca {
 

@@ -4,11 +4,11 @@
 /// those polygons; along each span the polygon nearest the eye is kept (paper §3).
 #include <cstdint>
 
-#include "sr/render/stats.h"
-#include "sr/scene/image.h"
-#include "sr/scene/scene.h"
-#include "sr/scene/shading.h"
-#include "sr/scene/user_file.h"
+#include "sr/util/stats.h"
+#include "sr/util/image.h"
+#include "sr/geometry/scene.h"
+#include "sr/geometry/shading.h"
+#include "sr/file/user_file.h"
 
 namespace sr::softgra {
 

@@ -4,7 +4,7 @@
 
 #include "profile.h"
 #include "shapes.h"
-#include "sr/scene/parser.h"
+#include "sr/file/parser.h"
 #include "tool_cli.h"
 
 int main(int argc, char** argv) {

@@ -22,8 +22,8 @@
 #include <CLI/CLI.hpp>
 #include <glm/geometric.hpp>
 
-#include "sr/scene/camera.h"
-#include "sr/scene/load.h"
+#include "sr/geometry/camera.h"
+#include "sr/app/load.h"
 
 namespace {
 

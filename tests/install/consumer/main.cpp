@@ -1,9 +1,10 @@
 // Renders a white square with both installed renderers; prints the centre pixels.
 #include <cstdio>
 
+#include "sr/file/library.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/flatten.h"
 #include "sr/raca/raycast.h"
-#include "sr/scene/library.h"
-#include "sr/scene/scene.h"
 #include "sr/softgra/scanline.h"
 
 int main() {

@@ -1,0 +1,42 @@
+#pragma once
+/// What the object-file parser drives, statement by statement: the ObjectBuilder interface
+/// and the values it passes. The grammar (parser.h) and the storage (library.h) meet here.
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sr/util/error.h"
+
+namespace sr {
+
+/// One transform of a `call` statement, as written.
+struct Transform {
+    enum class Kind { Translate, Rotate, Scale, Mirror };
+    Kind kind;
+    glm::dvec3 value{0.0};  ///< translate: offset; scale: factors; rotate: (degrees, 0, 0)
+    int axis = 0;           ///< rotate / mirror: 0 = x, 1 = y, 2 = z
+    FileLoc loc;            ///< where the transform's keyword stands
+};
+
+/// A vertex name as written in a `P` statement.
+struct VertexRef {
+    std::string name;
+    FileLoc loc;
+};
+
+/// What the parser calls, statement by statement. Implementations throw InputError on
+/// semantic errors (undefined names, duplicates); the parser adds the source line.
+class ObjectBuilder {
+public:
+    virtual ~ObjectBuilder() = default;
+    virtual void define(const std::string& name, const FileLoc& loc) = 0;
+    virtual void vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) = 0;
+    virtual void polygon(const glm::vec3& color, const std::vector<VertexRef>& vertices,
+                         const FileLoc& loc) = 0;
+    virtual void call(const std::string& name, const FileLoc& name_loc,
+                      const std::vector<Transform>& transforms, const FileLoc& loc) = 0;
+    virtual void defend(const FileLoc& loc) = 0;
+};
+
+}  // namespace sr

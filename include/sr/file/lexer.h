@@ -1,0 +1,58 @@
+#pragma once
+/// The tokenizer shared by object files and user files: words, numbers, strings, `;`,
+/// optional end-of-line tokens; `//` comments, CRLF and a UTF-8 byte-order mark accepted.
+#include <string>
+#include <string_view>
+
+#include "sr/util/error.h"
+
+namespace sr {
+
+enum class TokenKind { Word, String, Semicolon, Newline, End };
+
+/// One token and where it starts. A Word is any run of characters other than white space,
+/// `;` and `"`; numbers are Words too, converted on demand by Lexer::number().
+struct Token {
+    TokenKind kind = TokenKind::End;
+    std::string text;  ///< the word, or a string's contents without quotes
+    FileLoc loc;
+};
+
+class Lexer {
+public:
+    /// `text` must outlive the lexer. With `newlines` true, each line end is a Newline token.
+    Lexer(std::string_view text, std::string file_name, bool newlines = false);
+
+    /// The next token (End forever at the end of the text).
+    Token next();
+    /// The next token without consuming it.
+    const Token& peek();
+
+    /// The token read as a finite decimal number, or an InputError at its position.
+    double number(const Token& t) const;
+    /// The token read as an integer in [lo, hi], or an InputError.
+    long long integer(const Token& t, long long lo, long long hi) const;
+
+    /// An InputError at `loc` carrying that line of this text for a caret display.
+    [[noreturn]] void fail(const FileLoc& loc, const std::string& what) const;
+    const std::string& file_name() const { return file_; }
+
+private:
+    Token scan();
+    void skip_blanks();
+    std::string_view line_at(int line) const;
+
+    std::string_view text_;
+    std::string file_;
+    bool newlines_;
+    size_t pos_ = 0;
+    int line_ = 1;
+    size_t line_start_ = 0;
+    bool has_peek_ = false;
+    Token peeked_;
+};
+
+/// Parses a whole string as a finite decimal number (sign, fraction, exponent); false otherwise.
+bool parse_decimal(std::string_view s, double& out);
+
+}  // namespace sr

@@ -1,0 +1,73 @@
+#pragma once
+/// The object library: every `define` of the object files, as written (local coordinates,
+/// names resolved to indices). Built by the parser through the ObjectBuilder interface.
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "sr/file/builder.h"
+#include "sr/util/limits.h"
+
+namespace sr {
+
+/// One `define` block.
+struct Definition {
+    struct Polygon {
+        glm::vec3 color;
+        std::vector<std::uint32_t> vertices;  ///< local vertex indices, repeats removed
+        FileLoc loc;
+    };
+    struct Call {
+        std::uint32_t object;  ///< index of the called definition
+        glm::dmat4 matrix;     ///< the composed transforms: world = matrix * local
+        FileLoc loc;
+    };
+    std::string name;
+    FileLoc loc;
+    std::vector<glm::dvec3> positions;  ///< vertex positions, in order of definition
+    std::vector<std::string> vertex_names;
+    std::vector<Polygon> polygons;
+    std::vector<Call> calls;
+    std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
+    std::uint64_t total_corners = 0;   ///< polygon corners after flattening, saturating
+    std::uint64_t total_nodes = 0;     ///< placed copies after flattening, saturating
+    int depth = 1;                     ///< 1 + the deepest call chain below
+};
+
+/// The composed matrix of a transform list, applied in the order written (spec §1).
+glm::dmat4 compose(const std::vector<Transform>& transforms);
+
+class ObjectLibrary : public ObjectBuilder {
+public:
+    explicit ObjectLibrary(Limits limits = {}) : limits_(limits) {}
+
+    void define(const std::string& name, const FileLoc& loc) override;
+    void vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) override;
+    void polygon(const glm::vec3& color, const std::vector<VertexRef>& vertices, const FileLoc& loc) override;
+    void call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& transforms,
+              const FileLoc& loc) override;
+    void defend(const FileLoc& loc) override;
+
+    const std::vector<Definition>& definitions() const { return defs_; }
+    /// The object to render: `scene` if defined, else the last one defined. Requires one.
+    std::uint32_t root() const;
+    /// Index of a definition by name, or -1.
+    int find(const std::string& name) const;
+    const Limits& limits() const { return limits_; }
+
+private:
+    Limits limits_;
+    std::vector<Definition> defs_;
+    std::unordered_map<std::string, std::uint32_t> by_name_;
+    std::unordered_map<std::string, std::uint32_t> vertex_index_;  // of the open definition
+    bool open_ = false;
+};
+
+/// Parses an object file into a new library.
+ObjectLibrary load_object_file(const std::string& path, Limits limits = {});
+
+}  // namespace sr

@@ -1,0 +1,29 @@
+#pragma once
+/// The object-file grammar (spec §1). The parser reads tokens and drives an ObjectBuilder;
+/// it knows nothing of how objects are stored.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sr/file/builder.h"
+
+namespace sr {
+
+/// Parses the object file at `path` (and the files it includes) into `builder`.
+void parse_object_file(const std::string& path, ObjectBuilder& builder);
+/// Parses object-file text; `file_name` names it in messages, includes resolve from the
+/// current folder.
+void parse_object_text(std::string_view text, const std::string& file_name, ObjectBuilder& builder);
+
+/// A colour name of spec §1 or `#RRGGBB`, components 0..1; false if it is neither.
+bool parse_color(std::string_view word, glm::vec3& out);
+
+/// Whether `s` is an object name: `[A-Za-z_][A-Za-z0-9_.-]*`.
+bool is_object_name(std::string_view s);
+
+/// Reads a whole file; throws InputError at FILE:1:1 if it cannot be read.
+std::string read_file(const std::string& path);
+
+}  // namespace sr

@@ -1,0 +1,87 @@
+#pragma once
+/// The illumination model of spec §3, one function for both renderers:
+///   I = Ia·C + Σ_i S_i · Ip_i · Lc_i ⊙ ( kd·C·max(0, L_i·N) + ks·(R_i·V)^n )
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdint>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "sr/file/user_file.h"
+
+namespace sr {
+
+/// Work counters of the illumination function (for --stats; per thread, then summed).
+struct ShadeCounts {
+    std::uint64_t evaluations = 0;  ///< calls of illuminate()
+    std::uint64_t diffuse = 0;      ///< light terms with L·N > 0
+    std::uint64_t specular = 0;     ///< specular powers evaluated
+    std::uint64_t shadow_queries = 0;  ///< times the shadow callback was asked
+    void add(const ShadeCounts& o) {
+        evaluations += o.evaluations;
+        diffuse += o.diffuse;
+        specular += o.specular;
+        shadow_queries += o.shadow_queries;
+    }
+};
+
+/// Lights and material of a user file, ready for shading.
+struct Lighting {
+    std::vector<Light> lights;
+    double ambient = 0.1, kd = 0.7, ks = 0.3, gloss = 10.0;
+    explicit Lighting(const UserSettings& u)
+        : lights(u.lights), ambient(u.ambient), kd(u.kd), ks(u.ks), gloss(u.gloss) {}
+};
+
+/// The shadow callback of a renderer that casts no shadows.
+struct NoShadows {
+    double operator()(std::size_t, const glm::dvec3&) const { return 1.0; }
+};
+
+/// Intensity at point `p` with unit normal `n` already turned toward the eye, unit
+/// vector `v` toward the eye, colour `c`. `shadow(i, p_to_light)` returns S_i; it is asked
+/// only where light i could contribute (L·N > 0). Channels are clamped to [0, 1].
+template <class ShadowFn>
+glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v,
+                     const glm::vec3& c, ShadowFn&& shadow, ShadeCounts& counts) {
+    ++counts.evaluations;
+    const glm::dvec3 color(c);
+    glm::dvec3 out = lt.ambient * color;
+    for (std::size_t i = 0; i < lt.lights.size(); ++i) {
+        const Light& light = lt.lights[i];
+        if (light.intensity == 0) continue;
+        const glm::dvec3 to_light = light.position - p;
+        const double dist = glm::length(to_light);
+        if (!(dist > 0)) continue;  // a light exactly at the point has no direction
+        const glm::dvec3 l = to_light / dist;
+        const double ln = glm::dot(l, n);
+        // The light behind the surface, or in its plane: no diffuse, no specular. "In its
+        // plane" within the rounding of L, whose direction is off by about the point's and
+        // the light's magnitudes in ulps over their distance (scale-safe, docs/numerics.md);
+        // without it a light lying in a plane lights speckles of full highlight on it.
+        const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
+                                     std::abs(light.position.y), std::abs(light.position.z)});
+        if (ln <= 64 * std::numeric_limits<double>::epsilon() * mag / dist) continue;
+        ++counts.diffuse;
+        ++counts.shadow_queries;
+        const double s = shadow(i, to_light);
+        if (s == 0) continue;
+        glm::dvec3 term = lt.kd * ln * color;
+        if (lt.ks > 0) {
+            const glm::dvec3 r = 2.0 * ln * n - l;  // L reflected about N
+            const double rv = glm::dot(r, v);
+            if (rv > 0) {
+                ++counts.specular;
+                // rv ≤ 1 up to rounding: clamp so huge exponents cannot overflow.
+                term += glm::dvec3(lt.ks * std::pow(std::min(rv, 1.0), lt.gloss));
+            }
+        }
+        out += (s * light.intensity) * glm::dvec3(light.color) * term;
+    }
+    return glm::vec3(glm::clamp(out, 0.0, 1.0));
+}
+
+}  // namespace sr

@@ -1,0 +1,222 @@
+#include "sr/app/cli.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <new>
+#include <sstream>
+
+#include "sr/app/command_line.h"
+#include "sr/util/parallel.h"
+#include "sr/util/progress.h"
+#include "sr/geometry/hash.h"
+#include "sr/util/memory.h"
+
+namespace sr {
+
+void add_common_options(CLI::App& app, RenderOptions& opt) {
+    app.add_option("scene", opt.scene_path, "Object file (the paper's hierarchical format)")->required();
+    app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();
+    const std::string io = "Output", image = "Image", limits = "Limits", info = "Information";
+    app.add_option("-o,--output", opt.output,
+                   "Output image; the format follows the extension (.png .tif .exr .ppm .pgm .jpg; "
+                   ".img: binary PNM)")
+        ->required()
+        ->type_name("FILE")
+        ->group(io);
+    app.add_flag("--mono", opt.mono, "Write one grey channel (luminance 0.2126 R + 0.7152 G + 0.0722 B)")->group(io);
+    app.add_option("--gamma", opt.gamma, "Encode 8-bit output as I^(1/G) (1: the paper's linear intensities)")
+        ->check(CLI::PositiveNumber)
+        ->type_name("G")
+        ->capture_default_str()
+        ->group(io);
+    app.add_option("--size", opt.size, "Image width and height in pixels (overrides the user file)")
+        ->expected(2)
+        ->allow_extra_args(false)  // else a vector option swallows the positionals that follow
+        ->type_name("W H")
+        ->check(CLI::PositiveNumber)
+        ->group(image);
+    app.add_option("--crop", opt.crop,
+                   "Render and write only pixels [X0, X1) x [Y0, Y1) of the image (0 0 at the top left): the "
+                   "same values as those pixels of a full render, for tiles rendered apart")
+        ->expected(4)
+        ->allow_extra_args(false)
+        ->type_name("X0 Y0 X1 Y1")
+        ->check(CLI::NonNegativeNumber)
+        ->group(image);
+    app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")
+        ->check(CLI::NonNegativeNumber)
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(image);
+    app.add_option("--max-depth", opt.limits.max_depth, "Largest instance nesting depth")
+        ->check(CLI::PositiveNumber)
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(limits);
+    app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
+        ->check(CLI::NonNegativeNumber)  // else "-1" would wrap round to 2^64 - 1
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(limits);
+    app.add_flag("--quiet", opt.quiet, "No progress line on stderr")->group(info);
+    app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)")->group(info);
+    app.add_option("--stats-json", opt.stats_json, "Also write the statistics as a JSON object to FILE")
+        ->type_name("FILE")
+        ->group(info);
+    app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION)->group(info);
+    app.set_help_flag("-h,--help", "Print this help and exit")->group(info);
+    app.allow_windows_style_options(false);
+    app.positionals_at_end(false);
+}
+
+namespace {
+
+/// Runs this program again with glibc's malloc asked to back its large blocks with
+/// transparent huge pages (the `glibc.malloc.hugetlb=1` tunable, read only at start-up),
+/// unless the environment already says anything about it. A large scene's vertex, polygon
+/// and edge arrays are hundreds of MB: in 4 KiB pages, touching them costs a page fault
+/// each — a quarter of softgra's time on the 1M-polygon scene — and in 2 MiB pages 512×
+/// fewer. If the exec fails, nothing changes. `GLIBC_TUNABLES=glibc.malloc.hugetlb=0`
+/// turns it off. (Not under the sanitizers, whose allocator does not use glibc's.)
+void restart_with_huge_pages(char** argv) {
+#ifndef __SANITIZE_ADDRESS__
+    const char* current = std::getenv("GLIBC_TUNABLES");
+    std::string tunables = current ? current : "";
+    if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+    tunables.append(tunables.empty() ? "" : ":").append("glibc.malloc.hugetlb=1");
+    if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+    ::execv("/proc/self/exe", argv);
+    if (current) ::setenv("GLIBC_TUNABLES", current, 1);  // exec failed: carry on as we are
+    else ::unsetenv("GLIBC_TUNABLES");
+#else
+    (void)argv;
+#endif
+}
+
+}  // namespace
+
+int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
+                 const std::function<std::string()>& settings) {
+    const std::string name = app.get_name();
+    restart_with_huge_pages(argv);
+    if (auto status = parse_command_line(app, argc, argv)) return *status;
+    try {
+        auto t0 = std::chrono::steady_clock::now();
+        preload_image_io();  // on a thread of its own, while the scene loads
+        RenderJob job;
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
+        std::string why;
+        if (!check_output_name(opt.output, why)) {
+            std::cerr << name << ": error: " << why << "\n";
+            return 1;
+        }
+        job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
+        job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
+        const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);
+        job.window = PixelWindow{0, 0, job.width, job.height};
+        if (!opt.crop.empty()) {
+            job.window = PixelWindow{opt.crop[0], opt.crop[1], opt.crop[2], opt.crop[3]};
+            const PixelWindow& c = job.window;
+            if (c.empty() || c.x1 > job.width || c.y1 > job.height) {
+                std::cerr << name << ": error: --crop " << c.x0 << " " << c.y0 << " " << c.x1 << " " << c.y1
+                          << " is not a window of the " << size_text
+                          << " image (need X0 < X1 <= width, Y0 < Y1 <= height)\n";
+                return 2;
+            }
+        }
+        // Refuse a size the machine cannot hold before spending anything on it: the pixels
+        // rendered, and a full image whose sides the sample grid can address.
+        const std::uint64_t pixels = static_cast<std::uint64_t>(job.window.width()) * job.window.height();
+        constexpr int kMaxSide = 1 << 20;
+        const bool too_wide = job.width > kMaxSide || job.height > kMaxSide;
+        if (too_wide || pixels > (std::uint64_t(1) << 31) || pixels * 48 > physical_memory()) {
+            const std::string what =
+                too_wide ? "image size " + size_text + " exceeds " + std::to_string(kMaxSide) + " pixels a side"
+                         : "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") +
+                               " is too large for this machine's memory";
+            if (opt.size.empty() && opt.crop.empty()) throw InputError(job.input.user.size_loc, what);
+            std::cerr << name << ": error: " << what << "\n";
+            return 2;
+        }
+        job.options = opt;
+        job.threads = resolve_threads(opt.threads);
+        job.progress = !opt.quiet;
+        Stats stats;
+        stats.set_seconds("time.parse", job.input.parse_seconds);
+        stats.set_seconds("time.flatten", job.input.flatten_seconds);
+        stats.set("polygons", static_cast<std::uint64_t>(job.input.scene.polygons.size()));
+        stats.set("polygons.degenerate", job.input.scene.degenerate_polygons);
+        stats.set("objects", static_cast<std::uint64_t>(job.input.scene.nodes.size()));
+        stats.set("width", job.width);
+        stats.set("height", job.height);
+        if (!opt.crop.empty()) {
+            stats.set("crop.x0", job.window.x0);
+            stats.set("crop.y0", job.window.y0);
+            stats.set("crop.x1", job.window.x1);
+            stats.set("crop.y1", job.window.y1);
+        }
+        stats.set("threads", job.threads);
+        auto t1 = std::chrono::steady_clock::now();
+        Image img;
+        const int fp = watch_fp([&] { img = render(job, stats); });
+        auto t2 = std::chrono::steady_clock::now();
+        // Any NaN or infinity made anywhere in the render (docs/numerics.md).
+        stats.set("fp.invalid", (fp & FE_INVALID) ? 1 : 0);
+        stats.set("fp.divide_by_zero", (fp & FE_DIVBYZERO) ? 1 : 0);
+        stats.set("fp.overflow", (fp & FE_OVERFLOW) ? 1 : 0);
+        stats.set_seconds("time.render", std::chrono::duration<double>(t2 - t1).count());
+
+        WriteOptions w;
+        w.mono = opt.mono;
+        w.gamma = opt.gamma;
+        std::ostringstream secs;
+        secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
+        // How the image was made, readable with `oiiotool --info -v`.
+        const std::string scene_digest = hex64(scene_hash(job.input.scene));
+        std::string crop;
+        if (!opt.crop.empty())
+            for (int v : opt.crop) crop.append(crop.empty() ? " --crop " : " ").append(std::to_string(v));
+        const std::string options = settings() + " --size " + std::to_string(job.width) + " " +
+                                    std::to_string(job.height) + crop + (opt.mono ? " --mono" : "") +
+                                    (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "");
+        w.attributes = {{"Software", name + " " SR_VERSION},
+                        {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + options},
+                        {"sr:Renderer", name},
+                        {"sr:Options", options},
+                        {"sr:RenderSeconds", secs.str()},
+                        {"sr:SceneHash", scene_digest},
+                        {"sr:SettingsHash", hex64(settings_hash(job.input.user, options))}};
+        stats.set_text("hash.scene", scene_digest);
+        write_image(opt.output, img, w);
+        auto t3 = std::chrono::steady_clock::now();
+        stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());
+        stats.set_seconds("time.total", std::chrono::duration<double>(t3 - t0).count());
+        if (opt.stats) stats.print(std::cout);
+        if (!opt.stats_json.empty()) {
+            std::ofstream js(opt.stats_json);
+            stats.print_json(js);
+            if (!js) throw RuntimeFailure("cannot write '" + opt.stats_json + "'");
+        }
+        return 0;
+    } catch (const InputError& e) {
+        std::cerr << e.report() << "\n";
+        return 2;
+    } catch (const RuntimeFailure& e) {
+        std::cerr << name << ": error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << name << ": error: out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << name << ": error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace sr

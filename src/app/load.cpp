@@ -1,0 +1,24 @@
+#include "sr/app/load.h"
+
+#include <chrono>
+
+#include "sr/file/read_objects.h"
+#include "sr/geometry/flatten.h"
+
+namespace sr {
+
+SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits) {
+    using clock = std::chrono::steady_clock;
+    auto t0 = clock::now();
+    SceneInput in;
+    in.user = parse_user_file(user_path);
+    ObjectLibrary lib = read_objects(object_path, limits);
+    auto t1 = clock::now();
+    in.scene = flatten(lib);
+    auto t2 = clock::now();
+    in.parse_seconds = std::chrono::duration<double>(t1 - t0).count();
+    in.flatten_seconds = std::chrono::duration<double>(t2 - t1).count();
+    return in;
+}
+
+}  // namespace sr

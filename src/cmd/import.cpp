@@ -1,0 +1,85 @@
+// import: converts a mesh (Wavefront OBJ, PLY, STL, ... through Assimp) into the paper's
+// object format on stdout, shared vertices kept, so it can be called, placed and instanced.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "mesh_writer.h"
+#include "sr/app/command_line.h"
+#include "sr/file/mesh_import.h"
+#include "sr/file/parser.h"
+
+namespace {
+
+/// Collects the importer's builder calls into a generator Mesh for the one object writer.
+class MeshCollector : public sr::ObjectBuilder {
+public:
+    sr::tools::Mesh mesh;
+    void define(const std::string& name, const sr::FileLoc&) override { mesh.name = name; }
+    void vertex(const std::string& name, const glm::dvec3& p, const sr::FileLoc&) override {
+        index_[name] = mesh.add_vertex(name, p);
+    }
+    void polygon(const glm::vec3& c, const std::vector<sr::VertexRef>& refs, const sr::FileLoc&) override {
+        char word[8];
+        auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+        std::snprintf(word, sizeof word, "#%02X%02X%02X", byte(c.x), byte(c.y), byte(c.z));
+        sr::tools::Mesh::Face f{colour(word), {}};
+        for (const sr::VertexRef& r : refs) f.vertices.push_back(index_.at(r.name));
+        mesh.faces.push_back(std::move(f));
+    }
+    void call(const std::string&, const sr::FileLoc&, const std::vector<sr::Transform>&, const sr::FileLoc&) override {}
+    void defend(const sr::FileLoc&) override {}
+
+private:
+    std::uint32_t colour(const std::string& word) {
+        auto [it, fresh] = colours_.emplace(word, 0);
+        if (fresh) it->second = mesh.add_color(word);
+        return it->second;
+    }
+    std::map<std::string, std::uint32_t> index_;
+    std::map<std::string, std::uint32_t> colours_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"import: a mesh (Wavefront OBJ, PLY, STL, ... read by Assimp) as an object file on stdout",
+                 "import"};
+    std::string path, name;
+    app.add_option("mesh", path, "Mesh file")->required();
+    app.add_option("--name", name, "The object's define name (default: the file's stem)");
+    app.footer("Example:\n  import bunny.ply --name bunny > bunny.obj");
+    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
+    if (name.empty()) {
+        name = std::filesystem::path(path).stem().string();
+        for (char& c : name)
+            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) c = '_';
+        if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '.' || name[0] == '-')
+            name = "mesh_" + name;
+    }
+    if (!sr::is_object_name(name)) {
+        std::cerr << "import: error: --name: '" << name << "' is not an object name ([A-Za-z_][A-Za-z0-9_.-]*)\n";
+        return 2;
+    }
+    try {
+        MeshCollector collector;
+        sr::import_mesh(path, name, collector);
+        collector.mesh.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
+                                          " by import " SR_VERSION);
+        std::ostringstream text;  // all or nothing on stdout
+        sr::tools::write_object(text, collector.mesh);
+        std::cout << text.str();
+        return 0;
+    } catch (const sr::InputError& e) {
+        std::cerr << e.report() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "import: error: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,146 @@
+#include "sr/file/lexer.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace sr {
+
+bool parse_decimal(std::string_view s, double& out) {
+    if (s.empty()) return false;
+    size_t i = 0;
+    bool negative = false;
+    if (s[0] == '+' || s[0] == '-') {
+        negative = s[0] == '-';
+        i = 1;
+    }
+    // Only digits or '.' may start the magnitude: this rules out "inf", "nan" and hex.
+    if (i >= s.size() || !(std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.'))
+        return false;
+    if (i < s.size() && s[i] == '+') return false;
+    double v = 0;
+    auto [end, ec] = std::from_chars(s.data() + i, s.data() + s.size(), v, std::chars_format::general);
+    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return false;
+    out = negative ? -v : v;
+    return true;
+}
+
+Lexer::Lexer(std::string_view text, std::string file_name, bool newlines)
+    : text_(text), file_(std::move(file_name)), newlines_(newlines) {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = line_start_ = 3;  // UTF-8 byte-order mark
+}
+
+std::string_view Lexer::line_at(int line) const {
+    size_t start = 0;
+    for (int l = 1; l < line; ++l) {
+        start = text_.find('\n', start);
+        if (start == std::string_view::npos) return {};
+        ++start;
+    }
+    size_t end = text_.find_first_of("\r\n", start);
+    return text_.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+}
+
+void Lexer::fail(const FileLoc& loc, const std::string& what) const {
+    throw InputError(loc, what, std::string(line_at(loc.line)));
+}
+
+void Lexer::skip_blanks() {
+    while (pos_ < text_.size()) {
+        char c = text_[pos_];
+        if (c == '\n') {
+            if (newlines_) return;
+            ++pos_;
+            ++line_;
+            line_start_ = pos_;
+        } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+            ++pos_;
+        } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
+            while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+        } else {
+            return;
+        }
+    }
+}
+
+Token Lexer::scan() {
+    skip_blanks();
+    Token t;
+    t.loc = FileLoc{file_, line_, static_cast<int>(pos_ - line_start_) + 1};
+    if (pos_ >= text_.size()) {
+        t.kind = TokenKind::End;
+        return t;
+    }
+    char c = text_[pos_];
+    if (c == '\n') {
+        ++pos_;
+        ++line_;
+        line_start_ = pos_;
+        t.kind = TokenKind::Newline;
+        return t;
+    }
+    if (c == ';') {
+        ++pos_;
+        t.kind = TokenKind::Semicolon;
+        t.text.push_back(';');
+        return t;
+    }
+    if (c == '"') {
+        size_t end = pos_ + 1;
+        while (end < text_.size() && text_[end] != '"' && text_[end] != '\n') ++end;
+        if (end >= text_.size() || text_[end] != '"') fail(t.loc, "unterminated string");
+        t.kind = TokenKind::String;
+        t.text = std::string(text_.substr(pos_ + 1, end - pos_ - 1));
+        pos_ = end + 1;
+        return t;
+    }
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') fail(t.loc, "unexpected control character");
+    size_t end = pos_;
+    while (end < text_.size()) {
+        char d = text_[end];
+        if (d == ' ' || d == '\t' || d == '\r' || d == '\n' || d == '\f' || d == '\v' || d == ';' ||
+            d == '"')
+            break;
+        if (d == '/' && end + 1 < text_.size() && text_[end + 1] == '/') break;
+        if (static_cast<unsigned char>(d) < 0x20) break;
+        ++end;
+    }
+    t.kind = TokenKind::Word;
+    t.text = std::string(text_.substr(pos_, end - pos_));
+    pos_ = end;
+    return t;
+}
+
+Token Lexer::next() {
+    if (has_peek_) {
+        has_peek_ = false;
+        return std::move(peeked_);
+    }
+    return scan();
+}
+
+const Token& Lexer::peek() {
+    if (!has_peek_) {
+        peeked_ = scan();
+        has_peek_ = true;
+    }
+    return peeked_;
+}
+
+double Lexer::number(const Token& t) const {
+    if (t.kind != TokenKind::Word) fail(t.loc, t.kind == TokenKind::End ? "expected a number, found end of file"
+                                               : t.kind == TokenKind::Newline ? "expected a number, found end of line"
+                                                                            : "expected a number, found '" + t.text + "'");
+    double v;
+    if (!parse_decimal(t.text, v)) fail(t.loc, "bad number '" + t.text + "'");
+    return v;
+}
+
+long long Lexer::integer(const Token& t, long long lo, long long hi) const {
+    double v = number(t);
+    if (v != std::floor(v)) fail(t.loc, "expected an integer, found '" + t.text + "'");
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+        fail(t.loc, "integer '" + t.text + "' out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return static_cast<long long>(v);
+}
+
+}  // namespace sr

@@ -1,0 +1,137 @@
+#include "sr/file/library.h"
+
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "sr/file/parser.h"
+
+namespace sr {
+
+namespace {
+std::uint64_t sat_add(std::uint64_t a, std::uint64_t b) {
+    return a > std::numeric_limits<std::uint64_t>::max() - b ? std::numeric_limits<std::uint64_t>::max() : a + b;
+}
+}  // namespace
+
+glm::dmat4 compose(const std::vector<Transform>& transforms) {
+    glm::dmat4 m(1.0);
+    for (const Transform& t : transforms) {
+        glm::dmat4 step(1.0);
+        switch (t.kind) {
+            case Transform::Kind::Translate: step = glm::translate(glm::dmat4(1.0), t.value); break;
+            case Transform::Kind::Scale: step = glm::scale(glm::dmat4(1.0), t.value); break;
+            case Transform::Kind::Mirror: {
+                glm::dvec3 s(1.0);
+                s[t.axis] = -1.0;
+                step = glm::scale(glm::dmat4(1.0), s);
+                break;
+            }
+            case Transform::Kind::Rotate: {
+                // Exact for multiples of 90 degrees, so axis-aligned scenes stay axis-aligned.
+                double deg = std::fmod(t.value.x, 360.0);
+                double c, s;
+                if (std::fmod(deg, 90.0) == 0.0) {
+                    int q = static_cast<int>(((static_cast<long>(deg / 90.0) % 4) + 4) % 4);
+                    const double cs[4] = {1, 0, -1, 0}, sn[4] = {0, 1, 0, -1};
+                    c = cs[q];
+                    s = sn[q];
+                } else {
+                    double r = glm::radians(deg);
+                    c = std::cos(r);
+                    s = std::sin(r);
+                }
+                int a = (t.axis + 1) % 3, b = (t.axis + 2) % 3;  // the plane turned: (y,z), (z,x), (x,y)
+                step[a][a] = c;
+                step[a][b] = s;  // column a (image of axis a) gets +s along b: counter-clockwise
+                step[b][a] = -s;
+                step[b][b] = c;
+                break;
+            }
+        }
+        m = step * m;  // later transforms act after earlier ones
+    }
+    return m;
+}
+
+void ObjectLibrary::define(const std::string& name, const FileLoc& loc) {
+    if (auto it = by_name_.find(name); it != by_name_.end()) {
+        const FileLoc& first = defs_[it->second].loc;
+        throw InputError(loc, "object '" + name + "' defined twice (first at " + first.file + ":" +
+                                  std::to_string(first.line) + ":" + std::to_string(first.column) + ")");
+    }
+    Definition d;
+    d.name = name;
+    d.loc = loc;
+    defs_.push_back(std::move(d));
+    vertex_index_.clear();
+    open_ = true;
+}
+
+void ObjectLibrary::vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) {
+    Definition& d = defs_.back();
+    auto [it, fresh] = vertex_index_.emplace(name, static_cast<std::uint32_t>(d.positions.size()));
+    if (!fresh) throw InputError(loc, "vertex '" + name + "' defined twice in object '" + d.name + "'");
+    d.positions.push_back(p);
+    d.vertex_names.push_back(name);
+}
+
+void ObjectLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>& refs, const FileLoc& loc) {
+    Definition& d = defs_.back();
+    Definition::Polygon poly{color, {}, loc};
+    for (const VertexRef& r : refs) {
+        auto it = vertex_index_.find(r.name);
+        if (it == vertex_index_.end())
+            throw InputError(r.loc, "undefined vertex '" + r.name + "' in object '" + d.name + "'");
+        // A vertex repeated consecutively is ignored (spec §1).
+        if (poly.vertices.empty() || poly.vertices.back() != it->second) poly.vertices.push_back(it->second);
+    }
+    while (poly.vertices.size() > 1 && poly.vertices.front() == poly.vertices.back()) poly.vertices.pop_back();
+    d.polygons.push_back(std::move(poly));
+    d.total_polygons = sat_add(d.total_polygons, 1);
+    d.total_corners = sat_add(d.total_corners, d.polygons.back().vertices.size());
+}
+
+void ObjectLibrary::call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& ts,
+                         const FileLoc& loc) {
+    Definition& d = defs_.back();
+    auto it = by_name_.find(name);
+    if (it == by_name_.end()) {
+        if (name == d.name) throw InputError(name_loc, "object '" + name + "' calls itself");
+        throw InputError(name_loc, "undefined object '" + name + "' (objects may only call objects defined before them)");
+    }
+    const Definition& callee = defs_[it->second];
+    if (callee.depth + 1 > limits_.max_depth)
+        throw InputError(loc, "instances nested " + std::to_string(callee.depth + 1) + " deep, more than the limit " +
+                                  std::to_string(limits_.max_depth) + " (--max-depth)");
+    d.depth = std::max(d.depth, callee.depth + 1);
+    d.total_polygons = sat_add(d.total_polygons, callee.total_polygons);
+    d.total_corners = sat_add(d.total_corners, callee.total_corners);
+    d.total_nodes = sat_add(d.total_nodes, sat_add(callee.total_nodes, 1));
+    d.calls.push_back({it->second, compose(ts), loc});
+}
+
+void ObjectLibrary::defend(const FileLoc&) {
+    by_name_.emplace(defs_.back().name, static_cast<std::uint32_t>(defs_.size() - 1));
+    vertex_index_.clear();
+    open_ = false;
+}
+
+int ObjectLibrary::find(const std::string& name) const {
+    auto it = by_name_.find(name);
+    return it == by_name_.end() ? -1 : static_cast<int>(it->second);
+}
+
+std::uint32_t ObjectLibrary::root() const {
+    int s = find("scene");
+    return s >= 0 ? static_cast<std::uint32_t>(s) : static_cast<std::uint32_t>(defs_.size() - 1);
+}
+
+ObjectLibrary load_object_file(const std::string& path, Limits limits) {
+    ObjectLibrary lib(limits);
+    parse_object_file(path, lib);
+    return lib;
+}
+
+}  // namespace sr

@@ -1,0 +1,141 @@
+#include "sr/file/user_file.h"
+
+#include <cmath>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "sr/file/lexer.h"
+#include "sr/file/parser.h"
+
+namespace sr {
+
+namespace {
+
+struct LineReader {
+    Lexer& lex;
+    Token key;
+
+    Token value(const char* what) {
+        Token t = lex.next();
+        if (t.kind == TokenKind::Newline || t.kind == TokenKind::End)
+            lex.fail(t.loc, "'" + key.text + "' needs " + what);
+        return t;
+    }
+    double number(const char* what) { return lex.number(value(what)); }
+    glm::dvec3 vec3() {
+        glm::dvec3 v;
+        for (int i = 0; i < 3; ++i) v[i] = number("3 numbers");
+        return v;
+    }
+    double at_least_zero(const char* what) {
+        Token t = value(what);
+        double v = lex.number(t);
+        if (v < 0) lex.fail(t.loc, "'" + key.text + "' must not be negative, found " + t.text);
+        return v;
+    }
+    glm::vec3 color() {
+        Token t = value("a colour");
+        glm::vec3 c;
+        if (t.kind != TokenKind::Word || !parse_color(t.text, c))
+            lex.fail(t.loc, "expected a colour (a name or #RRGGBB), found '" + t.text + "'");
+        return c;
+    }
+    bool at_line_end() {
+        TokenKind k = lex.peek().kind;
+        return k == TokenKind::Newline || k == TokenKind::End;
+    }
+    void end_of_line() {
+        Token t = lex.next();
+        if (t.kind != TokenKind::Newline && t.kind != TokenKind::End)
+            lex.fail(t.loc, "too many values for '" + key.text + "': unexpected '" + t.text + "'");
+    }
+};
+
+}  // namespace
+
+UserSettings parse_user_text(std::string_view text, const std::string& file_name) {
+    Lexer lex(text, file_name, /*newlines=*/true);
+    UserSettings u;
+    std::map<std::string, FileLoc> seen;
+    std::optional<glm::dvec3> look, dir;
+    FileLoc look_loc{file_name, 1, 1}, up_loc{file_name, 1, 1};
+    bool have_eye = false;
+    for (;;) {
+        Token key = lex.next();
+        if (key.kind == TokenKind::End) break;
+        if (key.kind == TokenKind::Newline) continue;
+        if (key.kind != TokenKind::Word) lex.fail(key.loc, "expected a key, found '" + key.text + "'");
+        LineReader r{lex, key};
+        const std::string& k = key.text;
+        if (k != "light") {
+            auto [it, fresh] = seen.emplace(k, key.loc);
+            if (!fresh)
+                lex.fail(key.loc, "'" + k + "' given twice (first on line " + std::to_string(it->second.line) + ")");
+        }
+        if (k == "eye") {
+            u.eye = r.vec3();
+            have_eye = true;
+        } else if (k == "look" || k == "dir") {
+            if (seen.count(k == "look" ? "dir" : "look")) lex.fail(key.loc, "give either 'look' or 'dir', not both");
+            (k == "look" ? look : dir) = r.vec3();
+            look_loc = key.loc;
+        } else if (k == "up") {
+            u.up = r.vec3();
+            up_loc = key.loc;
+        } else if (k == "fov") {
+            Token t = r.value("an angle in degrees");
+            u.fov = lex.number(t);
+            if (!(u.fov > 0 && u.fov < 180)) lex.fail(t.loc, "fov must lie strictly between 0 and 180 degrees, found " + t.text);
+        } else if (k == "size") {
+            u.size_loc = key.loc;
+            u.width = static_cast<int>(lex.integer(r.value("a width and a height"), 1, 1 << 20));
+            u.height = static_cast<int>(lex.integer(r.value("a width and a height"), 1, 1 << 20));
+        } else if (k == "light") {
+            Light l;
+            l.position = r.vec3();
+            l.intensity = r.at_least_zero("an intensity");
+            if (!r.at_line_end()) l.color = r.color();
+            u.lights.push_back(l);
+        } else if (k == "ambient") {
+            u.ambient = r.at_least_zero("an intensity");
+        } else if (k == "kd") {
+            u.kd = r.at_least_zero("a coefficient");
+        } else if (k == "ks") {
+            u.ks = r.at_least_zero("a coefficient");
+        } else if (k == "gloss") {
+            u.gloss = r.at_least_zero("an exponent");
+        } else if (k == "shadow") {
+            Token t = r.value("a factor");
+            u.shadow = lex.number(t);
+            if (!(u.shadow >= 0 && u.shadow < 1)) lex.fail(t.loc, "shadow factor must lie in [0, 1), found " + t.text);
+        } else if (k == "background") {
+            u.background = r.color();
+        } else {
+            lex.fail(key.loc, "unknown key '" + k + "'");
+        }
+        r.end_of_line();
+    }
+    FileLoc top{file_name, 1, 1};
+    if (!have_eye) lex.fail(top, "missing key 'eye'");
+    if (!look && !dir) lex.fail(top, "missing key 'look' (or 'dir')");
+    glm::dvec3 f = look ? *look - u.eye : *dir;
+    double flen = glm::length(f);
+    if (!(flen > 0) || !std::isfinite(flen))
+        lex.fail(look_loc, look ? "degenerate camera: 'look' equals 'eye'" : "degenerate camera: 'dir' is zero");
+    u.forward = f / flen;
+    double ulen = glm::length(u.up);
+    if (!(ulen > 0)) lex.fail(up_loc, "degenerate camera: 'up' is zero");
+    // Parallel within a relative tolerance: the right vector would be mostly rounding noise.
+    if (glm::length(glm::cross(u.forward, u.up / ulen)) < 1e-9)
+        lex.fail(up_loc, "degenerate camera: 'up' is parallel to the viewing direction");
+    u.up /= ulen;
+    return u;
+}
+
+UserSettings parse_user_file(const std::string& path) {
+    std::string text = read_file(path);
+    return parse_user_text(text, path);
+}
+
+}  // namespace sr
