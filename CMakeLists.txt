@@ -35,6 +35,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 #   srsoftgra, srraca  the two renderers
 #   srapp, srcompare, srcli, srtools  the application layer: loading, image files, command lines
 add_library(srutil
+  src/util/atomic_file.cpp
   src/util/error.cpp
   src/util/memory.cpp
   src/util/stats.cpp
@@ -91,17 +92,26 @@ target_link_libraries(srraca PUBLIC srgeometry)
 # CPU to load, which a program that fails on its input, or a test that writes no image,
 # should not pay.
 add_library(sr_image_io MODULE src/image_io/module.cpp)
-target_link_libraries(sr_image_io PRIVATE glm::glm PkgConfig::OIIO)
-target_include_directories(sr_image_io PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sr_image_io PRIVATE PkgConfig::OIIO)
 set_target_properties(sr_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
                                              CXX_VISIBILITY_PRESET hidden)
+# The module and the loader carry one build identifier (random per build tree, with the
+# version and the boundary's own text), so that a module from another build is refused.
+if(NOT SR_BUILD_TREE_ID)
+  string(RANDOM LENGTH 16 ALPHABET 0123456789abcdef SR_BUILD_TREE_ID)
+  set(SR_BUILD_TREE_ID ${SR_BUILD_TREE_ID} CACHE INTERNAL "Identifies this build tree")
+endif()
+file(MD5 ${PROJECT_SOURCE_DIR}/src/image_io/module.h SR_IMAGE_IO_ABI_HASH)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/image_io/module.h)
+set(SR_BUILD_ID "${PROJECT_VERSION}-${SR_BUILD_TREE_ID}-${SR_IMAGE_IO_ABI_HASH}")
+target_compile_definitions(sr_image_io PRIVATE SR_BUILD_ID="${SR_BUILD_ID}")
 set(SR_IMAGE_IO_DIR ${CMAKE_INSTALL_LIBDIR}/softgra_raca)
 file(RELATIVE_PATH SR_IMAGE_IO_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR})
-set_source_files_properties(src/app/image_file.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
+set_source_files_properties(src/app/image_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SR_BUILD_ID=\"${SR_BUILD_ID}\";SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
 
 # Loading both files of a scene, image files (through the module).
-add_library(srapp src/app/load.cpp src/app/image_file.cpp)
+add_library(srapp src/app/load.cpp src/app/image_file.cpp src/app/image_module.cpp)
 target_link_libraries(srapp PUBLIC srgeometry PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(srapp sr_image_io)
 

@@ -24,8 +24,8 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();
     const std::string io = "Output", image = "Image", limits = "Limits", info = "Information";
     app.add_option("-o,--output", opt.output,
-                   "Output image; the format follows the extension (.png .tif .exr .ppm .pgm .jpg; "
-                   ".img: binary PNM)")
+                   "Output image; the format follows the extension: " + output_format_list() +
+                       " (.img: the paper's binary PNM; .exr, .hdr: floats; .pgm: grey)")
         ->required()
         ->type_name("FILE")
         ->group(io);

@@ -1,168 +1,204 @@
 #include "sr/app/image_file.h"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
+#include <exception>
 #include <filesystem>
-#include <future>
-#include <mutex>
+#include <new>
 
-#include "../image_io/module.h"
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+
+#include "image_module.h"
+#include "sr/util/atomic_file.h"
 #include "sr/util/error.h"
 
 namespace sr {
 namespace fs = std::filesystem;
 
-namespace {
-
-/// The loaded module, or the reason it could not be loaded.
-struct Loaded {
-    const image_io::Module* module = nullptr;
-    std::string error;
-};
-
-/// Where the module may be: $SR_IMAGE_IO_MODULE; beside the program (the build tree); in
-/// the library folder of an installed tree, relative to the program and absolute.
-std::vector<std::string> module_candidates() {
-    std::vector<std::string> paths;
-    if (const char* env = std::getenv("SR_IMAGE_IO_MODULE")) paths.emplace_back(env);
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        paths.push_back((exe.parent_path() / SR_IMAGE_IO_NAME).string());
-        paths.push_back((exe.parent_path() / SR_IMAGE_IO_RELATIVE / SR_IMAGE_IO_NAME).lexically_normal().string());
-    }
-    paths.emplace_back(SR_IMAGE_IO_INSTALLED);
-    return paths;
-}
-
-Loaded load_module() {
-    Loaded r;
-    for (const std::string& path : module_candidates()) {
-        if (!fs::exists(path)) continue;
-        void* handle = ::dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
-        if (!handle) {
-            r.error = ::dlerror();
-            return r;
-        }
-        using Entry = const image_io::Module* (*)();
-        auto entry = reinterpret_cast<Entry>(::dlsym(handle, image_io::kSymbol));
-        const image_io::Module* m = entry ? entry() : nullptr;
-        if (!m || m->version != image_io::kVersion) {
-            r.error = path + " is not this build's image module";
-            return r;
-        }
-        r.module = m;  // kept loaded for the life of the process
-        return r;
-    }
-    r.error = "the image module " SR_IMAGE_IO_NAME " is not beside the program nor in " SR_IMAGE_IO_INSTALLED;
-    return r;
-}
-
-std::mutex loader_mutex;
-std::shared_future<Loaded> loader;
-
-/// Starts loading the module once; `background` runs it on its own thread.
-std::shared_future<Loaded> start_loading(bool background) {
-    std::lock_guard<std::mutex> lock(loader_mutex);
-    if (!loader.valid())
-        loader = std::async(background ? std::launch::async : std::launch::deferred, load_module).share();
-    return loader;
-}
-
-const image_io::Module& module() {
-    const Loaded& l = start_loading(false).get();
-    if (!l.module) throw RuntimeFailure("cannot load the image reader and writer: " + l.error);
-    return *l.module;
-}
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
-
-/// The OpenImageIO format to use for `path`: "pnm" for the paper's `.img`, else by extension.
-std::string format_for(const std::string& path) {
-    std::string ext = lower_extension(path);
-    return ext == ".img" ? "pnm" : ext.empty() ? "" : ext.substr(1);
-}
-
-bool is_float_format(const std::string& ext) { return ext == ".exr" || ext == ".hdr" || ext == ".pfm"; }
-
-}  // namespace
-
-void preload_image_io() {
-#ifndef __SANITIZE_ADDRESS__
-    start_loading(true);
-#else
-    // LeakSanitizer (GCC 12) misreads the dynamic TLS that a module loaded on another thread
-    // gives the main thread ("DTLS ... Tracer caught signal 11" at exit): under the
-    // sanitizers the module is loaded on first use, on the thread that uses it.
-#endif
-}
-
-const std::vector<std::string>& formats_always_writable() {
-    // OpenImageIO's core plugins, in every build of it (tests/scene/image_test.cpp writes
-    // each): for these, checking an output name need not wait for the module.
-    static const std::vector<std::string> formats{"png", "pnm", "ppm", "pgm", "pbm", "tif", "tiff",
-                                                  "exr", "jpg", "jpeg", "hdr", "bmp", "tga"};
+const std::vector<OutputFormat>& output_formats() {
+    // Each writer encodes into memory (so that every write to the file is ours, checked);
+    // the sides are the limits of each format or of the library that writes it (libpng's
+    // default 1,000,000; libjpeg's 65,500; 16-bit sizes in Targa and GIF; libwebp's
+    // 16,383), the byte limits those of 32-bit file offsets (classic TIFF, BMP).
+    constexpr int big = 1 << 30;
+    constexpr std::uint64_t gib4 = std::uint64_t(1) << 32;
+    static const std::vector<OutputFormat> formats{
+        {".png", "png", false, true, 1'000'000, 0},   {".jpg", "jpeg", false, true, 65'500, 0},
+        {".jpeg", "jpeg", false, true, 65'500, 0},    {".tif", "tiff", false, true, big, gib4 - (1 << 20)},
+        {".tiff", "tiff", false, true, big, gib4 - (1 << 20)}, {".exr", "openexr", true, true, big, 0},
+        {".hdr", "hdr", true, false, big, 0},         {".bmp", "bmp", false, true, big, gib4 / 2 - (1 << 20)},
+        {".tga", "targa", false, true, 65'535, 0},    {".gif", "gif", false, false, 65'535, 0},
+        {".webp", "webp", false, false, 16'383, 0},   {".ppm", "pnm", false, true, big, 0},
+        {".pgm", "pnm", false, true, big, 0},         {".pnm", "pnm", false, true, big, 0},
+        {".img", "pnm", false, true, big, 0}};
     return formats;
 }
 
+std::string output_format_list() {
+    std::string list;
+    for (const OutputFormat& f : output_formats()) list.append(list.empty() ? "" : " ").append(f.extension);
+    return list;
+}
+
+const OutputFormat* output_format(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const OutputFormat& f : output_formats())
+        if (ext == f.extension) return &f;
+    return nullptr;
+}
+
+void preload_image_io() { image_io::preload(); }
+
 bool check_output_name(const std::string& path, std::string& why) {
-    std::string fmt = format_for(path);
-    if (fmt.empty()) {
-        why = "output '" + path + "' has no extension to choose a format by (.png, .exr, .img, ...)";
+    const fs::path p(path);
+    if (!output_format(path)) {
+        why = p.extension().empty() ? "output '" + path + "' has no extension to choose a format by (" +
+                                          output_format_list() + ")"
+                                    : "unknown output format '" + p.extension().string() + "' for '" + path +
+                                          "' (known: " + output_format_list() + ")";
         return false;
     }
-    fs::path parent = fs::path(path).parent_path();
     std::error_code ec;
-    if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    if (fs::is_directory(p, ec)) {
+        why = "cannot write '" + path + "': it is a folder";
+        return false;
+    }
+    const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    if (!fs::is_directory(parent, ec)) {
         why = "output folder '" + parent.string() + "' does not exist";
         return false;
     }
-    const auto& known = formats_always_writable();
-    if (std::find(known.begin(), known.end(), fmt) == known.end() && !module().can_write(fmt)) {
-        why = "unknown output format '." + fmt + "' for '" + path + "'";
+    if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+        why = "cannot write in the output folder '" + parent.string() + "'";
         return false;
     }
     return true;
 }
 
+bool check_output_size(const std::string& path, int width, int height, std::string& why) {
+    const OutputFormat* f = output_format(path);
+    if (!f) return check_output_name(path, why);
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width > f->max_side || height > f->max_side) {
+        why = std::string("a ") + size + " image is too large for " + f->extension + " (at most " +
+              std::to_string(f->max_side) + " pixels a side)";
+        return false;
+    }
+    const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * (f->float_samples ? 12 : 3);
+    if (f->max_bytes && bytes > f->max_bytes) {
+        why = std::string("a ") + size + " image is too large for " + f->extension + " (at most " +
+              std::to_string(f->max_bytes >> 20) + " MiB uncompressed)";
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+/// The values written for each row: clamped to [0, 1], gamma-encoded for 8-bit formats,
+/// grey as the luminance of the clamped colour (spec §4), repeated in 3 channels where the
+/// format has no grey form.
+struct Rows {
+    const Image& img;
+    bool mono, encode_gamma;
+    int channels;
+    float inv_gamma;
+
+    static void fill(void* context, int y, float* row) {
+        const Rows& r = *static_cast<const Rows*>(context);
+        for (int x = 0; x < r.img.width; ++x) {
+            glm::vec3 c = glm::clamp(r.img.at(x, y), 0.0f, 1.0f);
+            if (r.encode_gamma) c = glm::pow(c, glm::vec3(r.inv_gamma));
+            if (r.mono) c = glm::vec3(std::clamp(luminance(c), 0.0f, 1.0f));
+            float* out = row + static_cast<std::ptrdiff_t>(x) * r.channels;
+            out[0] = c.r;
+            if (r.channels == 3) {
+                out[1] = c.g;
+                out[2] = c.b;
+            }
+        }
+    }
+};
+
+/// Where the encoded bytes go: the file, each write checked. A failure is kept and thrown
+/// once the module has returned (no exception crosses the module's C boundary).
+struct Sink {
+    AtomicFile& file;
+    std::exception_ptr failure;
+
+    static int take(void* context, const void* bytes, std::size_t size) {
+        Sink& s = *static_cast<Sink*>(context);
+        try {
+            s.file.write(bytes, size);
+            return 1;
+        } catch (...) {
+            s.failure = std::current_exception();
+            return 0;
+        }
+    }
+};
+
+}  // namespace
+
 void write_image(const std::string& path, const Image& img, const WriteOptions& opt) {
     std::string why;
-    if (!check_output_name(path, why)) throw RuntimeFailure(why);
-    const std::string ext = lower_extension(path);
-    WriteOptions o = opt;
-    o.mono = opt.mono || ext == ".pgm";
-
-    // Temporary file beside the output, with the same extension so the format matches.
-    fs::path target(path);
-    std::string tmp_name(1, '.');
-    tmp_name.append(target.stem().string()).append(".tmp").append(std::to_string(::getpid()));
-    tmp_name.append(target.extension().string());
-    const fs::path tmp = target.parent_path() / tmp_name;
-    std::error_code ec;
-    if (!module().write(tmp.string(), format_for(path), is_float_format(ext), img, o, why)) {
-        fs::remove(tmp, ec);
-        throw RuntimeFailure("cannot write '" + path + "': " + why);
+    if (!check_output_name(path, why) || !check_output_size(path, img.width, img.height, why))
+        throw RuntimeFailure(why);
+    const OutputFormat& f = *output_format(path);
+    const sr_image_io_table_v1& io = image_io::table();
+    const bool mono = opt.mono || std::string(f.extension) == ".pgm";
+    Rows rows{img, mono, !f.float_samples && opt.gamma != 1.0, mono && f.grey ? 1 : 3,
+              static_cast<float>(1.0 / opt.gamma)};
+    std::vector<const char*> attributes;
+    for (const auto& [k, v] : opt.attributes) {
+        attributes.push_back(k.c_str());
+        attributes.push_back(v.c_str());
     }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw RuntimeFailure("cannot write '" + path + "': " + ec.message());
+    // The temporary exists from here on: a signal while the image is encoded or written
+    // removes it (AtomicFile).
+    AtomicFile file(path);
+    Sink sink{file, nullptr};
+    char error[512] = "";
+    if (!io.encode(path.c_str(), f.oiio_name, img.width, img.height, rows.channels, f.float_samples,
+                   rows.encode_gamma ? static_cast<float>(opt.gamma) : 1.0f, Rows::fill, &rows, attributes.data(),
+                   static_cast<int>(attributes.size() / 2), Sink::take, &sink, error, sizeof error)) {
+        if (sink.failure) std::rethrow_exception(sink.failure);
+        throw RuntimeFailure("cannot write '" + path + "': " + error);
     }
+    file.commit();
 }
 
 Image read_image(const std::string& path, int* channels) {
-    Image img;
-    int n = 0;
-    std::string why;
-    if (!module().read(path, img, n, why)) throw RuntimeFailure("cannot read '" + path + "': " + why);
-    if (channels) *channels = n;
+    struct Buffer {
+        std::vector<float> data;
+        int width = 0, height = 0, channels = 0;
+        static float* get(void* context, int w, int h, int c) {
+            Buffer& b = *static_cast<Buffer*>(context);
+            try {
+                b.data.resize(static_cast<std::size_t>(w) * h * c);
+            } catch (const std::bad_alloc&) {
+                return nullptr;
+            }
+            b.width = w;
+            b.height = h;
+            b.channels = c;
+            return b.data.data();
+        }
+    } buffer;
+    char error[512] = "";
+    if (!image_io::table().read(path.c_str(), Buffer::get, &buffer, error, sizeof error))
+        throw RuntimeFailure("cannot read '" + path + "': " + error);
+    Image img(buffer.width, buffer.height);
+    const std::size_t n = static_cast<std::size_t>(buffer.channels);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+        const float* p = &buffer.data[i * n];
+        img.pixels[i] = n >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
+    }
+    if (channels) *channels = buffer.channels;
     return img;
 }
 

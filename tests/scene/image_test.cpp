@@ -1,7 +1,13 @@
 // The one image writer (spec §3, §4): formats by extension through OpenImageIO, `.img` as
 // binary PNM, mono luminance, 8-bit rounding, float precision in EXR, gamma, and writes
 // that fail without touching an existing file.
+#include <malloc.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -181,19 +187,44 @@ TEST(ImageWriter, TargetThatIsAFolderFailsCleanly) {
     EXPECT_EQ(srtest::read_text(dir.file("o.png/inside")), "x");
 }
 
-// The formats check_output_name accepts without asking OpenImageIO: each must really be
-// writable (and readable back at its size), or the list would let a run render for nothing.
-TEST(ImageWriter, FormatsKnownWithoutLoadingAreWritable) {
+// Every format the help texts list really writes (and reads back at its size); the
+// lossless ones store exactly round(255 · I).
+TEST(ImageWriter, EveryListedFormatWrites) {
     srtest::TempDir dir;
     sr::Image img(3, 2, glm::vec3(0.25f, 0.5f, 0.75f));
-    for (const std::string& fmt : sr::formats_always_writable()) {
-        const std::string path = dir.file("a." + (fmt == "pnm" ? std::string("img") : fmt));
+    ASSERT_GE(sr::output_formats().size(), 15u);
+    for (const sr::OutputFormat& f : sr::output_formats()) {
+        const std::string path = dir.file(std::string("a") + f.extension);
         std::string why;
-        ASSERT_TRUE(sr::check_output_name(path, why)) << fmt << ": " << why;
-        ASSERT_NO_THROW(sr::write_image(path, img, {})) << fmt;
+        ASSERT_TRUE(sr::check_output_name(path, why)) << f.extension << ": " << why;
+        ASSERT_NO_THROW(sr::write_image(path, img, {})) << f.extension;
         const sr::Image back = sr::read_image(path);
-        EXPECT_EQ(back.width, 3) << fmt;
-        EXPECT_EQ(back.height, 2) << fmt;
+        EXPECT_EQ(back.width, 3) << f.extension;
+        EXPECT_EQ(back.height, 2) << f.extension;
+        const std::string ext = f.extension;
+        if (ext != ".jpg" && ext != ".jpeg" && ext != ".webp" && ext != ".gif" && ext != ".hdr" && ext != ".pgm") {
+            const float tol = f.float_samples ? 1e-6f : 0.5f / 255;
+            EXPECT_NEAR(back.at(2, 1).r, 64 / 255.0f * !f.float_samples + 0.25f * f.float_samples, tol) << ext;
+            EXPECT_NEAR(back.at(2, 1).b, 191 / 255.0f * !f.float_samples + 0.75f * f.float_samples, tol) << ext;
+        }
+    }
+    EXPECT_EQ(folder_entries(dir.path()).size(), sr::output_formats().size());  // no temporary left
+}
+
+// Grey output: one channel where the format has a grey form, else three equal ones.
+TEST(ImageWriter, MonoWritesOneChannelOrThreeEqualOnes) {
+    srtest::TempDir dir;
+    sr::WriteOptions w;
+    w.mono = true;
+    for (const char* name : {"g.png", "g.gif", "g.hdr"}) {
+        sr::write_image(dir.file(name), row({{1.0f, 0.0f, 0.0f}}), w);
+        int channels = 0;
+        const sr::Image back = sr::read_image(dir.file(name), &channels);
+        const bool grey = std::string(name) == "g.png";
+        if (grey) EXPECT_EQ(channels, 1) << name;
+        else EXPECT_GE(channels, 3) << name;  // GIF reads back with alpha
+        EXPECT_NEAR(back.at(0, 0).r, 0.2126f, 0.01f) << name;
+        EXPECT_EQ(back.at(0, 0).r, back.at(0, 0).g) << name;
     }
 }
 
@@ -205,10 +236,74 @@ TEST(ImageWriter, CheckOutputName) {
     EXPECT_TRUE(sr::check_output_name(dir.file("a.EXR"), why));
     EXPECT_TRUE(sr::check_output_name("relative.png", why));
     EXPECT_FALSE(sr::check_output_name(dir.file("noextension"), why));
-    EXPECT_EQ(why, "output '" + dir.file("noextension") + "' has no extension to choose a format by (.png, .exr, .img, ...)");
+    EXPECT_EQ(why, "output '" + dir.file("noextension") + "' has no extension to choose a format by (" +
+                       sr::output_format_list() + ")");
     EXPECT_FALSE(sr::check_output_name(dir.file("a.nosuchformat"), why));
-    EXPECT_EQ(why, "unknown output format '.nosuchformat' for '" + dir.file("a.nosuchformat") + "'");
+    EXPECT_EQ(why, "unknown output format '.nosuchformat' for '" + dir.file("a.nosuchformat") + "' (known: " +
+                       sr::output_format_list() + ")");
     EXPECT_FALSE(sr::check_output_name(dir.file("gone/a.png"), why));
+    std::filesystem::create_directory(dir.file("d.png"));
+    EXPECT_FALSE(sr::check_output_name(dir.file("d.png"), why));
+    EXPECT_EQ(why, "cannot write '" + dir.file("d.png") + "': it is a folder");
+}
+
+// Encoding runs out of memory (an address-space limit leaves no room for the encoded
+// bytes): a RuntimeFailure saying so, no temporary, the old file as it was. In a child
+// process, where the limit cannot hurt the other tests.
+TEST(ImageWriter, OutOfMemoryWhileEncodingLeavesNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves more address space than an address-space limit allows";
+#else
+    srtest::TempDir dir;
+    dir.write("o.tif", "old");
+    sr::write_image(dir.file("warm.png"), row({{0, 0, 0}}), {});  // the module is loaded
+    sr::Image img(4000, 4000);
+    std::uint32_t state = 12345;
+    for (glm::vec3& p : img.pixels) {  // noise: it does not compress
+        for (int c = 0; c < 3; ++c) {
+            state = state * 1664525u + 1013904223u;
+            p[c] = static_cast<float>(state >> 8) / 16777216.0f;
+        }
+    }
+    const std::string target = dir.file("o.tif");
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::malloc_trim(0);  // no free heap left over to encode into
+        long pages = 0;
+        std::ifstream("/proc/self/statm") >> pages;
+        const rlim_t used = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGE_SIZE));
+        const struct rlimit limit{used + (2u << 20), used + (2u << 20)};  // 2 MiB more: not the ~48 MB encoded
+        ::setrlimit(RLIMIT_AS, &limit);
+        try {
+            sr::write_image(target, img, {});
+            ::_exit(10);
+        } catch (const sr::RuntimeFailure& e) {
+            ::_exit(std::string(e.what()) == "cannot write '" + target + "': out of memory" ? 0 : 11);
+        } catch (...) {
+            ::_exit(12);
+        }
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "10: written anyway, 11: another message, 12: another exception";
+    EXPECT_TRUE(srtest::read_text(target) == "old");  // not printed: it may be a whole image
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.tif", "warm.png"}));
+#endif
+}
+
+// Each format's own size limits are known before anything is rendered.
+TEST(ImageWriter, CheckOutputSize) {
+    std::string why;
+    EXPECT_TRUE(sr::check_output_size("a.png", 1, 1'000'000, why));
+    EXPECT_FALSE(sr::check_output_size("a.png", 1, 1'048'576, why));
+    EXPECT_EQ(why, "a 1x1048576 image is too large for .png (at most 1000000 pixels a side)");
+    EXPECT_TRUE(sr::check_output_size("a.jpg", 65'500, 1, why));
+    EXPECT_FALSE(sr::check_output_size("a.jpg", 65'501, 1, why));
+    EXPECT_FALSE(sr::check_output_size("a.webp", 16'384, 1, why));
+    EXPECT_FALSE(sr::check_output_size("a.tif", 40'000, 40'000, why));
+    EXPECT_TRUE(sr::check_output_size("a.exr", 40'000, 40'000, why));
 }
 
 // --- through softgra: a white square filling the view, lit by ambient light only, so
@@ -283,7 +378,8 @@ TEST(ProgramOutput, UnknownExtensionIsExitOneAndKeepsTheFile) {
     dir.write("o.xyz", "keep me");
     srtest::RunResult r = render(dir, kWall, "0.5", "o.xyz");
     EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(scenetest::first_line(r.err), "softgra: error: unknown output format '.xyz' for '" + dir.file("o.xyz") + "'");
+    EXPECT_EQ(scenetest::first_line(r.err), "softgra: error: unknown output format '.xyz' for '" + dir.file("o.xyz") +
+                                               "' (known: " + sr::output_format_list() + ")");
     EXPECT_EQ(srtest::read_text(dir.file("o.xyz")), "keep me");
 }
 
@@ -300,6 +396,7 @@ TEST(ProgramOutput, OutputThatIsAFolderIsExitOne) {
     std::filesystem::create_directory(dir.file("o.png"));
     srtest::RunResult r = render(dir, kWall, "0.5", "o.png");
     EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.err, "softgra: error: cannot write '" + dir.file("o.png") + "': it is a folder\n");
     EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png", "u.txt", "wall.obj"}));
 }
 

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
 
 #include "sr/app/load.h"
