@@ -57,7 +57,9 @@ add_library(srfile
   src/file/library.cpp
   src/file/user_file.cpp
   src/file/mesh_import.cpp
-  src/file/read_objects.cpp)
+  src/file/obj_reader.cpp
+  src/file/read_objects.cpp
+  src/file/input.cpp)
 target_link_libraries(srfile PUBLIC srutil)
 
 add_library(srgeometry

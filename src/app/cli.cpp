@@ -64,6 +64,13 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
+    app.add_option("--max-file-bytes", opt.limits.max_file_bytes,
+                   "Largest input file (object, user, included or mesh file) in bytes; an input that never "
+                   "ends stops here")
+        ->check(CLI::PositiveNumber)
+        ->type_name("N")
+        ->capture_default_str()
+        ->group(limits);
     app.add_flag("--quiet", opt.quiet, "No progress line on stderr")->group(info);
     app.add_flag("--stats", opt.stats, "Print what was done (key: value lines on stdout)")->group(info);
     app.add_option("--stats-json", opt.stats_json, "Also write the statistics as a JSON object to FILE")
@@ -108,14 +115,18 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
     if (auto status = parse_command_line(app, argc, argv)) return *status;
     try {
         auto t0 = std::chrono::steady_clock::now();
-        preload_image_io();  // on a thread of its own, while the scene loads
-        RenderJob job;
-        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
+        if (opt.scene_path == "-" && opt.user_path == "-") {
+            std::cerr << name << ": error: standard input ('-') can be the object file or the user file, not both\n";
+            return 2;
+        }
         std::string why;
         if (!check_output_name(opt.output, why)) {
             std::cerr << name << ": error: " << why << "\n";
             return 1;
         }
+        preload_image_io();  // on a thread of its own, while the scene loads
+        RenderJob job;
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
         job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
         job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
         const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);

@@ -11,7 +11,7 @@ SceneInput load_scene(const std::string& object_path, const std::string& user_pa
     using clock = std::chrono::steady_clock;
     auto t0 = clock::now();
     SceneInput in;
-    in.user = parse_user_file(user_path);
+    in.user = parse_user_file(user_path, limits.max_file_bytes);
     ObjectLibrary lib = read_objects(object_path, limits);
     auto t1 = clock::now();
     in.scene = flatten(lib);

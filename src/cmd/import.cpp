@@ -67,8 +67,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
+        const sr::InputFile in = sr::read_input(path, sr::Limits{}.max_file_bytes, [](std::string_view, bool) {
+            return sr::Reading{sr::Content::Binary};
+        });
+        std::string word;
+        if (sr::looks_like_object_file(in.bytes, &word) && !word.empty())
+            throw sr::InputError(sr::FileLoc{in.name, 1, 1}, "already an object file of the paper's format (it starts with '" +
+                                                                 word + "'): it needs no import");
         MeshCollector collector;
-        sr::import_mesh(path, name, collector);
+        sr::build_mesh(sr::read_mesh(in, sr::Limits{}.max_file_bytes), name, sr::FileLoc{in.name, 1, 1}, collector);
         collector.mesh.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
                                           " by import " SR_VERSION);
         std::ostringstream text;  // all or nothing on stdout

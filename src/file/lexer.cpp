@@ -1,6 +1,7 @@
 #include "sr/file/lexer.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 
 namespace sr {
@@ -93,7 +94,12 @@ Token Lexer::scan() {
         pos_ = end + 1;
         return t;
     }
-    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') fail(t.loc, "unexpected control character");
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+        char byte[8];
+        std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(c));
+        fail(t.loc, c == 0 ? "unexpected NUL byte (this is not a text file)"
+                           : std::string("unexpected control character (byte ") + byte + ")");
+    }
     size_t end = pos_;
     while (end < text_.size()) {
         char d = text_[end];

@@ -130,7 +130,7 @@ std::uint32_t ObjectLibrary::root() const {
 
 ObjectLibrary load_object_file(const std::string& path, Limits limits) {
     ObjectLibrary lib(limits);
-    parse_object_file(path, lib);
+    parse_object_file(path, lib, limits.max_file_bytes);
     return lib;
 }
 

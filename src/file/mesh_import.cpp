@@ -1,15 +1,17 @@
 #include "sr/file/mesh_import.h"
 
 #include <cctype>
-
-#ifdef SR_HAVE_ASSIMP
+#include <cmath>
+#include <cstring>
 #include <map>
 #include <tuple>
-#include <vector>
 
+#ifdef SR_HAVE_ASSIMP
 #include <glm/common.hpp>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #endif
@@ -33,62 +35,146 @@ bool looks_like_object_file(std::string_view text, std::string* first_word) {
     return word == "define" || word == "include" || word.empty();
 }
 
+bool looks_like_obj(std::string_view text) {
+    std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+    for (;;) {
+        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+        if (i >= text.size() || text[i] != '#') break;
+        while (i < text.size() && text[i] != '\n') ++i;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    const std::string_view word = text.substr(i, j - i);
+    for (const char* k : {"v", "vn", "vt", "vp", "f", "o", "g", "s", "l", "p", "mtllib", "usemtl"})
+        if (word == k) return true;
+    return false;
+}
+
+void build_mesh(const MeshData& mesh, const std::string& name, const FileLoc& at, ObjectBuilder& b) {
+    b.define(name, at);
+    std::vector<std::string> names(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        names[v].assign(1, 'V').append(std::to_string(v + 1));
+        b.vertex(names[v], mesh.positions[v], at);
+    }
+    std::vector<VertexRef> refs;
+    for (std::size_t k = 0; k < mesh.polygon_count(); ++k) {
+        refs.clear();
+        for (std::uint32_t c = mesh.starts[k]; c < mesh.starts[k + 1]; ++c) refs.push_back({names[mesh.corners[c]], at});
+        b.polygon(mesh.colors[k], refs, at);
+    }
+    b.defend(at);
+}
+
 #ifdef SR_HAVE_ASSIMP
 
 bool mesh_import_available() { return true; }
 
-void import_mesh(const std::string& path, const std::string& name, ObjectBuilder& b) {
-    const FileLoc at{path, 1, 1};
+namespace {
+
+/// Assimp's files: the input from the bytes already read, any file it names (a material,
+/// a buffer) from disk, found from the input's own folder.
+class InputIOSystem : public Assimp::DefaultIOSystem {
+public:
+    InputIOSystem(const InputFile& in, std::string name) : in_(in), name_(std::move(name)) {}
+    bool Exists(const char* file) const override { return name_ == file || DefaultIOSystem::Exists(file); }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (name_ == file)
+            return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(in_.bytes.data()), in_.bytes.size());
+        return DefaultIOSystem::Open(file, mode);
+    }
+    void Close(Assimp::IOStream* file) override { delete file; }
+
+private:
+    const InputFile& in_;
+    std::string name_;
+};
+
+/// The name Assimp is given for `in`: the file's own (its extension chooses the reader), or
+/// for a stream a name whose extension says what its bytes look like.
+std::string assimp_name(const InputFile& in) {
+    if (in.regular) return in.name;
+    const std::string_view b = in.bytes;
+    std::uint32_t count = 0;
+    if (b.size() >= 84) std::memcpy(&count, b.data() + 80, 4);
+    if (b.substr(0, 3) == "ply") return "stdin.ply";
+    if (b.substr(0, 5) == "solid" || (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(count))) return "stdin.stl";
+    return "stdin";
+}
+
+MeshData read_with_assimp(const InputFile& in) {
+    const FileLoc at{in.name, 1, 1};
     Assimp::Importer importer;
+    const std::string name = assimp_name(in);
+    importer.SetIOHandler(new InputIOSystem(in, name));  // the importer owns it
+    const aiScene* scene = importer.ReadFile(name, 0);
+    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+        throw NotAMesh(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
+    // A face with a coordinate that is not finite is an error, found before any of Assimp's
+    // processing (which would merge such a vertex into another).
+    std::uint64_t face_number = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh* am = scene->mMeshes[m];
+        for (unsigned f = 0; f < am->mNumFaces; ++f, ++face_number)
+            for (unsigned k = 0; k < am->mFaces[f].mNumIndices; ++k) {
+                const aiVector3D& p = am->mVertices[am->mFaces[f].mIndices[k]];
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                    throw InputError(at, "face " + std::to_string(face_number + 1) +
+                                             " has a vertex coordinate that is not a finite number");
+            }
+    }
     // Node transforms applied; the importer's own vertex joining is not enough (it keeps
     // apart vertices whose normals differ, as STL's do), so positions are merged below.
-    const aiScene* scene = importer.ReadFile(path, aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices);
-    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-        throw InputError(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
-    b.define(name, at);
-    std::uint64_t next_vertex = 0, faces = 0;
+    scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices);
+    if (!scene) throw InputError(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
+    MeshData mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* mesh = scene->mMeshes[m];
+        const aiMesh* am = scene->mMeshes[m];
         glm::vec3 color(1.0f);
-        if (mesh->mMaterialIndex < scene->mNumMaterials) {
-            const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];
+        if (am->mMaterialIndex < scene->mNumMaterials) {
+            const aiMaterial* material = scene->mMaterials[am->mMaterialIndex];
             aiColor3D c;
             // Assimp invents a grey "DefaultMaterial" for files that name none: that is no colour.
             if (material->GetName() != aiString(AI_DEFAULT_MATERIAL_NAME) &&
                 material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
                 color = glm::clamp(glm::vec3(c.r, c.g, c.b), 0.0f, 1.0f);
         }
-        std::map<std::tuple<float, float, float>, std::string> by_position;
-        std::vector<const std::string*> names(mesh->mNumVertices);
-        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-            const aiVector3D& p = mesh->mVertices[v];
-            auto [it, fresh] = by_position.emplace(std::make_tuple(p.x, p.y, p.z), std::string());
-            if (fresh) {
-                it->second.assign(1, 'V').append(std::to_string(++next_vertex));
-                b.vertex(it->second, glm::dvec3(p.x, p.y, p.z), at);
-            }
-            names[v] = &it->second;
+        std::map<std::tuple<float, float, float>, std::uint32_t> by_position;
+        std::vector<std::uint32_t> index(am->mNumVertices);
+        for (unsigned v = 0; v < am->mNumVertices; ++v) {
+            const aiVector3D& p = am->mVertices[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;  // a vertex no face uses
+            auto [it, fresh] = by_position.emplace(std::make_tuple(p.x, p.y, p.z),
+                                                   static_cast<std::uint32_t>(mesh.positions.size()));
+            if (fresh) mesh.positions.emplace_back(p.x, p.y, p.z);
+            index[v] = it->second;
         }
-        std::vector<VertexRef> refs;
-        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-            const aiFace& face = mesh->mFaces[f];
-            if (face.mNumIndices < 3) continue;
-            refs.clear();
-            for (unsigned k = 0; k < face.mNumIndices; ++k) refs.push_back({*names[face.mIndices[k]], at});
-            b.polygon(color, refs, at);
-            ++faces;
+        for (unsigned f = 0; f < am->mNumFaces; ++f) {
+            const aiFace& face = am->mFaces[f];
+            if (face.mNumIndices < 3) continue;  // a point or a line
+            for (unsigned k = 0; k < face.mNumIndices; ++k) mesh.corners.push_back(index[face.mIndices[k]]);
+            mesh.starts.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
+            mesh.colors.push_back(color);
         }
     }
-    if (faces == 0) throw InputError(at, "mesh has no faces of 3 or more vertices");
-    b.defend(at);
+    if (mesh.polygon_count() == 0) throw NotAMesh(at, "not a mesh: it has no faces of 3 or more vertices");
+    return mesh;
+}
+
+}  // namespace
+
+MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes) {
+    return looks_like_obj(in.bytes) ? read_obj(in, max_file_bytes) : read_with_assimp(in);
 }
 
 #else
 
 bool mesh_import_available() { return false; }
 
-void import_mesh(const std::string& path, const std::string&, ObjectBuilder&) {
-    throw InputError(FileLoc{path, 1, 1}, "this build reads no mesh formats (built without Assimp)");
+MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes) {
+    if (looks_like_obj(in.bytes)) return read_obj(in, max_file_bytes);
+    throw NotAMesh(FileLoc{in.name, 1, 1}, "not a Wavefront OBJ file, and this build reads no other mesh format "
+                                           "(built without Assimp)");
 }
 
 #endif

@@ -1,12 +1,13 @@
 #include "sr/file/parser.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "sr/file/lexer.h"
+#include "sr/util/limits.h"
 
 namespace sr {
 namespace fs = std::filesystem;
@@ -46,17 +47,6 @@ bool is_object_name(std::string_view s) {
     });
 }
 
-std::string read_file(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw InputError(FileLoc{path, 1, 1}, "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(FileLoc{path, 1, 1}, "cannot open file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw InputError(FileLoc{path, 1, 1}, "cannot read file");
-    return ss.str();
-}
-
 namespace {
 
 bool is_vertex_name(const std::string& s) {
@@ -74,16 +64,17 @@ std::string describe(const Token& t) {
     }
 }
 
-/// One object-file parse, with its include bookkeeping.
+/// One object-file parse, with its include bookkeeping: files are known by device and
+/// inode, so a file reached again through another name (a hard or symbolic link) is the
+/// same file.
 class Parser {
 public:
-    explicit Parser(ObjectBuilder& b) : builder_(b) {}
+    Parser(ObjectBuilder& b, std::uint64_t max_file_bytes) : builder_(b), max_file_bytes_(max_file_bytes) {}
 
-    void parse_file(const std::string& path, const fs::path& key) {
-        stack_.push_back(key);
-        included_.push_back(key);
-        std::string text = read_file(path);
-        parse_text(text, path, fs::path(path).parent_path());
+    void parse_input(const InputFile& in) {
+        stack_.push_back({in.id, in.name});
+        included_.push_back(in.id);
+        parse_text(in.bytes, in.name, in.folder);
         stack_.pop_back();
     }
 
@@ -135,19 +126,23 @@ private:
     }
 
     void include(Lexer& lex, const Token& f, const fs::path& folder) {
-        fs::path p = fs::path(f.text).is_absolute() ? fs::path(f.text) : folder / f.text;
-        std::error_code ec;
-        fs::path key = fs::weakly_canonical(p, ec);
-        if (ec) key = p.lexically_normal();
-        if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
-            std::string chain;
-            for (const auto& s : stack_) chain += s.filename().string() + " -> ";
-            lex.fail(f.loc, "include cycle: " + chain + key.filename().string());
+        const fs::path p = fs::path(f.text).is_absolute() ? fs::path(f.text) : folder / f.text;
+        // Known without opening it (a FIFO would block): a file being read is a cycle, one
+        // read before is not read again.
+        struct stat st {};
+        if (::stat(p.c_str(), &st) == 0) {
+            const FileId id{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+            auto open = std::find_if(stack_.begin(), stack_.end(), [&](const Open& o) { return o.id == id; });
+            if (open != stack_.end()) {
+                std::string chain;
+                for (const Open& o : stack_) chain += fs::path(o.name).filename().string() + " -> ";
+                lex.fail(f.loc, "include cycle: " + chain + p.filename().string());
+            }
+            if (std::find(included_.begin(), included_.end(), id) != included_.end()) return;
         }
-        if (std::find(included_.begin(), included_.end(), key) != included_.end()) return;
-        if (!fs::exists(p, ec)) lex.fail(f.loc, "included file '" + p.string() + "' not found");
         if (stack_.size() >= 64) lex.fail(f.loc, "includes nested more than 64 deep");
-        parse_file(p.string(), key);
+        const NamedAt at{f.loc, "included file"};
+        parse_input(read_text_input(p.string(), max_file_bytes_, &at));
     }
 
     void define_block(Lexer& lex, const Token& define_tok) {
@@ -252,27 +247,30 @@ private:
         builder_.call(name.text, name.loc, ts, call_tok.loc);
     }
 
+    struct Open {
+        FileId id;
+        std::string name;
+    };
     ObjectBuilder& builder_;
-    std::vector<fs::path> stack_;     // files being read, outermost first
-    std::vector<fs::path> included_;  // every file read so far
+    std::uint64_t max_file_bytes_;
+    std::vector<Open> stack_;         // files being read, outermost first
+    std::vector<FileId> included_;    // every file read so far
 };
-
-fs::path file_key(const std::string& path) {
-    std::error_code ec;
-    fs::path key = fs::weakly_canonical(path, ec);
-    return ec ? fs::path(path).lexically_normal() : key;
-}
 
 }  // namespace
 
-void parse_object_file(const std::string& path, ObjectBuilder& builder) {
-    Parser p(builder);
-    p.parse_file(path, file_key(path));
-    if (!p.defined_anything) throw InputError(FileLoc{path, 1, 1}, "no object defined: nothing to render");
+void parse_object_input(const InputFile& in, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+    Parser p(builder, max_file_bytes);
+    p.parse_input(in);
+    if (!p.defined_anything) throw InputError(FileLoc{in.name, 1, 1}, "no object defined: nothing to render");
+}
+
+void parse_object_file(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+    parse_object_input(read_text_input(path, max_file_bytes), builder, max_file_bytes);
 }
 
 void parse_object_text(std::string_view text, const std::string& file_name, ObjectBuilder& builder) {
-    Parser p(builder);
+    Parser p(builder, Limits{}.max_file_bytes);
     p.parse_text(text, file_name, fs::current_path());
     if (!p.defined_anything) throw InputError(FileLoc{file_name, 1, 1}, "no object defined: nothing to render");
 }

@@ -1,38 +1,71 @@
 #include "sr/file/read_objects.h"
 
+#include <cctype>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
 
 namespace sr {
 
-ObjectLibrary read_objects(const std::string& path, const Limits& limits) {
-    std::string head(4096, '\0');
-    {
-        std::ifstream in(path, std::ios::binary);
-        in.read(head.data(), static_cast<std::streamsize>(head.size()));
-        head.resize(static_cast<std::size_t>(in.gcount()));
+namespace {
+
+/// How to read an object input, from its first bytes. The paper's format and OBJ are text,
+/// so that an endless or binary stream stops at its first control byte; any other regular
+/// file is bytes for the mesh readers (its size is known). Another stream is read as bytes
+/// only if it starts like PLY or binary STL (whose 84-byte header announces its length),
+/// else as text (ASCII STL, or the first control byte ends it).
+Reading object_reading(std::string_view head, bool regular, std::uint64_t max_bytes) {
+    if (looks_like_object_file(head) || looks_like_obj(head)) return {};
+    if (regular) return {Content::Binary};
+    if (head.substr(0, 4) == "ply\n" || head.substr(0, 5) == "ply\r\n") return {Content::Binary};
+    if (head.substr(0, 5) != "solid" && head.size() >= 84) {
+        std::uint32_t count = 0;
+        std::memcpy(&count, head.data() + 80, 4);  // little-endian, as x86 and STL are
+        const std::uint64_t length = 84 + 50 * std::uint64_t(count);
+        if (count > 0 && length <= max_bytes) return {Content::Binary, length};
     }
-    // The paper's format, or a file that cannot be opened (its parser says so).
-    if (looks_like_object_file(head) || !std::filesystem::is_regular_file(path))
-        return load_object_file(path, limits);
-    ObjectLibrary lib(limits);
+    return {};
+}
+
+/// An object name from a file name: its stem, with what names cannot hold turned into '_'.
+std::string object_name_of(const std::string& file) {
+    std::string name = std::filesystem::path(file).stem().string();
+    for (char& c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) c = '_';
+    if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) name = "mesh_" + name;
+    return name;
+}
+
+}  // namespace
+
+void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+    const InputFile in = read_input(path, max_file_bytes, [&](std::string_view head, bool regular) {
+        return object_reading(head, regular, max_file_bytes);
+    });
+    if (looks_like_object_file(in.bytes)) return parse_object_input(in, builder, max_file_bytes);
+    MeshData mesh;
     try {
-        import_mesh(path, std::filesystem::path(path).stem().string(), lib);
-    } catch (const InputError& mesh_error) {
+        mesh = read_mesh(in, max_file_bytes);
+    } catch (const NotAMesh& mesh_error) {
         // Not a mesh either: say what the object-file parser finds, at the offending token
-        // (spec §1: FILE:LINE:COL of it, not 1:1), with the importer's reason added.
+        // (FILE:LINE:COL of it, not 1:1), with the importer's reason added.
         try {
-            return load_object_file(path, limits);
+            parse_object_input(in, builder, max_file_bytes);
         } catch (const InputError& e) {
-            throw InputError(e.loc(),
-                             e.message() + " (and not a mesh: tried Wavefront OBJ, PLY, STL and the other formats "
-                                           "Assimp reads; " + mesh_error.message() + ")",
-                             e.source_line());
+            const char* tried = mesh_import_available() ? "Wavefront OBJ, PLY, STL and the other formats Assimp reads"
+                                                        : "Wavefront OBJ (this build has no Assimp for other formats)";
+            throw e.reworded(e.message() + " (and not a mesh: tried " + tried + "; " + mesh_error.message() + ")");
         }
+        throw;
     }
+    build_mesh(mesh, object_name_of(in.name), FileLoc{in.name, 1, 1}, builder);
+}
+
+ObjectLibrary read_objects(const std::string& path, const Limits& limits) {
+    ObjectLibrary lib(limits);
+    read_objects(path, lib, limits.max_file_bytes);
     return lib;
 }
 

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "sr/file/lexer.h"
+#include "sr/file/input.h"
 #include "sr/file/parser.h"
 
 namespace sr {
@@ -133,9 +134,9 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
     return u;
 }
 
-UserSettings parse_user_file(const std::string& path) {
-    std::string text = read_file(path);
-    return parse_user_text(text, path);
+UserSettings parse_user_file(const std::string& path, std::uint64_t max_file_bytes) {
+    const InputFile in = read_text_input(path, max_file_bytes);
+    return parse_user_text(in.bytes, in.name);
 }
 
 }  // namespace sr

@@ -16,6 +16,7 @@
 #include "sr/file/lexer.h"
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
+#include "sr/file/read_objects.h"
 #include "sr/geometry/scene.h"
 
 namespace sr::lint {
@@ -84,25 +85,8 @@ void RecordingLibrary::defend(const FileLoc& loc) {
 }
 
 void read_objects(const std::string& path, RecordingLibrary& rec) {
-    // As the renderers do (sr::read_objects): the paper's format, or a mesh by its content.
-    std::string head(4096, '\0');
-    {
-        std::ifstream in(path, std::ios::binary);
-        in.read(head.data(), static_cast<std::streamsize>(head.size()));
-        head.resize(static_cast<std::size_t>(in.gcount()));
-    }
-    std::string word;
-    if (looks_like_object_file(head, &word) || !std::filesystem::is_regular_file(path)) {
-        parse_object_file(path, rec);
-        return;
-    }
-    try {
-        import_mesh(path, std::filesystem::path(path).stem().string(), rec);
-    } catch (const InputError& e) {
-        throw InputError(FileLoc{path, 1, 1}, "not an object file (expected 'define' or 'include', found '" + word +
-                                                  "') and not a mesh (tried the formats Assimp reads): " +
-                                                  e.message());
-    }
+    // As the renderers do: the paper's format, or a mesh by its content.
+    sr::read_objects(path, rec, Limits{}.max_file_bytes);
 }
 
 // ---- measuring a polygon ----

@@ -386,7 +386,7 @@ TEST(Lint, MissingFileIsAnError) {
     srtest::TempDir dir;
     srtest::RunResult run = srtest::run_program("lint", "'" + dir.file("none.obj") + "'");
     EXPECT_EQ(run.status, 2);
-    EXPECT_EQ(run.err.substr(0, run.err.find('\n')), dir.file("none.obj") + ":1:1: error: cannot open file");
+    EXPECT_EQ(run.err.substr(0, run.err.find('\n')), dir.file("none.obj") + ":1:1: error: cannot open file: No such file or directory");
 }
 
 TEST(Lint, UsageErrorsAndHelp) {

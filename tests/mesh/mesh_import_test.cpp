@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "sr/raca/raycast.h"
 #include "sr/app/image_compare.h"
@@ -125,6 +126,100 @@ TEST(MeshImport, ImportRefusesBadNames) {
     srtest::RunResult r = srtest::run_program("import", kModels + "/PLY/Wuson.ply --name 9lives");
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(r.out.empty());
+}
+
+// --- Wavefront OBJ, read by our own reader (with or without Assimp) ---
+
+std::string obj_error(const std::string& text) {
+    srtest::TempDir dir;
+    const std::string path = dir.write("m.obj", text);
+    try {
+        sr::read_objects(path, sr::Limits{});
+    } catch (const sr::InputError& e) {
+        return e.headline().substr(path.size());
+    }
+    return "no error";
+}
+
+TEST(ObjReader, FacesIndicesAndMaterials) {
+    srtest::TempDir dir;
+    dir.write("m.mtl", "newmtl red\nKd 1 0 0\nnewmtl half blue\nKd 0 0 0.5\n");
+    const std::string path = dir.write("m.obj",
+                                       "# a quad and a triangle\nmtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                       "vn 0 0 1\nusemtl red\nf 1/1/1 2/2/1 3//1 4\nusemtl half blue\nf -4 -2 -1\n"
+                                       "l 1 2\nusemtl none\nf 1 3 4\n");
+    const sr::ObjectLibrary lib = sr::read_objects(path, sr::Limits{});
+    ASSERT_EQ(lib.definitions().size(), 1u);
+    const sr::Definition& d = lib.definitions()[0];
+    EXPECT_EQ(d.name, "m");
+    EXPECT_EQ(d.positions.size(), 4u);
+    ASSERT_EQ(d.polygons.size(), 3u);  // the line is no polygon
+    EXPECT_EQ(d.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(d.polygons[1].vertices, (std::vector<std::uint32_t>{0, 2, 3}));
+    EXPECT_EQ(d.polygons[0].color, glm::vec3(1, 0, 0));
+    EXPECT_EQ(d.polygons[1].color, glm::vec3(0, 0, 0.5f));  // a material name may hold blanks
+    EXPECT_EQ(d.polygons[2].color, glm::vec3(1, 1, 1));     // an unknown material: white
+    EXPECT_EQ(d.positions[2], glm::dvec3(1, 1, 0));
+}
+
+// Numbers that are not finite, and indices that name no vertex, are errors at their line
+// and column (they used to be dropped in silence, or written as `nan` by import).
+TEST(ObjReader, BadNumbersAndIndicesAreLocated) {
+    EXPECT_EQ(obj_error("v 0 0 0\nv nan 0 0\n"), ":2:3: error: a coordinate 'nan' is not a finite number");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1 -inf 0\n"), ":2:5: error: a coordinate '-inf' is not a finite number");
+    EXPECT_EQ(obj_error("v 1e400 0 0\n"), ":1:3: error: a coordinate '1e400' is not a finite number");
+    EXPECT_EQ(obj_error("v 0 0\n"), ":1:6: error: expected a coordinate, found the end of the line");
+    EXPECT_EQ(obj_error("v 0 0 x\n"), ":1:7: error: expected a coordinate, found 'x'");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
+              ":4:7: error: vertex index 4 names no vertex (3 defined so far)");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"),
+              ":4:7: error: vertex index 0 names no vertex (3 defined so far)");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 a\n"), ":4:7: error: expected a vertex index, found 'a'");
+    EXPECT_EQ(obj_error("v 0 0 0\n"), ":1:1: error: mesh has no faces of 3 or more vertices");
+    // 1e39 is beyond single precision but an ordinary double: read as it is.
+    EXPECT_EQ(obj_error("v 1e39 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n"), "no error");
+}
+
+TEST(ObjReader, ImportWritesNoNaN) {
+    srtest::TempDir dir;
+    const std::string path = dir.write("m.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const srtest::RunResult r = srtest::run_program("import", path);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), path + ":1:3: error: a coordinate 'nan' is not a finite number");
+}
+
+TEST(ObjReader, ImportOfAnObjectFileSaysItNeedsNone) {
+    srtest::TempDir dir;
+    const std::string path = dir.write("s.obj", "define s V1 0 0 0; V2 1 0 0; V3 0 1 0; P red V1 V2 V3; defend;\n");
+    const srtest::RunResult r = srtest::run_program("import", path);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+              path + ":1:1: error: already an object file of the paper's format (it starts with 'define'): it needs no import");
+}
+
+// A binary STL with a NaN coordinate: an error naming the face (it used to render, the
+// triangle dropped in silence).
+TEST(MeshImport, NonFiniteStlCoordinateNamesTheFace) {
+    if (!sr::mesh_import_available()) GTEST_SKIP() << "built without Assimp";
+    std::string stl(80, ' ');
+    const std::uint32_t count = 2;
+    stl.append(reinterpret_cast<const char*>(&count), 4);
+    auto facet = [&](float bad) {
+        const float values[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, bad, 0};
+        stl.append(reinterpret_cast<const char*>(values), sizeof values);
+        stl.append(2, '\0');
+    };
+    facet(1.0f);
+    facet(std::numeric_limits<float>::quiet_NaN());
+    srtest::TempDir dir;
+    const std::string path = dir.write("bad.stl", stl);
+    try {
+        sr::read_objects(path, sr::Limits{});
+        FAIL() << "no error";
+    } catch (const sr::InputError& e) {
+        EXPECT_EQ(e.headline(), path + ":1:1: error: face 2 has a vertex coordinate that is not a finite number");
+    }
 }
 
 }  // namespace

@@ -104,7 +104,7 @@ TEST(Lexer, ControlCharacterIsAnError) {
         all_tokens("ab \x01");
         FAIL() << "no error";
     } catch (const sr::InputError& e) {
-        EXPECT_EQ(e.headline(), "t.obj:1:4: error: unexpected control character");
+        EXPECT_EQ(e.headline(), "t.obj:1:4: error: unexpected control character (byte 0x01)");
     }
 }
 

@@ -54,7 +54,7 @@ OBJECT_ERROR(BadObjectName, "define 9lives\n", "1:8: error: expected an object n
 OBJECT_ERROR(QuotedObjectName, "define \"a\"\n",
              "1:8: error: expected an object name after 'define', found string \"a\"")
 OBJECT_ERROR(DefineWithoutName, "define\n", "2:1: error: expected an object name after 'define', found end of file")
-OBJECT_ERROR(ControlCharacter, "define a\n  V1 0 0 0;\x02\n", "2:12: error: unexpected control character")
+OBJECT_ERROR(ControlCharacter, "define a\n  V1 0 0 0;\x02\n", "2:12: error: unexpected control character (byte 0x02)")
 
 // --- missing ';' ---
 OBJECT_ERROR(MissingSemicolonAfterVertex, "define a\n  V1 0 0 0\n  V2 1 0 0;\n",
@@ -206,7 +206,7 @@ TEST(ProgramObjectErrors, MissingObjectFile) {
     std::string user = dir.write("u.txt", kGoodUser);
     srtest::RunResult r = srtest::run_program("softgra", dir.file("nope.obj") + " " + user + " -o " + dir.file("o.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(scenetest::first_line(r.err), dir.file("nope.obj") + ":1:1: error: cannot open file");
+    EXPECT_EQ(scenetest::first_line(r.err), dir.file("nope.obj") + ":1:1: error: cannot open file: No such file or directory");
     EXPECT_FALSE(srtest::file_exists(dir.file("o.png")));
 }
 

@@ -111,7 +111,7 @@ TEST(UserFile, ReadFromDisk) {
         sr::parse_user_file(dir.file("none.txt"));
         FAIL();
     } catch (const sr::InputError& e) {
-        EXPECT_EQ(e.headline(), dir.file("none.txt") + ":1:1: error: cannot open file");
+        EXPECT_EQ(e.headline(), dir.file("none.txt") + ":1:1: error: cannot open file: No such file or directory");
     }
 }
 
@@ -191,7 +191,7 @@ TEST(ProgramUserErrors, MissingUserFile) {
     std::string obj = dir.write("s.obj", kGoodObject);
     srtest::RunResult r = srtest::run_program("softgra", obj + " " + dir.file("u.txt") + " -o " + dir.file("o.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(scenetest::first_line(r.err), dir.file("u.txt") + ":1:1: error: cannot open file");
+    EXPECT_EQ(scenetest::first_line(r.err), dir.file("u.txt") + ":1:1: error: cannot open file: No such file or directory");
     EXPECT_FALSE(srtest::file_exists(dir.file("o.png")));
 }
 

@@ -1,25 +1,59 @@
 #pragma once
-/// Meshes from other tools (Wavefront OBJ, PLY, STL, and whatever else Assimp reads),
-/// recognised by content and fed to an ObjectBuilder as one object. Optional: without
-/// Assimp at build time, mesh_import_available() is false and only the paper's format reads.
+/// Meshes from other tools, recognised by content and fed to an ObjectBuilder as one object:
+/// Wavefront OBJ by a reader of our own (errors located at line and column), PLY, STL and
+/// whatever else Assimp reads through Assimp (optional: without it at build time, only the
+/// paper's format and OBJ read).
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "sr/file/builder.h"
+#include "sr/file/input.h"
 
 namespace sr {
 
-/// Whether this build can read meshes.
+/// A polygon mesh as read, before it becomes an object.
+struct MeshData {
+    std::vector<glm::dvec3> positions;
+    std::vector<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
+    std::vector<std::uint32_t> starts{0};  ///< polygon k is corners[starts[k] .. starts[k + 1])
+    std::vector<glm::vec3> colors;       ///< one per polygon, 0..1
+    std::size_t polygon_count() const { return colors.size(); }
+};
+
+/// Whether this build reads the mesh formats of Assimp (PLY, STL, ...); OBJ always reads.
 bool mesh_import_available();
 
 /// Whether `text` is in the paper's object-file format: its first word (after a byte-order
 /// mark, white space and `//` comments) is `define` or `include`. Fills `first_word`.
 bool looks_like_object_file(std::string_view text, std::string* first_word = nullptr);
 
-/// Reads the mesh at `path` as one object called `name`: vertices at the same position
-/// within one mesh are shared (so Gouraud and Phong stay smooth), faces keep their
-/// winding, each face takes its material's diffuse colour (white without one); faces of
-/// fewer than 3 vertices (points, lines) are skipped. Throws InputError at FILE:1:1.
-void import_mesh(const std::string& path, const std::string& name, ObjectBuilder& builder);
+/// Whether `text` starts like a Wavefront OBJ file: its first statement (after white space
+/// and `#` comments) is one of OBJ's (v, vn, vt, f, o, g, s, mtllib, usemtl, ...).
+bool looks_like_obj(std::string_view text);
+
+/// Reads a Wavefront OBJ file: positions in double precision, faces with their vertex
+/// indices (v, v/vt, v/vt/vn, v//vn; negative ones count back), each face coloured by its
+/// material's diffuse colour `Kd` (white without one) from the `mtllib` files in the OBJ's
+/// folder; points and lines are skipped. Throws InputError at the offending line and
+/// column (a number that is not finite, an index that names no vertex).
+MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes);
+
+/// What no mesh reader recognises (as opposed to a mesh with an error in it).
+class NotAMesh : public InputError {
+public:
+    using InputError::InputError;
+};
+
+/// Reads any mesh: OBJ as above, else through Assimp (vertices at the same position within
+/// one of its meshes shared). A coordinate that is not finite is an error naming the face.
+/// Throws NotAMesh (at FILE:1:1) for what no reader recognises, InputError for a bad mesh.
+MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes);
+
+/// Feeds `mesh` to `builder` as one object called `name`, its vertices named V1, V2, ...
+void build_mesh(const MeshData& mesh, const std::string& name, const FileLoc& at, ObjectBuilder& builder);
 
 }  // namespace sr

@@ -8,11 +8,18 @@
 #include <glm/vec3.hpp>
 
 #include "sr/file/builder.h"
+#include "sr/file/input.h"
+#include "sr/util/limits.h"
 
 namespace sr {
 
-/// Parses the object file at `path` (and the files it includes) into `builder`.
-void parse_object_file(const std::string& path, ObjectBuilder& builder);
+/// Parses the object file at `path` ("-": standard input; and the files it includes, each
+/// at most `max_file_bytes`) into `builder`.
+void parse_object_file(const std::string& path, ObjectBuilder& builder,
+                       std::uint64_t max_file_bytes = Limits{}.max_file_bytes);
+/// Parses an object file already read (its includes are read from its folder).
+void parse_object_input(const InputFile& in, ObjectBuilder& builder,
+                        std::uint64_t max_file_bytes = Limits{}.max_file_bytes);
 /// Parses object-file text; `file_name` names it in messages, includes resolve from the
 /// current folder.
 void parse_object_text(std::string_view text, const std::string& file_name, ObjectBuilder& builder);
@@ -23,7 +30,5 @@ bool parse_color(std::string_view word, glm::vec3& out);
 /// Whether `s` is an object name: `[A-Za-z_][A-Za-z0-9_.-]*`.
 bool is_object_name(std::string_view s);
 
-/// Reads a whole file; throws InputError at FILE:1:1 if it cannot be read.
-std::string read_file(const std::string& path);
 
 }  // namespace sr

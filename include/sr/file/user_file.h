@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "sr/util/error.h"
+#include "sr/util/limits.h"
 
 namespace sr {
 
@@ -32,6 +33,7 @@ struct UserSettings {
 };
 
 UserSettings parse_user_text(std::string_view text, const std::string& file_name);
-UserSettings parse_user_file(const std::string& path);
+/// Reads and parses the user file at `path` ("-": standard input), at most `max_file_bytes`.
+UserSettings parse_user_file(const std::string& path, std::uint64_t max_file_bytes = Limits{}.max_file_bytes);
 
 }  // namespace sr

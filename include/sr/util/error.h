@@ -2,6 +2,7 @@
 /// Source locations and the one error type the library throws.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sr {
 
@@ -15,14 +16,19 @@ struct FileLoc {
 /// Bad input: carries where it was found. Formats as `FILE:LINE:COL: error: WHAT`.
 class InputError : public std::runtime_error {
 public:
-    InputError(FileLoc loc, const std::string& what, std::string source_line = {});
+    /// `source_line`: the offending line, of which at most kEchoBytes around the column are kept.
+    InputError(FileLoc loc, const std::string& what, std::string_view source_line = {});
     const FileLoc& loc() const { return loc_; }
     /// The bare message, without the location.
     const std::string& message() const { return message_; }
-    /// The offending source line (empty when unknown).
+    /// The offending source line, or the part of it around the column (empty when unknown).
     const std::string& source_line() const { return source_line_; }
+    /// The most bytes of a source line an error keeps and shows.
+    static constexpr std::size_t kEchoBytes = 200;
     /// The full first line: `FILE:LINE:COL: error: WHAT`.
     std::string headline() const;
+    /// The same error (place, source line) with another message.
+    InputError reworded(const std::string& what) const;
     /// The headline, then (when known) the offending source line and a caret under the column.
     std::string report() const;
 
@@ -30,6 +36,7 @@ private:
     FileLoc loc_;
     std::string message_;
     std::string source_line_;
+    int caret_ = 0;  ///< where the caret goes under source_line_
 };
 
 /// A failure that is not the user's input (unwritable output, out of memory): exit status 1.

@@ -11,6 +11,9 @@ struct Limits {
     /// Bytes the flattened scene (vertices, normals, corners, polygons, copies) may take;
     /// 0: half of the machine's physical memory. Guards against many vertices or empty copies.
     std::uint64_t max_bytes = 0;
+    /// Bytes one input file may hold (object, user, included or mesh file): an input that
+    /// never ends is refused here at the latest.
+    std::uint64_t max_file_bytes = std::uint64_t(4) << 30;
 };
 
 }  // namespace sr

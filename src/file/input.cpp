@@ -1,0 +1,145 @@
+#include "sr/file/input.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace sr {
+
+namespace {
+
+constexpr std::size_t kHead = 64 * 1024;   // what `content` decides from
+constexpr std::size_t kChunk = 1 << 20;    // bytes read at a time
+
+bool is_control(unsigned char c) { return c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v'; }
+
+std::string byte_text(unsigned char c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "0x%02X", c);
+    return buf;
+}
+
+/// Closes a file descriptor that is not standard input.
+struct Descriptor {
+    int fd = -1;
+    bool own = false;
+    ~Descriptor() {
+        if (own && fd >= 0) ::close(fd);
+    }
+};
+
+/// The line holding byte `offset`, without its line end.
+std::string_view line_around(std::string_view text, std::size_t offset) {
+    const std::size_t start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos + 1 == 0
+    std::size_t end = text.find_first_of("\r\n", offset);
+    if (end == std::string_view::npos) end = text.size();
+    return text.substr(start, end - start);
+}
+
+}  // namespace
+
+std::size_t find_control_byte(std::string_view text, std::size_t from) {
+    for (std::size_t i = from; i < text.size(); ++i)
+        if (is_control(static_cast<unsigned char>(text[i]))) return i;
+    return std::string_view::npos;
+}
+
+FileLoc locate(std::string_view text, std::size_t offset, const std::string& file) {
+    FileLoc loc{file, 1, 1};
+    std::size_t line_start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++loc.line;
+            line_start = i + 1;
+        }
+    }
+    loc.column = static_cast<int>(offset >= line_start ? offset - line_start + 1 : 1);
+    return loc;
+}
+
+InputFile read_input(const std::string& path, std::uint64_t max_bytes,
+                     const std::function<Reading(std::string_view head, bool regular)>& decide,
+                     const NamedAt* named_at) {
+    InputFile in;
+    const bool from_stdin = path == "-";
+    in.name = from_stdin ? kStdinName : path;
+    in.folder = from_stdin ? "" : std::filesystem::path(path).parent_path().string();
+    const FileLoc start{in.name, 1, 1};
+    Descriptor d;
+    if (from_stdin) {
+        d.fd = 0;
+    } else {
+        d.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        d.own = true;
+        if (d.fd < 0) {
+            const int error = errno;
+            if (!named_at) throw InputError(start, std::string("cannot open file: ") + std::strerror(error));
+            const std::string what = named_at->role + " '" + path + "'";
+            throw InputError(named_at->loc, error == ENOENT ? what + " not found"
+                                                            : "cannot open " + what + ": " + std::strerror(error));
+        }
+    }
+    struct stat st {};
+    if (::fstat(d.fd, &st) != 0) throw InputError(start, std::string("cannot read file: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw InputError(start, "is a directory, not a file");
+    in.id = {static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+    in.regular = S_ISREG(st.st_mode);
+    const std::string limit = std::to_string(max_bytes) + " bytes (--max-file-bytes)";
+    if (in.regular && static_cast<std::uint64_t>(st.st_size) > max_bytes)
+        throw InputError(start, "file of " + std::to_string(st.st_size) + " bytes is larger than the limit of " + limit);
+    // Room for the whole file and the read that finds its end: no copy on the way.
+    if (in.regular) in.bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
+
+    bool decided = false, text = false;
+    std::uint64_t length = max_bytes + 1;  // read at most this much
+    std::size_t checked = 0;               // bytes checked so far
+    for (;;) {
+        if (in.bytes.size() > max_bytes)
+            throw InputError(start, "input is larger than the limit of " + limit);
+        const std::size_t old = in.bytes.size();
+        if (old >= length) break;  // as long as its format says
+        const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, length - old));
+        in.bytes.resize(old + want);
+        ssize_t got;
+        do got = ::read(d.fd, in.bytes.data() + old, want);
+        while (got < 0 && errno == EINTR);
+        if (got < 0) {
+            const int error = errno;
+            throw InputError(start, error == EISDIR ? std::string("is a directory, not a file")
+                                                    : std::string("cannot read file: ") + std::strerror(error));
+        }
+        in.bytes.resize(old + static_cast<std::size_t>(got));
+        const bool end = got == 0;
+        if (!decided && (in.bytes.size() >= kHead || end)) {
+            const Reading r = decide(in.bytes, in.regular);
+            text = r.content == Content::Text;
+            length = std::min(length, r.length);
+            decided = true;
+            if (in.bytes.size() > length) in.bytes.resize(static_cast<std::size_t>(length));
+        }
+        if (decided && text) {
+            const std::size_t bad = find_control_byte(in.bytes, checked);
+            if (bad != std::string_view::npos) {
+                const unsigned char c = static_cast<unsigned char>(in.bytes[bad]);
+                throw InputError(locate(in.bytes, bad, in.name),
+                                 c == 0 ? "unexpected NUL byte (this is not a text file)"
+                                        : "unexpected control character (byte " + byte_text(c) + ")",
+                                 line_around(in.bytes, bad));
+            }
+            checked = in.bytes.size();
+        }
+        if (end) break;
+    }
+    return in;
+}
+
+InputFile read_text_input(const std::string& path, std::uint64_t max_bytes, const NamedAt* named_at) {
+    return read_input(path, max_bytes, [](std::string_view, bool) { return Reading{}; }, named_at);
+}
+
+}  // namespace sr
