@@ -109,7 +109,13 @@ void ObjectLibrary::call(const std::string& name, const FileLoc& name_loc, const
     d.total_polygons = sat_add(d.total_polygons, callee.total_polygons);
     d.total_corners = sat_add(d.total_corners, callee.total_corners);
     d.total_nodes = sat_add(d.total_nodes, sat_add(callee.total_nodes, 1));
-    d.calls.push_back({it->second, compose(ts), loc});
+    const glm::dmat4 m = compose(ts);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r]))
+                throw InputError(loc, "the transforms of this call overflow a double (a factor or an offset "
+                                      "reaches infinity)");
+    d.calls.push_back({it->second, m, loc});
 }
 
 void ObjectLibrary::defend(const FileLoc&) {

@@ -1,6 +1,7 @@
 #include "sr/file/user_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <glm/geometric.hpp>
@@ -8,6 +9,7 @@
 #include "sr/file/lexer.h"
 #include "sr/file/input.h"
 #include "sr/file/parser.h"
+#include "sr/util/numerics.h"
 
 namespace sr {
 
@@ -27,6 +29,22 @@ struct LineReader {
     glm::dvec3 vec3() {
         glm::dvec3 v;
         for (int i = 0; i < 3; ++i) v[i] = number("3 numbers");
+        return v;
+    }
+    /// A position (eye, look, light): each coordinate within the range the renderers
+    /// compute with (they square distances).
+    glm::dvec3 position() {
+        glm::dvec3 v;
+        for (int i = 0; i < 3; ++i) {
+            Token t = value("3 numbers");
+            v[i] = lex.number(t);
+            if (std::abs(v[i]) > numerics::kMaxCoordinate) {
+                char limit[32];
+                std::snprintf(limit, sizeof limit, "%g", numerics::kMaxCoordinate);
+                lex.fail(t.loc, "'" + key.text + "' coordinate " + t.text + " is beyond " + limit +
+                                    ", the largest the renderers compute with");
+            }
+        }
         return v;
     }
     double at_least_zero(const char* what) {
@@ -75,11 +93,11 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
                 lex.fail(key.loc, "'" + k + "' given twice (first on line " + std::to_string(it->second.line) + ")");
         }
         if (k == "eye") {
-            u.eye = r.vec3();
+            u.eye = r.position();
             have_eye = true;
         } else if (k == "look" || k == "dir") {
             if (seen.count(k == "look" ? "dir" : "look")) lex.fail(key.loc, "give either 'look' or 'dir', not both");
-            (k == "look" ? look : dir) = r.vec3();
+            (k == "look" ? look : dir) = k == "look" ? r.position() : r.vec3();
             look_loc = key.loc;
         } else if (k == "up") {
             u.up = r.vec3();
@@ -94,7 +112,7 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
             u.height = static_cast<int>(lex.integer(r.value("a width and a height"), 1, 1 << 20));
         } else if (k == "light") {
             Light l;
-            l.position = r.vec3();
+            l.position = r.position();
             l.intensity = r.at_least_zero("an intensity");
             if (!r.at_line_end()) l.color = r.color();
             u.lights.push_back(l);
@@ -120,17 +138,20 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
     FileLoc top{file_name, 1, 1};
     if (!have_eye) lex.fail(top, "missing key 'eye'");
     if (!look && !dir) lex.fail(top, "missing key 'look' (or 'dir')");
+    // Only directions matter: any finite vector not all zero gives one, whatever its size
+    // (safe_normalize scales before it squares). Where look − eye would overflow, half of
+    // each gives the same direction.
     glm::dvec3 f = look ? *look - u.eye : *dir;
-    double flen = glm::length(f);
-    if (!(flen > 0) || !std::isfinite(flen))
+    if (look && !std::isfinite(numerics::max_abs(f))) f = 0.5 * *look - 0.5 * u.eye;
+    u.forward = numerics::safe_normalize(f);
+    if (u.forward == glm::dvec3(0.0))
         lex.fail(look_loc, look ? "degenerate camera: 'look' equals 'eye'" : "degenerate camera: 'dir' is zero");
-    u.forward = f / flen;
-    double ulen = glm::length(u.up);
-    if (!(ulen > 0)) lex.fail(up_loc, "degenerate camera: 'up' is zero");
+    const glm::dvec3 up = numerics::safe_normalize(u.up);
+    if (up == glm::dvec3(0.0)) lex.fail(up_loc, "degenerate camera: 'up' is zero");
     // Parallel within a relative tolerance: the right vector would be mostly rounding noise.
-    if (glm::length(glm::cross(u.forward, u.up / ulen)) < 1e-9)
+    if (glm::length(glm::cross(u.forward, up)) < numerics::kUpParallel)
         lex.fail(up_loc, "degenerate camera: 'up' is parallel to the viewing direction");
-    u.up /= ulen;
+    u.up = up;
     return u;
 }
 

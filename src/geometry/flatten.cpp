@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -10,6 +11,7 @@
 #include <glm/matrix.hpp>
 
 #include "sr/util/memory.h"
+#include "sr/util/numerics.h"
 
 namespace sr {
 
@@ -43,13 +45,33 @@ class Flattener {
 public:
     Flattener(const ObjectLibrary& lib, Scene& scene) : lib_(lib), s_(scene) {}
 
-    // Places definition `def` with matrix `m` into node slot `node`.
-    void place(std::uint32_t def, const glm::dmat4& m, std::uint32_t node) {
+    // Places definition `def` with matrix `m` into node slot `node`; `call` is the statement
+    // that placed it (null for the root).
+    void place(std::uint32_t def, const glm::dmat4& m, std::uint32_t node, const Definition::Call* call) {
         const Definition& d = lib_.definitions()[def];
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(m[c][r]))
+                    throw InputError(call->loc, "placed here, '" + d.name + "' is transformed beyond what a double "
+                                                "holds (the transforms of the calls that lead here multiply up)");
         const glm::dmat3 linear(m);
         const bool mirrored = glm::determinant(linear) < 0;
         const std::uint32_t base = static_cast<std::uint32_t>(s_.positions.size());
-        for (const glm::dvec3& p : d.positions) s_.positions.push_back(glm::dvec3(m * glm::dvec4(p, 1.0)));
+        for (std::size_t i = 0; i < d.positions.size(); ++i) {
+            const glm::dvec3 p(m * glm::dvec4(d.positions[i], 1.0));
+            // The renderers square distances: a coordinate beyond kMaxCoordinate (or one that
+            // overflowed to infinity) is refused where it arises, not drawn wrong.
+            if (!numerics::within_coordinate_range(p)) {
+                char at[80];
+                double worst = 0;  // the largest magnitude, or NaN if one is
+                for (int k = 0; k < 3; ++k) worst = std::isnan(p[k]) || std::isnan(worst) ? NAN : std::max(worst, std::abs(p[k]));
+                std::snprintf(at, sizeof at, "%g, beyond the %g", worst, numerics::kMaxCoordinate);
+                throw InputError(call ? call->loc : d.loc, (call ? "placed here, vertex '" : "vertex '") +
+                                                               d.vertex_names[i] + "' of '" + d.name +
+                                                               "' has a coordinate of " + at + " the renderers compute with");
+            }
+            s_.positions.push_back(p);
+        }
         s_.normals.resize(s_.positions.size(), glm::dvec3(0.0));
 
         Node& n = s_.nodes[node];
@@ -64,12 +86,12 @@ public:
         s_.nodes[node].child_count = static_cast<std::uint32_t>(d.calls.size());
         s_.nodes.resize(s_.nodes.size() + d.calls.size());
         for (std::size_t i = 0; i < d.calls.size(); ++i)
-            place(d.calls[i].object, m * d.calls[i].matrix, first_child + static_cast<std::uint32_t>(i));
+            place(d.calls[i].object, m * d.calls[i].matrix, first_child + static_cast<std::uint32_t>(i), &d.calls[i]);
 
         // Vertex normals of this copy: normalized sums of adjacent unit plane normals.
         for (std::uint32_t v = base; v < base + d.positions.size(); ++v) {
             double len = glm::length(s_.normals[v]);
-            s_.normals[v] = len > 1e-9 ? s_.normals[v] / len : glm::dvec3(0.0);
+            s_.normals[v] = len > numerics::kVertexNormalCancel ? s_.normals[v] / len : glm::dvec3(0.0);
         }
 
         // The node's sphere encloses its polygons' spheres and its children's.
@@ -101,6 +123,19 @@ private:
 
         pts_.clear();
         for (std::uint32_t i = 0; i < p.count; ++i) pts_.push_back(s_.positions[s_.corners[p.first + i]]);
+        // Area and perimeter are measured on the points scaled by a power of two (exact)
+        // where the polygon's extent is so large or small that its square or fourth power
+        // would overflow or underflow: the zero-area rule is the same at every scale.
+        int exponent = 0;
+        if (p.count > 0) {
+            double extent = 0;
+            for (const glm::dvec3& q : pts_) extent = std::max(extent, numerics::max_abs(q - pts_[0]));
+            if (extent > 1e60 || (extent > 0 && extent < 1e-60)) {
+                exponent = std::ilogb(extent);
+                for (glm::dvec3& q : pts_) q = glm::dvec3(std::ldexp(q.x, -exponent), std::ldexp(q.y, -exponent),
+                                                          std::ldexp(q.z, -exponent));
+            }
+        }
         glm::dvec3 mean(0.0);
         for (const glm::dvec3& q : pts_) mean += q;
         if (p.count > 0) mean /= static_cast<double>(p.count);
@@ -109,12 +144,16 @@ private:
             perimeter += glm::length(pts_[(i + 1) % p.count] - pts_[i]);
             radius = std::max(radius, glm::length(pts_[i] - mean));
         }
-        p.sphere = {mean, radius * (1.0 + 1e-12) + 1e-300};
+        if (exponent != 0) {
+            mean = glm::dvec3(std::ldexp(mean.x, exponent), std::ldexp(mean.y, exponent), std::ldexp(mean.z, exponent));
+            radius = std::ldexp(radius, exponent);
+        }
+        p.sphere = {mean, radius * (1.0 + numerics::kSphereMargin) + 1e-300};
         if (p.count >= 3) {
             glm::dvec3 n = newell_normal(pts_.data(), pts_.size());
             double len = glm::length(n);
             // Zero area, relative to the polygon's own size: draws nothing (spec §1).
-            if (len > 1e-12 * perimeter * perimeter) {
+            if (len > numerics::kZeroArea * perimeter * perimeter) {
                 p.normal = n / len;
                 p.offset = glm::dot(p.normal, mean);
             }
@@ -184,7 +223,7 @@ Scene flatten(const ObjectLibrary& lib) {
     s.nodes.reserve(d.total_nodes + 1);
     s.nodes.resize(1);
     Flattener f(lib, s);
-    f.place(root, glm::dmat4(1.0), 0);
+    f.place(root, glm::dmat4(1.0), 0, nullptr);
     return s;
 }
 

@@ -11,6 +11,7 @@
 #include "sr/util/parallel.h"
 #include "sr/util/progress.h"
 #include "sr/geometry/camera.h"
+#include "sr/util/numerics.h"
 
 namespace sr::softgra {
 
@@ -98,8 +99,9 @@ public:
         const Sphere& world = s.nodes.empty() ? Sphere{} : s.nodes[0].sphere;
         // Near plane: a tiny fraction of the scene's extent seen from the eye, so it scales
         // with the scene and clips only what is practically at the eye.
-        near_ = 1e-7 * (glm::length(u.eye - world.center) + world.radius);
+        near_ = numerics::kNearPlane * (glm::length(u.eye - world.center) + world.radius);
         if (!(near_ > 0)) near_ = 1e-300;
+        guard_ = numerics::kGuardBandSamples / (cam_.scale() * ss_);
     }
 
     Image run(Counts* out) {
@@ -224,11 +226,12 @@ private:
                 continue;
             }
             in.clear();
-            bool any_front = false, any_behind = false;
+            bool any_front = false, any_behind = false, beyond_guard = false;
             bool out_l = true, out_r = true, out_t = true, out_b = true;
             for (std::uint32_t k = 0; k < p.count; ++k) {
                 glm::dvec3 q = cam_.to_camera(scene_.corner_position(p, k));
                 (q.z >= near_ ? any_front : any_behind) = true;
+                beyond_guard = beyond_guard || (q.z >= near_ && beyond(q));
                 out_r = out_r && q.x > right * q.z;
                 out_l = out_l && q.x < left * q.z;
                 out_t = out_t && q.y > top * q.z;
@@ -252,12 +255,19 @@ private:
                 sp.flat = shade_point(p.sphere.center, facing * p.normal, p.color, c.shade);
             } else if (opt_.shading == Shading::Gouraud) {
                 for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = glm::dvec3(vertex_intensity(p, pi, k, facing, c.shade));
-            } else if (any_behind) {  // Phong normals: read from the scene, but for clipping
+            } else if (any_behind || beyond_guard) {  // Phong normals: read from the scene, but for clipping
                 for (std::uint32_t k = 0; k < p.count; ++k) in[k].attr = facing * scene_.corner_normal(p, k);
             }
             double y_lo, y_hi;
-            if (any_behind) {
-                clip_near(in, clipped);
+            if (any_behind || beyond_guard) {
+                if (any_behind) clip_near(in, clipped);
+                else clipped = in;
+                if (std::any_of(clipped.begin(), clipped.end(), [&](const CamVertex& v) { return beyond(v.cam); }))
+                    clip_guard(clipped, in);
+                if (clipped.size() < 3) {  // nothing of it within the guard band
+                    ++c.culled_outside;
+                    continue;
+                }
                 ++c.clipped;
                 sp.extra = static_cast<std::uint32_t>(out.extra.size());
                 sp.extra_count = static_cast<std::uint32_t>(clipped.size());
@@ -328,6 +338,39 @@ private:
 
     // Sutherland–Hodgman against depth = near. The crossing point of an edge is computed
     // from its inside end, so two polygons sharing the edge get the same point.
+    /// Whether a camera-space point (in front of the near plane) lies beyond the guard band.
+    bool beyond(const glm::dvec3& q) const { return std::abs(q.x) > guard_ * q.z || std::abs(q.y) > guard_ * q.z; }
+
+    // Against the guard band's four planes |x| <= guard·z, |y| <= guard·z (in camera space,
+    // in front of the near plane): `io` is clipped, `scratch` is spare. Each crossing is
+    // computed from the edge's inside end, as at the near plane, and put exactly on the plane.
+    void clip_guard(std::vector<CamVertex>& io, std::vector<CamVertex>& scratch) const {
+        for (int plane = 0; plane < 4; ++plane) {
+            const int axis = plane / 2;
+            const double sign = plane % 2 ? -1.0 : 1.0;
+            auto inside_by = [&](const CamVertex& v) { return guard_ * v.cam.z - sign * v.cam[axis]; };
+            scratch.clear();
+            for (std::size_t i = 0; i < io.size(); ++i) {
+                const CamVertex& a = io[i];
+                const CamVertex& b = io[(i + 1) % io.size()];
+                const double fa = inside_by(a), fb = inside_by(b);
+                if (fa >= 0) scratch.push_back(a);
+                if ((fa >= 0) != (fb >= 0)) {
+                    const CamVertex& inside = fa >= 0 ? a : b;
+                    const CamVertex& outside = fa >= 0 ? b : a;
+                    const double fi = fa >= 0 ? fa : fb, fo = fa >= 0 ? fb : fa;
+                    const double t = fi / (fi - fo);
+                    CamVertex v{inside.cam + t * (outside.cam - inside.cam), inside.attr + t * (outside.attr - inside.attr)};
+                    // Exactly on the plane (t is rounded): the corners of the band are exact,
+                    // so a polygon that covers the whole band is clipped to exactly the band.
+                    v.cam[axis] = sign * guard_ * v.cam.z;
+                    scratch.push_back(v);
+                }
+            }
+            io.swap(scratch);
+        }
+    }
+
     void clip_near(const std::vector<CamVertex>& in, std::vector<CamVertex>& out) const {
         out.clear();
         for (std::size_t i = 0; i < in.size(); ++i) {
@@ -538,6 +581,7 @@ private:
     int sx0_ = 0, sx1_ = 0, sy0_ = 0;  // the window on the sample grid
     int cbase_ = 0;                    // the first sample column scanned
     double near_;
+    double guard_;  // the guard band as a slope |x| / z, |y| / z in camera space
     struct VertexShade {
         std::atomic<std::uint8_t> state{0};  // 0 free, 1 being filled, 2 ready
         std::uint32_t polygon = 0;           // the polygon that shaded it (its corner holds the value)
