@@ -39,6 +39,7 @@ add_library(srutil
   src/util/error.cpp
   src/util/memory.cpp
   src/util/stats.cpp
+  src/util/suggest.cpp
   src/util/progress.cpp)
 target_include_directories(srutil PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -123,7 +124,7 @@ add_library(srcompare src/app/image_compare.cpp)
 target_link_libraries(srcompare PUBLIC srapp PRIVATE PkgConfig::OIIO)
 
 # The renderers' shared command line (CLI11; its header is not installed).
-add_library(srcli src/app/cli.cpp)
+add_library(srcli src/app/command_line.cpp src/app/cli.cpp)
 target_link_libraries(srcli PUBLIC srapp CLI11::CLI11)
 
 add_executable(softgra src/cmd/softgra.cpp)
@@ -132,7 +133,7 @@ add_executable(raca src/cmd/raca.cpp)
 target_link_libraries(raca PRIVATE srraca srcli)
 
 add_executable(compare-renderers src/cmd/compare_renderers.cpp)
-target_link_libraries(compare-renderers PRIVATE srsoftgra srraca srcompare CLI11::CLI11)
+target_link_libraries(compare-renderers PRIVATE srsoftgra srraca srcompare srcli)
 
 add_subdirectory(src/tools)
 add_subdirectory(bench)
@@ -140,7 +141,7 @@ add_subdirectory(bench)
 add_executable(import src/cmd/import.cpp)
 target_link_libraries(import PRIVATE srtools)
 add_executable(lint src/lint/main.cpp src/lint/checks.cpp)
-target_link_libraries(lint PRIVATE srgeometry srapp CLI11::CLI11)
+target_link_libraries(lint PRIVATE srgeometry srcli)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srutil, ::srfile, ::srgeometry, ::srsoftgra,

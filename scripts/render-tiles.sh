@@ -19,6 +19,10 @@ shift 7
 for n in "$width" "$height" "$tile"; do
   [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "render-tiles: error: '$n' is not a positive whole number" >&2; exit 2; }
 done
+command -v "$renderer" >/dev/null || { echo "render-tiles: error: renderer '$renderer' not found (give softgra or raca, a path or a name on PATH)" >&2; exit 2; }
+out_dir=$(dirname "$out")
+[ -d "$out_dir" ] || { echo "render-tiles: error: output folder '$out_dir' does not exist" >&2; exit 1; }
+[ -w "$out_dir" ] || { echo "render-tiles: error: cannot write in the output folder '$out_dir'" >&2; exit 1; }
 command -v parallel >/dev/null || { echo "render-tiles: error: GNU parallel is not installed" >&2; exit 1; }
 command -v oiiotool >/dev/null || { echo "render-tiles: error: oiiotool is not installed" >&2; exit 1; }
 

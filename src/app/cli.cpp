@@ -3,25 +3,38 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
-#include <fstream>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <sstream>
 
+#include <glm/common.hpp>
+
 #include "sr/app/command_line.h"
-#include "sr/util/parallel.h"
-#include "sr/util/progress.h"
 #include "sr/geometry/hash.h"
+#include "sr/util/atomic_file.h"
 #include "sr/util/memory.h"
+#include "sr/util/parallel.h"
 
 namespace sr {
 
+namespace {
+
+constexpr int kMaxSide = 1 << 20;     // pixels a side: what the sample grids can address
+constexpr int kMaxThreads = 1024;
+
+}  // namespace
+
 void add_common_options(CLI::App& app, RenderOptions& opt) {
-    app.add_option("scene", opt.scene_path, "Object file (the paper's hierarchical format)")->required();
-    app.add_option("user", opt.user_path, "User file: eye, look, lights, material")->required();
+    cli::set_conventions(app);
+    app.add_option("SCENE", opt.scene_path,
+                   "Object file (the paper's hierarchical format, or a Wavefront OBJ, PLY or STL mesh); - reads "
+                   "standard input")
+        ->required();
+    app.add_option("USER", opt.user_path, "User file: eye, look, lights, material; - reads standard input")->required();
     const std::string io = "Output", image = "Image", limits = "Limits", info = "Information";
     app.add_option("-o,--output", opt.output,
                    "Output image; the format follows the extension: " + output_format_list() +
@@ -31,7 +44,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->group(io);
     app.add_flag("--mono", opt.mono, "Write one grey channel (luminance 0.2126 R + 0.7152 G + 0.0722 B)")->group(io);
     app.add_option("--gamma", opt.gamma, "Encode 8-bit output as I^(1/G) (1: the paper's linear intensities)")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::number(0, 100, true))
         ->type_name("G")
         ->capture_default_str()
         ->group(io);
@@ -39,7 +52,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->expected(2)
         ->allow_extra_args(false)  // else a vector option swallows the positionals that follow
         ->type_name("W H")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::whole(1, kMaxSide))
         ->group(image);
     app.add_option("--crop", opt.crop,
                    "Render and write only pixels [X0, X1) x [Y0, Y1) of the image (0 0 at the top left): the "
@@ -47,27 +60,27 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->expected(4)
         ->allow_extra_args(false)
         ->type_name("X0 Y0 X1 Y1")
-        ->check(CLI::NonNegativeNumber)
+        ->check(cli::whole(0, kMaxSide))
         ->group(image);
     app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(cli::whole(0, kMaxThreads))
         ->type_name("N")
         ->capture_default_str()
         ->group(image);
     app.add_option("--max-depth", opt.limits.max_depth, "Largest instance nesting depth")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::whole(1, 1'000'000))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
     app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
-        ->check(CLI::NonNegativeNumber)  // else "-1" would wrap round to 2^64 - 1
+        ->check(cli::whole(0, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
     app.add_option("--max-file-bytes", opt.limits.max_file_bytes,
                    "Largest input file (object, user, included or mesh file) in bytes; an input that never "
                    "ends stops here")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::whole(1, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
@@ -76,13 +89,94 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
     app.add_option("--stats-json", opt.stats_json, "Also write the statistics as a JSON object to FILE")
         ->type_name("FILE")
         ->group(info);
-    app.set_version_flag("--version", std::string(app.get_name()) + " " SR_VERSION)->group(info);
-    app.set_help_flag("-h,--help", "Print this help and exit")->group(info);
-    app.allow_windows_style_options(false);
-    app.positionals_at_end(false);
 }
 
 namespace {
+
+/// Every argument checked before any work: a message and exit status 2 for a usage error,
+/// 1 for an output that cannot be written (docs/cli.md).
+std::optional<int> check_arguments(const CLI::App& app, const RenderOptions& opt, const RendererProgram& renderer) {
+    const std::string name = app.get_name();
+    std::string why;
+    auto fail = [&](int status) {
+        std::cerr << name << ": error: " << why << "\n";
+        return status;
+    };
+    if (opt.scene_path == "-" && opt.user_path == "-") {
+        why = "standard input ('-') can be the object file or the user file, not both";
+        return fail(2);
+    }
+    if (!opt.crop.empty() && (opt.crop[0] >= opt.crop[2] || opt.crop[1] >= opt.crop[3])) {
+        why = "--crop " + std::to_string(opt.crop[0]) + " " + std::to_string(opt.crop[1]) + " " +
+              std::to_string(opt.crop[2]) + " " + std::to_string(opt.crop[3]) +
+              " is an empty window (need X0 < X1 and Y0 < Y1)";
+        return fail(2);
+    }
+    if (const int status = renderer.check ? renderer.check(opt, why) : 0; status != 0) return fail(status);
+    if (!check_output_name(opt.output, why)) return fail(1);
+    if (!opt.stats_json.empty() && !AtomicFile::can_write(opt.stats_json, why)) return fail(1);
+    const OutputFormat& f = *output_format(opt.output);
+    if (std::string(f.extension) == ".pgm" && !opt.mono)
+        cli::warn(app, ".pgm holds grey: writing the luminance, as --mono does");
+    if (f.float_samples && opt.gamma != 1.0)
+        cli::warn(app, std::string("--gamma does nothing for ") + f.extension + " (floats are stored linear)");
+    return std::nullopt;
+}
+
+/// The image size and window of the job, checked against the machine's memory and the
+/// output format's limits (exit status 1, located at the user file's `size` when it set it).
+std::optional<int> frame(const CLI::App& app, const RenderOptions& opt, RenderJob& job) {
+    job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
+    job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
+    const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);
+    job.window = PixelWindow{0, 0, job.width, job.height};
+    if (!opt.crop.empty()) {
+        job.window = PixelWindow{opt.crop[0], opt.crop[1], opt.crop[2], opt.crop[3]};
+        if (job.window.x1 > job.width || job.window.y1 > job.height) {
+            std::cerr << app.get_name() << ": error: --crop " << opt.crop[0] << " " << opt.crop[1] << " "
+                      << opt.crop[2] << " " << opt.crop[3] << " is not a window of the " << size_text
+                      << " image (need X1 <= width, Y1 <= height)\n";
+            return 2;
+        }
+    }
+    std::string why;
+    const std::uint64_t pixels = static_cast<std::uint64_t>(job.window.width()) * job.window.height();
+    const bool fits = pixels <= (std::uint64_t(1) << 31) && pixels * 48 <= memory_budget();
+    if (!fits)
+        why = "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") + " is too large for this machine's memory";
+    if (fits && check_output_size(opt.output, job.window.width(), job.window.height(), why)) return std::nullopt;
+    const bool located = opt.size.empty() && opt.crop.empty();
+    std::cerr << (located ? InputError(job.input.user.size_loc, why).headline() : app.get_name() + ": error: " + why)
+              << "\n";
+    return 1;
+}
+
+/// The scene's extent: the box of its vertices and the sphere around it.
+void scene_stats(const Scene& scene, Stats& stats) {
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (const glm::dvec3& p : scene.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    auto text = [](const glm::dvec3& v) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x, v.y, v.z);
+        return std::string(buf);
+    };
+    stats.set("polygons", static_cast<std::uint64_t>(scene.polygons.size()));
+    stats.set("polygons.degenerate", scene.degenerate_polygons);
+    stats.set("objects", static_cast<std::uint64_t>(scene.nodes.size()));
+    if (!scene.positions.empty()) {
+        stats.set_text("scene.bounds.min", text(lo));
+        stats.set_text("scene.bounds.max", text(hi));
+    }
+    if (!scene.nodes.empty()) {
+        stats.set_text("scene.sphere.center", text(scene.nodes[0].sphere.center));
+        char r[32];
+        std::snprintf(r, sizeof r, "%.9g", scene.nodes[0].sphere.radius);
+        stats.set_text("scene.sphere.radius", r);
+    }
+}
 
 /// Runs this program again with glibc's malloc asked to back its large blocks with
 /// transparent huge pages (the `glibc.malloc.hugetlb=1` tunable, read only at start-up),
@@ -108,62 +202,24 @@ void restart_with_huge_pages(char** argv) {
 
 }  // namespace
 
-int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
-                 const std::function<std::string()>& settings) {
+int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RendererProgram& renderer) {
     const std::string name = app.get_name();
     restart_with_huge_pages(argv);
-    if (auto status = parse_command_line(app, argc, argv)) return *status;
+    if (auto status = cli::parse(app, argc, argv)) return *status;
     try {
+        if (auto status = check_arguments(app, opt, renderer)) return *status;
         auto t0 = std::chrono::steady_clock::now();
-        if (opt.scene_path == "-" && opt.user_path == "-") {
-            std::cerr << name << ": error: standard input ('-') can be the object file or the user file, not both\n";
-            return 2;
-        }
-        std::string why;
-        if (!check_output_name(opt.output, why)) {
-            std::cerr << name << ": error: " << why << "\n";
-            return 1;
-        }
         preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
-        job.width = opt.size.empty() ? job.input.user.width : opt.size[0];
-        job.height = opt.size.empty() ? job.input.user.height : opt.size[1];
-        const std::string size_text = std::to_string(job.width) + "x" + std::to_string(job.height);
-        job.window = PixelWindow{0, 0, job.width, job.height};
-        if (!opt.crop.empty()) {
-            job.window = PixelWindow{opt.crop[0], opt.crop[1], opt.crop[2], opt.crop[3]};
-            const PixelWindow& c = job.window;
-            if (c.empty() || c.x1 > job.width || c.y1 > job.height) {
-                std::cerr << name << ": error: --crop " << c.x0 << " " << c.y0 << " " << c.x1 << " " << c.y1
-                          << " is not a window of the " << size_text
-                          << " image (need X0 < X1 <= width, Y0 < Y1 <= height)\n";
-                return 2;
-            }
-        }
-        // Refuse a size the machine cannot hold before spending anything on it: the pixels
-        // rendered, and a full image whose sides the sample grid can address.
-        const std::uint64_t pixels = static_cast<std::uint64_t>(job.window.width()) * job.window.height();
-        constexpr int kMaxSide = 1 << 20;
-        const bool too_wide = job.width > kMaxSide || job.height > kMaxSide;
-        if (too_wide || pixels > (std::uint64_t(1) << 31) || pixels * 48 > physical_memory()) {
-            const std::string what =
-                too_wide ? "image size " + size_text + " exceeds " + std::to_string(kMaxSide) + " pixels a side"
-                         : "image size " + size_text + (opt.crop.empty() ? "" : " (cropped)") +
-                               " is too large for this machine's memory";
-            if (opt.size.empty() && opt.crop.empty()) throw InputError(job.input.user.size_loc, what);
-            std::cerr << name << ": error: " << what << "\n";
-            return 2;
-        }
+        if (auto status = frame(app, opt, job)) return *status;
         job.options = opt;
         job.threads = resolve_threads(opt.threads);
         job.progress = !opt.quiet;
         Stats stats;
         stats.set_seconds("time.parse", job.input.parse_seconds);
         stats.set_seconds("time.flatten", job.input.flatten_seconds);
-        stats.set("polygons", static_cast<std::uint64_t>(job.input.scene.polygons.size()));
-        stats.set("polygons.degenerate", job.input.scene.degenerate_polygons);
-        stats.set("objects", static_cast<std::uint64_t>(job.input.scene.nodes.size()));
+        scene_stats(job.input.scene, stats);
         stats.set("width", job.width);
         stats.set("height", job.height);
         if (!opt.crop.empty()) {
@@ -175,7 +231,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         stats.set("threads", job.threads);
         auto t1 = std::chrono::steady_clock::now();
         Image img;
-        const int fp = watch_fp([&] { img = render(job, stats); });
+        const int fp = watch_fp([&] { img = renderer.render(job, stats); });
         auto t2 = std::chrono::steady_clock::now();
         // Any NaN or infinity made anywhere in the render (docs/numerics.md).
         stats.set("fp.invalid", (fp & FE_INVALID) ? 1 : 0);
@@ -193,7 +249,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         std::string crop;
         if (!opt.crop.empty())
             for (int v : opt.crop) crop.append(crop.empty() ? " --crop " : " ").append(std::to_string(v));
-        const std::string options = settings() + " --size " + std::to_string(job.width) + " " +
+        const std::string options = renderer.settings() + " --size " + std::to_string(job.width) + " " +
                                     std::to_string(job.height) + crop + (opt.mono ? " --mono" : "") +
                                     (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "");
         w.attributes = {{"Software", name + " " SR_VERSION},
@@ -210,9 +266,9 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         stats.set_seconds("time.total", std::chrono::duration<double>(t3 - t0).count());
         if (opt.stats) stats.print(std::cout);
         if (!opt.stats_json.empty()) {
-            std::ofstream js(opt.stats_json);
+            std::ostringstream js;
             stats.print_json(js);
-            if (!js) throw RuntimeFailure("cannot write '" + opt.stats_json + "'");
+            write_file_atomically(opt.stats_json, js.str());
         }
         return 0;
     } catch (const InputError& e) {

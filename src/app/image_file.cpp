@@ -1,7 +1,5 @@
 #include "sr/app/image_file.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -62,21 +60,7 @@ bool check_output_name(const std::string& path, std::string& why) {
                                           "' (known: " + output_format_list() + ")";
         return false;
     }
-    std::error_code ec;
-    if (fs::is_directory(p, ec)) {
-        why = "cannot write '" + path + "': it is a folder";
-        return false;
-    }
-    const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-    if (!fs::is_directory(parent, ec)) {
-        why = "output folder '" + parent.string() + "' does not exist";
-        return false;
-    }
-    if (::access(parent.c_str(), W_OK | X_OK) != 0) {
-        why = "cannot write in the output folder '" + parent.string() + "'";
-        return false;
-    }
-    return true;
+    return AtomicFile::can_write(path, why);
 }
 
 bool check_output_size(const std::string& path, int width, int height, std::string& why) {

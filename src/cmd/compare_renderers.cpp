@@ -1,22 +1,20 @@
 // compare-renderers: render one scene with softgra and raca and report how far apart the
 // two images are (RMSE, PSNR, maximum error), their run times and work, and a heat map.
+// Options have the renderers' own names and defaults.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <map>
-#include <sstream>
 
-#include <CLI/CLI.hpp>
-
-#include "sr/raca/raycast.h"
 #include "sr/app/command_line.h"
-#include "sr/util/parallel.h"
 #include "sr/app/image_compare.h"
 #include "sr/app/image_file.h"
 #include "sr/app/load.h"
+#include "sr/raca/raycast.h"
 #include "sr/softgra/scanline.h"
+#include "sr/util/parallel.h"
+#include "sr/util/progress.h"
 
 namespace {
 
@@ -32,55 +30,87 @@ double median_seconds(int runs, Fn&& fn) {
     return t[t.size() / 2];
 }
 
+enum class Normals { Plane, Interpolated };
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    using sr::raca::Antialias;
     CLI::App app{"compare-renderers: softgra against raca on one scene (RMSE, PSNR, max error, times, heat map)",
                  "compare-renderers"};
-    std::string scene_path, user_path, heatmap, out_softgra, out_raca;
+    sr::cli::set_conventions(app);
+    std::string scene_path, user_path, heatmap, out_softgra, out_raca, sg_aa = "3x3";
     std::vector<int> size;
     int threads = 0, runs = 3;
+    bool no_shadows = false, quiet = false;
+    Normals normals = Normals::Plane;
     sr::softgra::Options sg;
     sr::raca::Options rc;
-    rc.shadows = false;
-    std::string sg_aa = "3x3";
-    bool shadows = false;
-    const std::map<std::string, sr::softgra::Shading> shadings{
-        {"flat", sr::softgra::Shading::Flat}, {"gouraud", sr::softgra::Shading::Gouraud},
-        {"phong", sr::softgra::Shading::Phong}};
-    const std::map<std::string, sr::raca::Antialias> aas{{"none", sr::raca::Antialias::None},
-                                                          {"corners", sr::raca::Antialias::Corners},
-                                                          {"adaptive", sr::raca::Antialias::Adaptive}};
-    app.add_option("scene", scene_path, "Object file")->required();
-    app.add_option("user", user_path, "User file")->required();
-    app.add_option("--size", size, "Image width and height (overrides the user file)")->expected(2);
-    app.add_option("--shading", sg.shading, "softgra shading: flat, gouraud, phong")
-        ->transform(CLI::CheckedTransformer(shadings, CLI::ignore_case))
-        ->default_str("gouraud");
-    app.add_option("--softgra-aa", sg_aa, "softgra antialiasing: none or 3x3")
-        ->check(CLI::IsMember({"none", "3x3"}))
+    app.add_option("SCENE", scene_path, "Object file")->required();
+    app.add_option("USER", user_path, "User file")->required();
+    app.add_option("--size", size, "Image width and height (overrides the user file)")
+        ->expected(2)
+        ->allow_extra_args(false)
+        ->type_name("W H")
+        ->check(sr::cli::whole(1, 1 << 16));
+    sr::cli::add_choice<sr::softgra::Shading>(app, "--shading", sg.shading,
+                                              {{"flat", sr::softgra::Shading::Flat},
+                                               {"gouraud", sr::softgra::Shading::Gouraud},
+                                               {"phong", sr::softgra::Shading::Phong}},
+                                              "softgra's shading", "gouraud");
+    app.add_option("--softgra-aa", sg_aa, "softgra's antialiasing: none or NxN (N in 1..16)")
+        ->check(sr::cli::grid_or_none())
+        ->type_name("none|3x3|NxN")
         ->capture_default_str();
-    app.add_option("--raca-aa", rc.aa, "raca antialiasing: none, corners, adaptive")
-        ->transform(CLI::CheckedTransformer(aas, CLI::ignore_case))
-        ->default_str("adaptive");
-    app.add_option("--aa-threshold", rc.threshold, "raca's subdivision threshold")->capture_default_str();
-    app.add_option("--aa-depth", rc.depth, "raca's subdivision levels")->check(CLI::Range(1, 8))->capture_default_str();
-    app.add_flag("--shadows", shadows, "Let raca cast shadows (softgra has none, so they count as error)");
-    app.add_flag("--smooth", rc.smooth, "raca shades with interpolated vertex normals (like Gouraud and Phong)");
-    app.add_option("--heatmap", heatmap, "Write the difference heat map (black 0, red, yellow, white >= 32/255)");
-    app.add_option("--softgra-out", out_softgra, "Also write softgra's image");
-    app.add_option("--raca-out", out_raca, "Also write raca's image");
-    app.add_option("--threads", threads, "Worker threads for both (0: all cores)")->capture_default_str();
+    sr::cli::add_choice<Antialias>(app, "--raca-aa", rc.aa,
+                                   {{"none", Antialias::None},
+                                    {"corners", Antialias::Corners},
+                                    {"adaptive", Antialias::Adaptive},
+                                    {"grid", Antialias::Grid}},
+                                   "raca's antialiasing", "adaptive");
+    app.add_option("--aa-threshold", rc.threshold, "raca's subdivision threshold (--raca-aa adaptive)")
+        ->check(sr::cli::number(0, 1))
+        ->capture_default_str();
+    app.add_option("--aa-depth", rc.depth, "raca's subdivision levels (--raca-aa adaptive)")
+        ->check(sr::cli::whole(1, 8))
+        ->capture_default_str();
+    app.add_option("--aa-samples", rc.samples, "raca's rays per pixel along each axis (--raca-aa grid)")
+        ->check(sr::cli::whole(1, 64))
+        ->capture_default_str();
+    app.add_flag("--no-shadows", no_shadows, "raca casts no shadows (softgra has none: with them they count as error)");
+    sr::cli::add_choice<Normals>(app, "--normals", normals,
+                                 {{"plane", Normals::Plane}, {"interpolated", Normals::Interpolated}},
+                                 "raca's shading normal (interpolated is what Gouraud and Phong use)", "plane");
+    app.add_option("--heatmap", heatmap, "Write the difference heat map (black 0, red, yellow, white >= 32/255)")
+        ->type_name("FILE");
+    app.add_option("--softgra-out", out_softgra, "Also write softgra's image")->type_name("FILE");
+    app.add_option("--raca-out", out_raca, "Also write raca's image")->type_name("FILE");
+    app.add_option("--threads", threads, "Worker threads for both (0: all cores)")
+        ->check(sr::cli::whole(0, 1024))
+        ->capture_default_str();
     app.add_option("--runs", runs, "Time each renderer this many times; report the median")
-        ->check(CLI::Range(1, 100))
+        ->check(sr::cli::whole(1, 100))
         ->capture_default_str();
-    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
+    app.add_flag("--quiet", quiet, "No progress line on stderr");
+    app.footer("Example:\n  compare-renderers scene.obj user.txt --shading phong --softgra-aa none --raca-aa none "
+               "--no-shadows --normals interpolated --heatmap diff.png");
+    if (auto status = sr::cli::parse(app, argc, argv)) return *status;
+    for (const std::string* out : {&heatmap, &out_softgra, &out_raca}) {
+        std::string why;
+        if (!out->empty() && !sr::check_output_name(*out, why)) {
+            std::cerr << "compare-renderers: error: " << why << "\n";
+            return 1;
+        }
+    }
     try {
+        if (!heatmap.empty() || !out_softgra.empty() || !out_raca.empty()) sr::preload_image_io();
         sr::SceneInput in = sr::load_scene(scene_path, user_path, sr::Limits{});
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
-        sg.supersample = sg_aa == "3x3" ? 3 : 1;
+        sg.supersample = sg_aa == "none" ? 1 : sr::cli::grid_of(sg_aa);
         sg.threads = rc.threads = sr::resolve_threads(threads);
-        rc.shadows = shadows;
+        sg.progress = rc.progress = !quiet;
+        rc.shadows = !no_shadows;
+        rc.smooth = normals == Normals::Interpolated;
         sr::softgra::Counts sgc;
         sr::raca::Counts rcc;
         sr::Image a, b;

@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 
 #include "mesh_writer.h"
 #include "sr/app/command_line.h"
+#include "sr/util/atomic_file.h"
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
 
@@ -48,13 +48,22 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"import: a mesh (Wavefront OBJ, PLY, STL, ... read by Assimp) as an object file on stdout",
+    CLI::App app{"import: a mesh (Wavefront OBJ; PLY, STL, ... read by Assimp) as an object file of the paper's\n"
+                 "format, on stdout or in -o FILE; its header comment gives the mesh's bounding box.",
                  "import"};
-    std::string path, name;
-    app.add_option("mesh", path, "Mesh file")->required();
+    sr::cli::set_conventions(app);
+    std::string path, name, output;
+    app.add_option("MESH", path, "Mesh file; - reads standard input")->required();
     app.add_option("--name", name, "The object's define name (default: the file's stem)");
-    app.footer("Example:\n  import bunny.ply --name bunny > bunny.obj");
-    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
+    app.add_option("-o,--output", output, "Write the object file to FILE (whole or not at all) instead of stdout")
+        ->type_name("FILE");
+    app.footer("Example:\n  import bunny.ply --name bunny -o bunny.obj");
+    if (auto status = sr::cli::parse(app, argc, argv)) return *status;
+    std::string why;
+    if (!output.empty() && !sr::AtomicFile::can_write(output, why)) {
+        std::cerr << "import: error: " << why << "\n";
+        return 1;
+    }
     if (name.empty()) {
         name = std::filesystem::path(path).stem().string();
         for (char& c : name)
@@ -75,12 +84,20 @@ int main(int argc, char** argv) {
             throw sr::InputError(sr::FileLoc{in.name, 1, 1}, "already an object file of the paper's format (it starts with '" +
                                                                  word + "'): it needs no import");
         MeshCollector collector;
-        sr::build_mesh(sr::read_mesh(in, sr::Limits{}.max_file_bytes), name, sr::FileLoc{in.name, 1, 1}, collector);
+        const sr::MeshData mesh = sr::read_mesh(in, sr::Limits{}.max_file_bytes);
+        sr::build_mesh(mesh, name, sr::FileLoc{in.name, 1, 1}, collector);
         collector.mesh.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
                                           " by import " SR_VERSION);
-        std::ostringstream text;  // all or nothing on stdout
+        collector.mesh.comments.push_back("bounds: " + sr::cli::describe_bounds(mesh.positions));
+        std::ostringstream text;  // all or nothing
         sr::tools::write_object(text, collector.mesh);
+        if (!output.empty()) {
+            sr::write_file_atomically(output, text.str());
+            return 0;
+        }
         std::cout << text.str();
+        std::cout.flush();
+        if (!std::cout) throw sr::RuntimeFailure("cannot write the object file to stdout");
         return 0;
     } catch (const sr::InputError& e) {
         std::cerr << e.report() << "\n";

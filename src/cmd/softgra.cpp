@@ -1,44 +1,41 @@
-// softgra: the scan-line renderer's command line (spec §4).
+// softgra: the scan-line renderer's command line (docs/cli.md).
 #include "sr/app/cli.h"
+#include "sr/app/command_line.h"
 #include "sr/softgra/scanline.h"
-
-/// N for an `--aa NxN` value, 0 if it is not one.
-static int supersample_of(const std::string& v) {
-    for (int n = 1; n <= 16; ++n)
-        if (v == std::to_string(n) + "x" + std::to_string(n)) return n;
-    return 0;
-}
 
 int main(int argc, char** argv) {
     CLI::App app{"softgra: scan-line renderer (flat, Gouraud, Phong; 3x3 super sampling; wire frame)", "softgra"};
     sr::RenderOptions common;
     sr::add_common_options(app, common);
-    app.footer("Example:\n  softgra scene.obj user.txt -o out.png --shading phong --aa 3x3\nFormats: docs/scene-format.md, docs/user-file.md");
+    app.footer("Example:\n  softgra scene.obj user.txt -o out.png --shading phong --aa 3x3\n"
+               "Formats: docs/scene-format.md (object files), docs/user-file.md (user files)");
     sr::softgra::Options opt;
     std::string aa = "3x3";
     const std::string group = "Rendering";
-    sr::add_choice<sr::softgra::Shading>(app, "--shading", opt.shading,
-                                         {{"flat", sr::softgra::Shading::Flat},
-                                          {"gouraud", sr::softgra::Shading::Gouraud},
-                                          {"phong", sr::softgra::Shading::Phong}},
-                                         "flat: one intensity per polygon; gouraud: vertex intensities "
-                                         "interpolated; phong: normals interpolated, intensity per pixel",
-                                         "gouraud")
-        ->group(group);
+    auto* shading = sr::cli::add_choice<sr::softgra::Shading>(
+                        app, "--shading", opt.shading,
+                        {{"flat", sr::softgra::Shading::Flat},
+                         {"gouraud", sr::softgra::Shading::Gouraud},
+                         {"phong", sr::softgra::Shading::Phong}},
+                        "flat: one intensity per polygon; gouraud: vertex intensities interpolated; phong: normals "
+                        "interpolated, intensity per pixel",
+                        "gouraud")
+                        ->group(group);
     app.add_option("--aa", aa, "Antialiasing: 3x3 (the paper's super sampling), none, or NxN for N in 1..16")
-        ->check(CLI::Validator(
-            [](const std::string& v) -> std::string {
-                return v == "none" || supersample_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found " + v;
-            },
-            ""))
+        ->check(sr::cli::grid_or_none())
         ->type_name("none|3x3|NxN")
         ->capture_default_str()
         ->group(group);
-    app.add_flag("--wireframe", opt.wireframe, "Draw the visible polygon edges, in each polygon's colour")
-        ->group(group);
+    app.add_flag("--wireframe", opt.wireframe, "Draw the visible polygon edges, in each polygon's colour")->group(group);
 
-    auto render = [&](const sr::RenderJob& job, sr::Stats& stats) {
-        opt.supersample = aa == "none" ? 1 : supersample_of(aa);
+    sr::RendererProgram program;
+    program.check = [&](const sr::RenderOptions&, std::string&) {
+        if (opt.wireframe && shading->count() > 0)
+            sr::cli::warn(app, "--shading does nothing with --wireframe (edges take their polygon's colour)");
+        return 0;
+    };
+    program.render = [&](const sr::RenderJob& job, sr::Stats& stats) {
+        opt.supersample = aa == "none" ? 1 : sr::cli::grid_of(aa);
         opt.threads = job.threads;
         opt.window = job.window;
         opt.progress = job.progress;
@@ -47,10 +44,10 @@ int main(int argc, char** argv) {
         sr::softgra::report(counts, stats);
         return img;
     };
-    auto settings = [&] {
+    program.settings = [&] {
         const char* names[] = {"flat", "gouraud", "phong"};
         return std::string("--shading ") + names[static_cast<int>(opt.shading)] + " --aa " + aa +
                (opt.wireframe ? " --wireframe" : "");
     };
-    return sr::run_renderer(argc, argv, app, common, render, settings);
+    return sr::run_renderer(argc, argv, app, common, program);
 }

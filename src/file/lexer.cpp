@@ -1,5 +1,6 @@
 #include "sr/file/lexer.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <cmath>
@@ -23,6 +24,18 @@ bool parse_decimal(std::string_view s, double& out) {
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return false;
     out = negative ? -v : v;
     return true;
+}
+
+std::string_view first_word(std::string_view text, std::string_view comment) {
+    std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+    for (;;) {
+        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+        if (text.substr(i, comment.size()) != comment) break;
+        while (i < text.size() && text[i] != '\n') ++i;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ';' && j - i < 32) ++j;
+    return text.substr(i, j - i);
 }
 
 Lexer::Lexer(std::string_view text, std::string file_name, bool newlines)

@@ -1,5 +1,7 @@
 #include "sr/file/mesh_import.h"
 
+#include "sr/file/lexer.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -18,33 +20,17 @@
 
 namespace sr {
 
-bool looks_like_object_file(std::string_view text, std::string* first_word) {
-    std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-    for (;;) {
-        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-        if (text.substr(i, 2) != "//") break;
-        while (i < text.size() && text[i] != '\n') ++i;
-    }
-    std::size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ';' && j - i < 32) ++j;
-    const std::string_view word = text.substr(i, j - i);
-    if (first_word) {
-        first_word->clear();
-        for (char c : word) first_word->push_back(std::isprint(static_cast<unsigned char>(c)) ? c : '?');
+bool looks_like_object_file(std::string_view text, std::string* first) {
+    const std::string_view word = first_word(text);
+    if (first) {
+        first->clear();
+        for (char c : word) first->push_back(std::isprint(static_cast<unsigned char>(c)) ? c : '?');
     }
     return word == "define" || word == "include" || word.empty();
 }
 
 bool looks_like_obj(std::string_view text) {
-    std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-    for (;;) {
-        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-        if (i >= text.size() || text[i] != '#') break;
-        while (i < text.size() && text[i] != '\n') ++i;
-    }
-    std::size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-    const std::string_view word = text.substr(i, j - i);
+    const std::string_view word = first_word(text, "#");
     for (const char* k : {"v", "vn", "vt", "vp", "f", "o", "g", "s", "l", "p", "mtllib", "usemtl"})
         if (word == k) return true;
     return false;

@@ -8,6 +8,7 @@
 
 #include "sr/file/lexer.h"
 #include "sr/util/limits.h"
+#include "sr/util/suggest.h"
 
 namespace sr {
 namespace fs = std::filesystem;
@@ -119,8 +120,11 @@ private:
             } else if (t.kind == TokenKind::Word &&
                        (t.text == "call" || t.text == "P" || t.text == "defend" || is_vertex_name(t.text))) {
                 lex.fail(t.loc, "'" + t.text + "' outside a define block");
+            } else if (t.kind == TokenKind::Word && t.text[0] == '#') {
+                lex.fail(t.loc, "comments start with '//'; '#' starts none");
             } else {
-                lex.fail(t.loc, "expected 'define' or 'include', found " + describe(t));
+                lex.fail(t.loc, "expected 'define' or 'include', found " + describe(t) +
+                                    (t.kind == TokenKind::Word ? did_you_mean(t.text, {"define", "include"}) : ""));
             }
         }
     }
@@ -180,8 +184,15 @@ private:
                 }
                 expect_semicolon(lex, "the vertex's 3 coordinates");
                 builder_.vertex(t.text, p, t.loc);
+            } else if (t.text[0] == '#') {
+                lex.fail(t.loc, "comments start with '//'; '#' starts none");
+            } else if (t.text[0] == 'v' && is_vertex_name(std::string(1, 'V').append(t.text, 1))) {
+                lex.fail(t.loc, "unknown statement '" + t.text + "' (vertex names start with an upper-case 'V')");
+            } else if (t.text == "p") {
+                lex.fail(t.loc, "unknown statement 'p' (the polygon statement is an upper-case 'P')");
             } else {
-                lex.fail(t.loc, "unknown statement '" + t.text + "'");
+                lex.fail(t.loc, "unknown statement '" + t.text + "'" +
+                                    did_you_mean(t.text, {"call", "defend", "define", "include"}));
             }
         }
     }
@@ -240,7 +251,9 @@ private:
                 for (int i = 0; i < 3; ++i)  // point at the factor that is zero
                     if (tr.value[i] == 0) lex.fail(factor[i].loc, "scale factor must be non-zero");
             } else {
-                lex.fail(t.loc, "unknown transform '" + t.text + "' (translate, rotate, scale or mirror)");
+                const std::string hint = did_you_mean(t.text, {"translate", "rotate", "scale", "mirror"});
+                lex.fail(t.loc, "unknown transform '" + t.text + "'" +
+                                    (hint.empty() ? " (translate, rotate, scale or mirror)" : hint));
             }
             ts.push_back(tr);
         }

@@ -6,6 +6,8 @@
 
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
+#include "sr/file/user_file.h"
+#include "sr/util/suggest.h"
 
 namespace sr {
 
@@ -44,7 +46,23 @@ void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t
     const InputFile in = read_input(path, max_file_bytes, [&](std::string_view head, bool regular) {
         return object_reading(head, regular, max_file_bytes);
     });
-    if (looks_like_object_file(in.bytes)) return parse_object_input(in, builder, max_file_bytes);
+    try {
+        read_objects(in, builder, max_file_bytes);
+    } catch (const InputError& e) {
+        if (e.loc().file != in.name || !looks_like_user_file(in.bytes)) throw;
+        throw e.reworded(e.message() + " (this looks like a user file: the object file comes first, then the user "
+                                       "file)");
+    }
+}
+
+void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+    // The paper's format, or what is plainly meant as it: a misspelled first keyword, or a
+    // '#' comment (in a file that is not OBJ): its own error then says what to fix.
+    std::string first;
+    const bool object_file = looks_like_object_file(in.bytes, &first);
+    const bool meant_as_one = !first.empty() && !looks_like_obj(in.bytes) &&
+                              (first[0] == '#' || !nearest_word(first, {"define", "include"}).empty());
+    if (object_file || meant_as_one) return parse_object_input(in, builder, max_file_bytes);
     MeshData mesh;
     try {
         mesh = read_mesh(in, max_file_bytes);

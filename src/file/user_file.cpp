@@ -1,19 +1,29 @@
 #include "sr/file/user_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "sr/file/lexer.h"
+#include "sr/file/mesh_import.h"
 #include "sr/file/input.h"
 #include "sr/file/parser.h"
 #include "sr/util/numerics.h"
+#include "sr/util/suggest.h"
 
 namespace sr {
 
 namespace {
+
+/// The keys of a user file.
+const std::vector<std::string> kKeys{"eye", "look", "dir", "up", "fov", "size", "light", "ambient", "kd", "ks",
+                                     "gloss", "shadow", "background"};
 
 struct LineReader {
     Lexer& lex;
@@ -70,6 +80,22 @@ struct LineReader {
             lex.fail(t.loc, "too many values for '" + key.text + "': unexpected '" + t.text + "'");
     }
 };
+
+/// " (did you mean ...)" for an unknown key: a word other renderers use for a key of ours,
+/// or a misspelling of one; or that '#' starts no comment.
+std::string key_hint(const std::string& k) {
+    if (k[0] == '#') return " (comments start with '//'; '#' starts none)";
+    static const std::vector<std::pair<std::string, std::string>> other_names{
+        {"lights", "light"},       {"lamp", "light"},          {"specular", "ks"},      {"diffuse", "kd"},
+        {"resolution", "size"},    {"width", "size"},          {"height", "size"},      {"camera", "eye"},
+        {"position", "eye"},       {"from", "eye"},            {"at", "look"},          {"target", "look"},
+        {"lookat", "look"},        {"direction", "dir"},       {"shininess", "gloss"},  {"exponent", "gloss"},
+        {"glossiness", "gloss"},   {"bg", "background"},       {"shadows", "shadow"},   {"fieldofview", "fov"},
+        {"angle", "fov"},          {"ka", "ambient"}};
+    for (const auto& [other, ours] : other_names)
+        if (k == other) return " (did you mean '" + ours + "'?)";
+    return did_you_mean(k, kKeys);
+}
 
 }  // namespace
 
@@ -131,7 +157,7 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         } else if (k == "background") {
             u.background = r.color();
         } else {
-            lex.fail(key.loc, "unknown key '" + k + "'");
+            lex.fail(key.loc, "unknown key '" + k + "'" + key_hint(k));
         }
         r.end_of_line();
     }
@@ -155,9 +181,21 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
     return u;
 }
 
+bool looks_like_user_file(std::string_view text) {
+    const std::string_view word = first_word(text);
+    return std::find(kKeys.begin(), kKeys.end(), word) != kKeys.end();
+}
+
 UserSettings parse_user_file(const std::string& path, std::uint64_t max_file_bytes) {
     const InputFile in = read_text_input(path, max_file_bytes);
-    return parse_user_text(in.bytes, in.name);
+    try {
+        return parse_user_text(in.bytes, in.name);
+    } catch (const InputError& e) {
+        std::string word;
+        if (!looks_like_object_file(in.bytes, &word) || word.empty()) throw;
+        throw e.reworded(e.message() + " (this looks like an object file: the object file comes first, then the "
+                                       "user file)");
+    }
 }
 
 }  // namespace sr

@@ -386,10 +386,12 @@ void check_winding(const Definition& d, const std::vector<char>& draws, std::vec
 void check_mirrored_call(const ObjectLibrary& lib, const Definition& d, std::size_t c, std::vector<Diagnostic>& out) {
     const Definition::Call& call = d.calls[c];
     const double det = glm::determinant(glm::dmat3(call.matrix));
+    // A note, not a warning: the renderers reverse the winding themselves, so nothing goes
+    // wrong; only a mirror image (a left hand made right) may surprise.
     if (det < 0)
-        warn(out, call.loc,
-             "call of " + quoted(lib.definitions()[call.object].name) + " mirrors it (determinant " + num(det) +
-                 "): its winding is reversed automatically, so it still faces outward");
+        out.push_back({Diagnostic::Kind::Note, call.loc,
+                       "call of " + quoted(lib.definitions()[call.object].name) + " mirrors it (determinant " + num(det) +
+                           "): its winding is reversed automatically, so it still faces outward"});
 }
 
 double min_singular_value(const glm::dmat3& m) {

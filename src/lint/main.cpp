@@ -8,23 +8,26 @@
 #include "sr/app/command_line.h"
 #include "sr/file/input.h"
 #include "sr/file/parser.h"
+#include "sr/geometry/flatten.h"
 #include "sr/file/user_file.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"lint: warns about what renders badly in an object file (and a user file)", "lint"};
+    sr::cli::set_conventions(app);
     std::string scene, user;
-    bool werror = false;
-    app.add_option("scene", scene, "Object file (the paper's format, or a mesh Assimp reads)")->required();
-    app.add_option("user", user, "User file (optional): its glossiness is checked too");
+    bool werror = false, bounds = false;
+    app.add_option("SCENE", scene, "Object file (the paper's format, or a mesh); - reads standard input")->required();
+    app.add_option("USER", user, "User file (optional): its glossiness is checked too");
     app.add_flag("--werror", werror, "Exit with status 1 when there is any warning");
-    app.set_version_flag("--version", std::string("lint ") + SR_VERSION);
+    app.add_flag("--bounds", bounds, "Also print the extent of the scene as rendered: its box and a sphere around it");
     app.footer(
         "Checks: non-planar, concave, zero-area and sliver polygons; repeated vertices; T-junctions;\n"
-        "inconsistent winding between neighbours; mirrored calls; coordinates too large for single\n"
-        "precision; gloss 0 or above 10^4. Warnings go to stdout as FILE:LINE:COL: warning: WHAT,\n"
-        "the count to stderr. Exit status: 0 (also with warnings), 1 warnings with --werror, 2 bad input.\n"
+        "inconsistent winding between neighbours; coordinates too large for single precision; gloss 0 or\n"
+        "above 10^4; notes (which do not count) for mirrored calls. Warnings go to stdout as\n"
+        "FILE:LINE:COL: warning: WHAT, the count to stderr. Exit status: 0 (also with warnings),\n"
+        "1 warnings with --werror, 2 bad input or usage.\n"
         "Example:\n  lint scene.obj user.txt --werror\nWhat each warning means: docs/lint.md");
-    if (auto status = sr::parse_command_line(app, argc, argv)) return *status;
+    if (auto status = sr::cli::parse(app, argc, argv)) return *status;
     try {
         sr::lint::RecordingLibrary rec;
         sr::lint::read_objects(scene, rec);
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
             std::cout << sr::lint::format(d) << "\n";
             warnings += d.kind == sr::lint::Diagnostic::Kind::Warning;
         }
+        if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(sr::flatten(rec.library()).positions) << "\n";
         std::cout.flush();
         std::cerr << warnings << (warnings == 1 ? " warning" : " warnings") << "\n";
         return werror && warnings > 0 ? 1 : 0;

@@ -7,7 +7,7 @@ add_library(srtools STATIC
   tool_cli.cpp)
 target_include_directories(srtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # srgeometry for parse_color, parse_decimal, the lexer (profile files) and newell_normal.
-target_link_libraries(srtools PUBLIC srgeometry CLI11::CLI11)
+target_link_libraries(srtools PUBLIC srgeometry srcli)
 
 foreach(tool check donut cylinder sphere lathe)
   add_executable(${tool} ${tool}/main.cpp)

@@ -11,23 +11,24 @@
 
 #include "sr/util/error.h"
 #include "sr/app/command_line.h"
+#include "sr/util/atomic_file.h"
 #include "sr/file/lexer.h"
 #include "sr/file/parser.h"
 #include "sr/geometry/scene.h"
 
 namespace sr::tools {
 
-void add_generator_options(CLI::App& app, std::string& name) {
-    name = app.get_name();
-    app.add_option("--name", name, "Name of the object's define block")->capture_default_str();
-    app.set_version_flag("--version", app.get_name() + " " SR_VERSION);
-    app.allow_windows_style_options(false);
-    app.positionals_at_end(false);
+void add_generator_options(CLI::App& app, GeneratorOptions& opt) {
+    cli::set_conventions(app);
+    opt.name = app.get_name();
+    app.add_option("--name", opt.name, "Name of the object's define block")->capture_default_str();
+    app.add_option("-o,--output", opt.output, "Write the object file to FILE (whole or not at all) instead of stdout")
+        ->type_name("FILE");
 }
 
 double positive_number(const std::string& what, const std::string& text) {
     double v = 0;
-    if (!parse_decimal(text, v)) throw BadArguments(what + " must be a number, found '" + text + "'");
+    if (!parse_decimal(text, v)) throw BadArguments(what + ": '" + text + "' is not a number");
     if (!(v > 0)) throw BadArguments(what + " must be > 0, found '" + text + "'");
     return v;
 }
@@ -39,7 +40,7 @@ int count(const std::string& what, const std::string& text, int min) {
     if (ec == std::errc::result_out_of_range || (ec == std::errc() && end == text.data() + text.size() && v > max))
         throw BadArguments(what + " must be at most " + std::to_string(max) + ", found '" + text + "'");
     if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-        throw BadArguments(what + " must be an integer, found '" + text + "'");
+        throw BadArguments(what + ": '" + text + "' is not a whole number");
     if (v < min) throw BadArguments(what + " must be at least " + std::to_string(min) + ", found '" + text + "'");
     return v;
 }
@@ -57,9 +58,15 @@ void check_facets(double facets) {
                            format_number(max_facets));
 }
 
-int run_generator(int argc, char** argv, CLI::App& app, const std::string& name, const std::function<Mesh()>& build) {
+int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& opt, const std::function<Mesh()>& build) {
     const std::string tool = app.get_name();
-    if (auto status = parse_command_line(app, argc, argv)) return *status;
+    const std::string& name = opt.name;
+    if (auto status = cli::parse(app, argc, argv)) return *status;
+    std::string why;
+    if (!opt.output.empty() && !AtomicFile::can_write(opt.output, why)) {
+        std::cerr << tool << ": error: " << why << "\n";
+        return 1;
+    }
     std::string text;
     try {
         if (!is_object_name(name))
@@ -88,6 +95,15 @@ int run_generator(int argc, char** argv, CLI::App& app, const std::string& name,
     } catch (const std::bad_alloc&) {
         std::cerr << tool << ": error: out of memory\n";
         return 1;
+    }
+    if (!opt.output.empty()) {
+        try {
+            write_file_atomically(opt.output, text);
+        } catch (const RuntimeFailure& e) {
+            std::cerr << tool << ": error: " << e.what() << "\n";
+            return 1;
+        }
+        return 0;
     }
     std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
     std::cout.flush();

@@ -1,5 +1,5 @@
 #pragma once
-/// The command line every generator shares (spec §4): `--name NAME` anywhere, `--help`,
+/// The command line every generator shares (docs/tools.md): `--name NAME` anywhere, `-o FILE`, `--help`,
 /// `--version`, argument checks, and the mapping of failures to exit codes — 0 success,
 /// 2 bad arguments or input (one message on stderr, nothing on stdout), 1 a failed write.
 #include <functional>
@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mesh_writer.h"
+#include "sr/app/command_line.h"
 
 namespace sr::tools {
 
@@ -21,8 +22,14 @@ public:
 /// The most facets a generator writes: the renderers' default polygon limit.
 inline constexpr double max_facets = 20'000'000;
 
-/// Adds `--name` (default: the app's name) and `--version` to a generator's app.
-void add_generator_options(CLI::App& app, std::string& name);
+/// The options every generator has.
+struct GeneratorOptions {
+    std::string name;    ///< --name: the define name (default: the tool's name)
+    std::string output;  ///< -o FILE, or empty for stdout
+};
+
+/// Adds `--name`, `-o`, `--help` and `--version` to a generator's app.
+void add_generator_options(CLI::App& app, GeneratorOptions& opt);
 
 /// `text` as a finite number > 0, else BadArguments naming `what`.
 double positive_number(const std::string& what, const std::string& text);
@@ -34,7 +41,8 @@ std::string color(const std::string& what, const std::string& text);
 void check_facets(double facets);
 
 /// Parses argv with `app`, builds the mesh, names it, checks it (finite coordinates, no
-/// zero-area facet) and writes it to stdout in one piece; returns the exit status.
-int run_generator(int argc, char** argv, CLI::App& app, const std::string& name, const std::function<Mesh()>& build);
+/// zero-area facet) and writes it to stdout in one piece, or to -o FILE; returns the exit
+/// status.
+int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& opt, const std::function<Mesh()>& build);
 
 }  // namespace sr::tools

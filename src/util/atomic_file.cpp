@@ -157,6 +157,26 @@ void AtomicFile::commit() {
     }
 }
 
+bool AtomicFile::can_write(const std::string& target, std::string& why) {
+    namespace fs = std::filesystem;
+    const fs::path p(target);
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+        why = "cannot write '" + target + "': it is a folder";
+        return false;
+    }
+    const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    if (!fs::is_directory(parent, ec)) {
+        why = "output folder '" + parent.string() + "' does not exist";
+        return false;
+    }
+    if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+        why = "cannot write in the output folder '" + parent.string() + "'";
+        return false;
+    }
+    return true;
+}
+
 void write_file_atomically(const std::string& path, std::string_view bytes) {
     AtomicFile f(path);
     f.write(bytes.data(), bytes.size());

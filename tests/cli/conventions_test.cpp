@@ -67,7 +67,7 @@ TEST(Conventions, StatsJsonHoldsTheSameValues) {
     EXPECT_EQ(json.front(), '{');
     EXPECT_EQ(json[json.find_last_not_of("\n")], '}');
     for (const auto& [k, v] : parse_stats(r.out)) {
-        const bool text = k.rfind("hash.", 0) == 0;
+        const bool text = k.rfind("hash.", 0) == 0 || k.rfind("scene.", 0) == 0;
         const std::string expect = "\"" + k + "\": " + (text ? "\"" + v + "\"" : v);
         EXPECT_NE(json.find(expect), std::string::npos) << expect << "\n" << json;
     }

@@ -48,6 +48,10 @@ std::string at(const std::string& file, int line, int column) {
     return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": warning: ";
 }
 
+std::string note_at(const std::string& file, int line, int column) {
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": note: ";
+}
+
 const char* const kUser = "eye 0 0 5\nlook 0 0 0\n";
 
 // A unit cube, every face counter-clockwise from outside, vertices shared.
@@ -230,11 +234,14 @@ TEST(Lint, MirroredCall) {
   call cube scale 1 1 -2;
 defend;
 )");
-    ASSERT_EQ(r.lines.size(), 2u) << r.err;  // two mirrors make a rotation: no warning
-    EXPECT_EQ(r.lines[0], at(r.obj, 13, 3) + "call of 'cube' mirrors it (determinant -1): its winding is reversed "
-                                             "automatically, so it still faces outward");
-    EXPECT_EQ(r.lines[1], at(r.obj, 15, 3) + "call of 'cube' mirrors it (determinant -2): its winding is reversed "
-                                             "automatically, so it still faces outward");
+    // Notes, not warnings: the renderers reverse the winding themselves, so --werror is not
+    // failed by them. Two mirrors make a rotation: no note.
+    ASSERT_EQ(r.lines.size(), 2u) << r.err;
+    EXPECT_EQ(r.lines[0], note_at(r.obj, 13, 3) + "call of 'cube' mirrors it (determinant -1): its winding is reversed "
+                                                  "automatically, so it still faces outward");
+    EXPECT_EQ(r.lines[1], note_at(r.obj, 15, 3) + "call of 'cube' mirrors it (determinant -2): its winding is reversed "
+                                                  "automatically, so it still faces outward");
+    EXPECT_EQ(r.err, "0 warnings\n");
 }
 
 TEST(Lint, LargeCoordinatesInAPolygon) {
@@ -300,7 +307,7 @@ TEST(Lint, WarningsInAnIncludedFileNameThatFile) {
     Linted r = lint(dir, "include \"part.obj\";\ndefine scene\n  call ell mirror z;\ndefend;\n");
     ASSERT_EQ(r.lines.size(), 2u) << r.err;
     EXPECT_EQ(r.lines[0], at(part, 3, 3) + "polygon 1 of 'ell' is concave at vertex 'V4'");  // the included file first
-    EXPECT_EQ(r.lines[1].rfind(at(r.obj, 3, 3), 0), 0u) << r.lines[1];
+    EXPECT_EQ(r.lines[1].rfind(note_at(r.obj, 3, 3), 0), 0u) << r.lines[1];
 }
 
 TEST(Lint, MeshFilesAreCheckedToo) {

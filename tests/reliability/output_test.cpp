@@ -165,3 +165,36 @@ INSTANTIATE_TEST_SUITE_P(Signals, SignalWhileWriting, ::testing::Values(SIGINT, 
                          [](const auto& info) { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
 }  // namespace
+
+namespace {
+
+// Limits known before rendering: a size the output format cannot store (PNG's libpng takes
+// at most 1,000,000 pixels a side; it used to fail after the render with five lines of
+// libpng), and a size the process's memory limit cannot hold (the limit used to be the
+// physical memory only). Exit status 1, located at the user file's `size`.
+TEST(LimitsUpFront, FormatAndMemory) {
+    srtest::TempDir dir;
+    const std::string obj = dir.write("wall.obj", kWall);
+    const std::string tall = dir.write("tall.txt", "eye 0 0 10\nlook 0 0 0\nsize 1 1048576\n");
+    const srtest::RunResult png = srtest::run_program("softgra", obj + " " + tall + " -o " + dir.file("x.png"));
+    EXPECT_EQ(png.status, 1);
+    EXPECT_EQ(png.err, tall + ":3:1: error: a 1x1048576 image is too large for .png (at most 1000000 pixels a side)\n");
+    const srtest::RunResult jpg = srtest::run_program("raca", obj + " " + tall + " -o " + dir.file("x.jpg") +
+                                                                  " --size 70000 10");
+    EXPECT_EQ(jpg.status, 1);
+    EXPECT_EQ(jpg.err, "raca: error: a 70000x10 image is too large for .jpg (at most 65500 pixels a side)\n");
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves more address space than an address-space limit allows";
+#else
+    const std::string big = dir.write("big.txt", "eye 0 0 10\nlook 0 0 0\nsize 12000 12000\n");
+    for (const char* program : {"softgra", "raca"}) {
+        const srtest::RunResult r = srtest::run_command("ulimit -v 3000000; exec " + srtest::program_path(program) + " " +
+                                                        obj + " " + big + " -o " + dir.file("x.png"));
+        EXPECT_EQ(r.status, 1) << program;  // softgra used to die of SIGFPE inside OpenImageIO
+        EXPECT_EQ(r.err, big + ":3:1: error: image size 12000x12000 is too large for this machine's memory\n") << program;
+    }
+#endif
+    EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"big.txt", "tall.txt", "wall.obj"}));
+}
+
+}  // namespace

@@ -77,7 +77,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 TEST(Cli, SizeOptionTooLargeForMemory) {
     Files f;
     srtest::RunResult r = run_program("softgra", f.obj + " " + f.user + " -o " + f.out + " --size 1048576 1048576");
-    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.status, 1);  // more than the machine holds: not a usage error
     EXPECT_EQ(first_line(r.err), "softgra: error: image size 1048576x1048576 is too large for this machine's memory");
     EXPECT_FALSE(srtest::file_exists(f.out));
 }

@@ -46,8 +46,8 @@ std::string with_file(std::string expected, const std::string& file) {
 // --- keywords and statements ---
 OBJECT_ERROR(UnknownStatement, "define a\n  V1 0 0 0;\n  Q red V1;\ndefend;\n", "3:3: error: unknown statement 'Q'")
 OBJECT_ERROR_FIRST_WORD(UnknownTopLevelKeyword, "object a\n", "1:1: error: expected 'define' or 'include', found 'object'")
-OBJECT_ERROR_FIRST_WORD(KeywordsAreLowerCase, "\nDEFINE a\n", "2:1: error: expected 'define' or 'include', found 'DEFINE'")
-OBJECT_ERROR(PolygonKeywordIsUpperCase, A3 "  p red V1 V2 V3;\ndefend;\n", "3:3: error: unknown statement 'p'")
+OBJECT_ERROR_FIRST_WORD(KeywordsAreLowerCase, "\nDEFINE a\n", "2:1: error: expected 'define' or 'include', found 'DEFINE' (did you mean 'define'?)")
+OBJECT_ERROR(PolygonKeywordIsUpperCase, A3 "  p red V1 V2 V3;\ndefend;\n", "3:3: error: unknown statement 'p' (the polygon statement is an upper-case 'P')")
 OBJECT_ERROR(LoneVIsNotAVertexName, "define a\n  V 0 0 0;\ndefend;\n", "2:3: error: unknown statement 'V'")
 OBJECT_ERROR(StraySemicolonInDefine, "define a\n  V1 0 0 0;\n  ;\n", "3:3: error: expected a statement, found ';'")
 OBJECT_ERROR(BadObjectName, "define 9lives\n", "1:8: error: expected an object name after 'define', found '9lives'")

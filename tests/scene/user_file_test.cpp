@@ -126,7 +126,7 @@ TEST(UserFile, ReadFromDisk) {
     }
 
 USER_ERROR(UnknownKey, EL "zoom 2\n", "3:1: error: unknown key 'zoom'")
-USER_ERROR(KeysAreLowerCase, "EYE 0 0 10\nlook 0 0 0\n", "1:1: error: unknown key 'EYE'")
+USER_ERROR(KeysAreLowerCase, "EYE 0 0 10\nlook 0 0 0\n", "1:1: error: unknown key 'EYE' (did you mean 'eye'?)")
 USER_ERROR(KeyIsAString, "\"eye\" 0 0 10\n", "1:1: error: expected a key, found 'eye'")
 USER_ERROR(DuplicateKey, "eye 0 0 10\nfov 30\nlook 0 0 0\n  fov 40\n", "4:3: error: 'fov' given twice (first on line 2)")
 USER_ERROR(DuplicateEye, EL "eye 1 1 1\n", "3:1: error: 'eye' given twice (first on line 1)")
@@ -176,9 +176,16 @@ USER_ERROR(CrlfUserFilePositions, "eye 0 0 10\r\nlook 0 0 0\r\nkd  -1\r\n", "3:5
 
 #undef USER_ERROR
 
+// Not bad input but more than the machine holds: exit status 1, the message still located
+// at the `size` that asked for it.
 TEST(ProgramUserErrors, SizeTooLargeForMemory) {
-    expect_softgra_input_error(kGoodObject, EL "size 1048576 1048576\n",
-                               "{user}:3:1: error: image size 1048576x1048576 is too large for this machine's memory");
+    srtest::TempDir dir;
+    const std::string obj = dir.write("scene.obj", kGoodObject);
+    const std::string user = dir.write("user.txt", EL "size 1048576 1048576\n");
+    srtest::RunResult r = srtest::run_program("softgra", obj + " " + user + " -o " + dir.file("out.png") + " --quiet");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(scenetest::first_line(r.err), user + ":3:1: error: image size 1048576x1048576 is too large for this machine's memory");
+    EXPECT_FALSE(srtest::file_exists(dir.file("out.png")));
 }
 
 TEST(ProgramUserErrors, UserFileErrorComesBeforeObjectFileError) {

@@ -1,16 +1,17 @@
 #pragma once
-/// Option parsing and error handling shared by softgra and raca: the common options,
-/// loading, the write, --stats, and the mapping of failures to exit codes
-/// (0 success, 2 bad input or usage, 1 any other failure).
+/// What softgra and raca share on the command line: the common options, the checks made
+/// before any work, loading, the write, --stats, and the mapping of failures to exit codes
+/// (0 success, 2 bad input or usage, 1 any other failure). The programs' own header (CLI11
+/// shows in it), not installed.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "sr/util/stats.h"
 #include "sr/app/image_file.h"
 #include "sr/app/load.h"
+#include "sr/util/stats.h"
 
 namespace sr {
 
@@ -35,28 +36,22 @@ struct RenderJob {
     bool progress = false;  ///< show a progress line (stderr is a terminal and not --quiet)
 };
 
-using RenderFn = std::function<Image(const RenderJob&, Stats&)>;
-
-/// An option taking one word of `choices` (case-insensitive) into an enum, shown in
-/// --help as `a|b|c` with its default.
-template <class E>
-CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
-                        const std::vector<std::pair<std::string, E>>& choices, const std::string& help,
-                        const std::string& default_name) {
-    std::string names;
-    for (const auto& c : choices) names += (names.empty() ? "" : "|") + c.first;
-    return app.add_option(name, target, help)
-        ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case).description(""))
-        ->type_name(names)
-        ->default_str(default_name);
-}
+/// One renderer, as the shared command line drives it.
+struct RendererProgram {
+    /// Checks the renderer's own options before any work: 0 if they are fine, else the exit
+    /// status (2 a usage error, 1 an output that cannot be written) with `why`; a warning
+    /// (cli::warn) for an option that does nothing in the chosen mode.
+    std::function<int(const RenderOptions&, std::string& why)> check;
+    /// Renders the job, adding its own statistics.
+    std::function<Image(const RenderJob&, Stats&)> render;
+    /// Its own options as a command line, for the image's metadata.
+    std::function<std::string()> settings;
+};
 
 /// Adds the options both renderers take to `app`.
 void add_common_options(CLI::App& app, RenderOptions& opt);
 
-/// Parses argv, loads, renders with `render`, writes OUT; returns the exit status.
-/// `settings` lists the renderer's own options for the image's metadata.
-int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RenderFn& render,
-                 const std::function<std::string()>& settings);
+/// Parses argv, checks every argument, loads, renders, writes OUT; returns the exit status.
+int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RendererProgram& renderer);
 
 }  // namespace sr

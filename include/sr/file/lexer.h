@@ -52,6 +52,11 @@ private:
     Token peeked_;
 };
 
+/// The first word of `text` — up to white space, ';' or 32 bytes — after a UTF-8
+/// byte-order mark, white space and comments that start with `comment` ("//" in the paper's
+/// formats, "#" in OBJ) and run to the line's end. For telling formats apart by content.
+std::string_view first_word(std::string_view text, std::string_view comment = "//");
+
 /// Parses a whole string as a finite decimal number (sign, fraction, exponent); false otherwise.
 bool parse_decimal(std::string_view s, double& out);
 

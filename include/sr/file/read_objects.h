@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sr/file/builder.h"
+#include "sr/file/input.h"
 #include "sr/file/library.h"
 
 namespace sr {
@@ -12,6 +13,8 @@ namespace sr {
 /// file of the paper's format (and what it includes) or, recognised by content, a mesh file
 /// as one object named after the file. Each file holds at most `max_file_bytes`.
 void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes);
+/// The same for an input already read.
+void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max_file_bytes);
 /// The same into a new library with `limits`.
 ObjectLibrary read_objects(const std::string& path, const Limits& limits);
 

@@ -33,6 +33,8 @@ struct UserSettings {
 };
 
 UserSettings parse_user_text(std::string_view text, const std::string& file_name);
+/// Whether `text` starts like a user file: its first word is a user-file key.
+bool looks_like_user_file(std::string_view text);
 /// Reads and parses the user file at `path` ("-": standard input), at most `max_file_bytes`.
 UserSettings parse_user_file(const std::string& path, std::uint64_t max_file_bytes = Limits{}.max_file_bytes);
 

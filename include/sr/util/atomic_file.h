@@ -26,6 +26,11 @@ public:
     /// Flushes, closes and renames the temporary over the target; throws RuntimeFailure.
     void commit();
 
+    /// Whether an AtomicFile for `target` can be made: its folder exists and can be
+    /// written, and it is not itself a folder; `why` says why not. For checking an output
+    /// before the work that fills it.
+    static bool can_write(const std::string& target, std::string& why);
+
     const std::string& target() const { return target_; }
     const std::string& temporary() const { return temporary_; }
 

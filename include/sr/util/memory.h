@@ -1,11 +1,16 @@
 #pragma once
-/// How much memory this process may use: the scale of the limits that refuse inputs too
-/// large to hold.
+/// How much memory this process may use: the scale of the limits that refuse inputs and
+/// images too large to hold, checked before the memory is spent.
 #include <cstdint>
 
 namespace sr {
 
 /// The machine's physical memory in bytes (16 GiB where it cannot be read).
 std::uint64_t physical_memory();
+
+/// The most memory this process can have: the smallest of the physical memory, its
+/// address-space limit (`ulimit -v`, RLIMIT_AS) and its control group's limit
+/// (/sys/fs/cgroup/memory.max, or memory.limit_in_bytes under cgroup v1).
+std::uint64_t memory_budget();
 
 }  // namespace sr

@@ -13,9 +13,11 @@ int main(int argc, char** argv) {
                  "in N steps. Walking along the profile (radius to the right, height up), the surface faces\n"
                  "to the right: list a solid's outline counter-clockwise, e.g. bottom to top on its outer wall.",
                  "lathe"};
-    std::string name, path, n = "24", color = "white";
+    sr::tools::GeneratorOptions gen;
+    std::string path, n = "24", color = "white";
     bool closed = false, loop = false;
-    sr::tools::add_generator_options(app, name);
+    sr::tools::add_generator_options(app, gen);
+    sr::cli::set_usage(app, "lathe PROFILE [N [COLOR]] [OPTIONS]");
     app.add_option("PROFILE", path, "Profile file, or - to read standard input")->required();
     app.add_option("N", n, "Steps about the y axis (>= 3)")->capture_default_str();
     app.add_option("COLOR", color, "Colour name or #RRGGBB")->capture_default_str();
@@ -24,7 +26,7 @@ int main(int argc, char** argv) {
     app.footer("Facets: N per profile segment that is not on the axis (triangles where one end has radius 0),\n"
                "plus one cap per end off the axis with --closed. See docs/tools.md.\n"
                "Example: lathe goblet.txt 48 '#C8E0FF' > goblet.obj");
-    return sr::tools::run_generator(argc, argv, app, name, [&] {
+    return sr::tools::run_generator(argc, argv, app, gen, [&] {
         const int steps = sr::tools::count("N", n, 3);
         const std::string c = sr::tools::color("COLOR", color);
         std::string text;

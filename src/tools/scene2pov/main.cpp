@@ -6,7 +6,7 @@
 //
 // The scene is flattened as raca sees it and written as one mesh2 of flat triangles (each
 // polygon fan-triangulated from its first corner), one texture per distinct colour with the
-// spec §3 finish, the lights as point light_sources of colour Ip·Lc and the camera as its
+// illumination model's finish (docs/illumination.md), the lights as point light_sources of colour Ip·Lc and the camera as its
 // explicit direction, right and up vectors: the exact rays of raca --aa none.
 #include <array>
 #include <charconv>
@@ -19,7 +19,10 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include <sstream>
+
+#include "sr/app/command_line.h"
+#include "sr/util/atomic_file.h"
 #include <glm/geometric.hpp>
 
 #include "sr/geometry/camera.h"
@@ -175,17 +178,26 @@ int main(int argc, char** argv) {
     std::string scene_path, user_path, output = "-";
     std::vector<int> size;
     bool shadows = true;
-    app.add_option("scene", scene_path, "Object file (spec §1)")->required()->type_name("SCENE.obj");
-    app.add_option("user", user_path, "User file (spec §2)")->required()->type_name("USER.txt");
+    sr::cli::set_conventions(app);
+    app.add_option("SCENE", scene_path, "Object file (docs/scene-format.md); - reads standard input")->required();
+    app.add_option("USER", user_path, "User file (docs/user-file.md); - reads standard input")->required();
     app.add_flag("--shadows,!--no-shadows", shadows, "Objects cast shadows (the default), or not (no_shadow)");
     app.add_option("--size", size, "Image size the camera is set up for (overrides the user file)")
         ->expected(2)
+        ->allow_extra_args(false)
         ->type_name("W H")
-        ->check(CLI::PositiveNumber);
-    app.add_option("-o,--output", output, "Output file, - for stdout")->capture_default_str();
+        ->check(sr::cli::whole(1, 1 << 20));
+    app.add_option("-o,--output", output, "Output file (written whole or not at all), - for stdout")
+        ->type_name("FILE")
+        ->capture_default_str();
     app.footer("Example:\n  scene2pov scene.obj user.txt > scene.pov && povray +Iscene.pov +W640 +H480 -A "
                "File_Gamma=1.0\nDifferences from raca's lighting: docs/performance.md");
-    CLI11_PARSE(app, argc, argv);
+    if (auto status = sr::cli::parse(app, argc, argv)) return *status;
+    std::string why;
+    if (output != "-" && !sr::AtomicFile::can_write(output, why)) {
+        std::cerr << "scene2pov: error: " << why << "\n";
+        return 1;
+    }
     try {
         sr::SceneInput in = sr::load_scene(scene_path, user_path, sr::Limits{});
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
@@ -198,14 +210,12 @@ int main(int argc, char** argv) {
             std::cout.flush();
             if (!std::cout) throw sr::RuntimeFailure("cannot write to stdout");
         } else {
-            std::ofstream file(output, std::ios::binary);
-            if (!file) throw sr::RuntimeFailure("cannot open " + output + " for writing");
+            std::ostringstream text;
             {
-                Out out(file);
+                Out out(text);
                 write_pov(in.scene, in.user, w, h, shadows, source, out);
             }
-            file.close();
-            if (!file) throw sr::RuntimeFailure("cannot write " + output);
+            sr::write_file_atomically(output, text.str());
         }
     } catch (const sr::InputError& e) {
         std::cerr << e.report() << "\n";

@@ -1,0 +1,177 @@
+#include "sr/app/command_line.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "sr/file/lexer.h"
+#include "sr/util/suggest.h"
+
+namespace sr::cli {
+
+namespace {
+
+std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+/// Every long option name of `app`, with its dashes.
+std::vector<std::string> option_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::Option* o : app.get_options())
+        for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    return names;
+}
+
+/// What an argument the parser did not take means: a misspelled option (with the nearest
+/// real one), or a positional too many.
+std::string unexpected(const CLI::App& app, const std::vector<std::string>& left) {
+    for (const std::string& arg : left)
+        if (arg.size() > 1 && arg[0] == '-') {
+            const std::string name = arg.substr(0, arg.find('='));
+            return "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
+        }
+    return left.empty() ? std::string("unexpected argument") : "unexpected argument '" + left.front() + "'";
+}
+
+}  // namespace
+
+std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+    std::string what;
+    try {
+        app.parse(argc, argv);
+        return std::nullopt;
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ExtrasError&) {
+        what = unexpected(app, app.remaining());
+    } catch (const CLI::ParseError& e) {
+        what = e.what();
+    }
+    for (char& c : what)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!what.empty() && what.back() == ' ') what.pop_back();
+    std::cerr << app.get_name() << ": error: " << what << " (see " << app.get_name() << " --help)\n";
+    return 2;
+}
+
+void set_conventions(CLI::App& app) {
+    app.set_help_flag("-h,--help", "Print this help and exit");
+    app.set_version_flag("--version", app.get_name() + " " SR_VERSION, "Print the version and exit");
+    app.allow_windows_style_options(false);
+    app.positionals_at_end(false);
+}
+
+namespace {
+
+class UsageFormatter : public CLI::Formatter {
+public:
+    explicit UsageFormatter(std::string usage) : usage_(std::move(usage)) {}
+    std::string make_usage(const CLI::App*, std::string) const override { return "Usage: " + usage_ + "\n"; }
+
+private:
+    std::string usage_;
+};
+
+}  // namespace
+
+void set_usage(CLI::App& app, const std::string& usage) { app.formatter(std::make_shared<UsageFormatter>(usage)); }
+
+CLI::Validator number(double lo, double hi, bool above_lo) {
+    std::string range;
+    if (std::isinf(hi)) range = (above_lo ? "> " : ">= ") + format_number(lo);
+    else range = "in " + std::string(above_lo ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + "]";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            double v = 0;
+            if (!parse_decimal(text, v)) return "expected a decimal number, found '" + text + "'";
+            if (v < lo || (above_lo && v == lo) || v > hi) return "expected a number " + range + ", found " + text;
+            return {};
+        },
+        range);
+}
+
+CLI::Validator whole(long long lo, long long hi) {
+    const std::string range = hi == std::numeric_limits<long long>::max()
+                                  ? ">= " + std::to_string(lo)
+                                  : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            long long v = 0;
+            const bool sign_ok = lo < 0 || text.empty() || text[0] != '-';
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+            if (!sign_ok || text.empty() || end != text.data() + text.size() || ec == std::errc::invalid_argument)
+                return "expected a whole number " + range + ", found '" + text + "'";
+            if (ec == std::errc::result_out_of_range || v < lo || v > hi)
+                return "expected a whole number " + range + ", found " + text;
+            return {};
+        },
+        range);
+}
+
+std::string describe_bounds(const std::vector<glm::dvec3>& points) {
+    if (points.empty()) return "empty";
+    glm::dvec3 lo = points.front(), hi = lo;
+    for (const glm::dvec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::dvec3 c = 0.5 * lo + 0.5 * hi;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "min %.9g %.9g %.9g  max %.9g %.9g %.9g  centre %.9g %.9g %.9g  radius %.9g", lo.x,
+                  lo.y, lo.z, hi.x, hi.y, hi.z, c.x, c.y, c.z, glm::length(hi - c));
+    return buf;
+}
+
+int grid_of(const std::string& value) {
+    for (int n = 1; n <= 16; ++n)
+        if (value == std::to_string(n) + "x" + std::to_string(n)) return n;
+    return 0;
+}
+
+CLI::Validator grid_or_none() {
+    return CLI::Validator(
+        [](const std::string& v) -> std::string {
+            return v == "none" || grid_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found '" + v + "'";
+        },
+        "");
+}
+
+std::string list_in_words(const std::vector<std::string>& words) {
+    std::string out;
+    for (std::size_t i = 0; i < words.size(); ++i)
+        out.append(i == 0 ? "" : i + 1 == words.size() ? " or " : ", ").append(words[i]);
+    return out;
+}
+
+CLI::Validator choice_validator(std::vector<std::pair<std::string, std::string>> names_to_values) {
+    std::vector<std::string> names;
+    for (const auto& p : names_to_values) names.push_back(p.first);
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            for (const auto& [name, value] : names_to_values)
+                if (text.size() == name.size() &&
+                    std::equal(text.begin(), text.end(), name.begin(), [](char a, char b) {
+                        return std::tolower(static_cast<unsigned char>(a)) == b;
+                    })) {
+                    text = value;
+                    return {};
+                }
+            return "expected " + list_in_words(names) + ", found '" + text + "'" + did_you_mean(text, names);
+        },
+        "");
+}
+
+void warn(const CLI::App& app, const std::string& what) { std::cerr << app.get_name() << ": warning: " << what << "\n"; }
+
+}  // namespace sr::cli

@@ -1,0 +1,50 @@
+#include "sr/util/suggest.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace sr {
+
+namespace {
+
+/// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
+/// two neighbours each cost 1; letters compared without case.
+std::size_t distance(std::string_view a, std::string_view b) {
+    auto same = [](char x, char y) {
+        return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+    };
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
+            if (i > 1 && j > 1 && same(a[i - 1], b[j - 2]) && same(a[i - 2], b[j - 1]))
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates) {
+    if (word.size() > 64) return {};
+    const std::size_t allowed = word.size() <= 4 ? 1 : word.size() <= 8 ? 2 : 3;
+    std::string best;
+    std::size_t best_distance = allowed + 1;
+    for (const std::string& c : candidates) {
+        const std::size_t dist = distance(word, c);
+        if (dist < best_distance) {
+            best_distance = dist;
+            best = c;
+        }
+    }
+    return best;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    const std::string best = nearest_word(word, candidates);
+    return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
+}
+
+}  // namespace sr

@@ -1,0 +1,263 @@
+// One command-line convention for every program (docs/cli.md), and hints that say how to
+// fix a mistake. Each table row runs one program; the rows are grouped per concern so that
+// the suite starts few test processes.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace {
+
+const char* const kScene = "define tri V1 -1 -1 0; V2 1 -1 0; V3 0 1 0; P white V1 V2 V3; defend;\n";
+const char* const kUser = "eye 0 0 5\nlook 0 0 0\nsize 16 12\nambient 0.5\n";
+
+const char* const kPrograms[] = {"softgra", "raca",   "check", "donut",     "cylinder",         "sphere",
+                                 "lathe",   "import", "lint",  "scene2pov", "compare-renderers"};
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+/// A scratch folder with a scene and a user file.
+struct Files {
+    srtest::TempDir dir;
+    std::string scene = dir.write("scene.obj", kScene), user = dir.write("user.txt", kUser);
+    std::string both() const { return scene + " " + user; }
+};
+
+TEST(EveryProgram, VersionHelpAndUnknownOptions) {
+    for (const char* p : kPrograms) {
+        SCOPED_TRACE(p);
+        const srtest::RunResult version = srtest::run_program(p, "--version");
+        EXPECT_EQ(version.status, 0);  // scene2pov used to exit 106
+        EXPECT_EQ(version.out, std::string(p) + " " SR_VERSION "\n");
+        const srtest::RunResult help = srtest::run_program(p, "--help");
+        EXPECT_EQ(help.status, 0);
+        EXPECT_NE(help.out.find("Example"), std::string::npos) << help.out;
+        EXPECT_EQ(help.out.find("spec"), std::string::npos) << "help cites a document that does not ship";
+        // One line, whatever is wrong first (here a missing argument, or the unknown option).
+        const srtest::RunResult bogus = srtest::run_program(p, "--bogus");
+        EXPECT_EQ(bogus.status, 2);  // scene2pov used to exit 109
+        EXPECT_EQ(bogus.err.rfind(std::string(p) + ": error: ", 0), 0u) << bogus.err;
+        EXPECT_EQ(bogus.err.find('\n'), bogus.err.size() - 1) << bogus.err;
+    }
+}
+
+TEST(EveryProgram, MisspelledOptionsAreNamed) {
+    Files f;
+    for (const char* p : {"softgra", "raca", "scene2pov", "compare-renderers"}) {
+        const std::string out = std::string(p) == "compare-renderers" ? "" : " -o " + f.dir.file("x.png");
+        const srtest::RunResult bogus = srtest::run_program(p, f.both() + out + " --bogus");
+        EXPECT_EQ(bogus.status, 2);
+        EXPECT_EQ(bogus.err, std::string(p) + ": error: unknown option '--bogus' (see " + p + " --help)\n");
+    }
+    const srtest::RunResult a = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --shadding phong");
+    EXPECT_EQ(a.status, 2);
+    EXPECT_EQ(a.err, "softgra: error: unknown option '--shadding' (did you mean '--shading'?) (see softgra --help)\n");
+    const srtest::RunResult b = srtest::run_program("raca", f.both() + " -o " + f.dir.file("x.png") + " --no-shadow");
+    EXPECT_EQ(first_line(b.err), "raca: error: unknown option '--no-shadow' (did you mean '--no-shadows'?) (see raca --help)");
+    const srtest::RunResult c = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " extra");
+    EXPECT_EQ(first_line(c.err), "softgra: error: unexpected argument 'extra' (see softgra --help)");
+}
+
+// Enumerations take their names only, and say which they are.
+TEST(EveryProgram, EnumeratedOptions) {
+    Files f;
+    const std::string out = " -o " + f.dir.file("x.png");
+    struct Case {
+        const char* program;
+        std::string args, message;
+    };
+    for (const Case& c :
+         {Case{"softgra", "--shading phon", "--shading: expected flat, gouraud or phong, found 'phon' (did you mean 'phong'?)"},
+          Case{"softgra", "--shading 2", "--shading: expected flat, gouraud or phong, found '2'"},
+          Case{"raca", "--aa 1", "--aa: expected none, corners, adaptive or grid, found '1'"},
+          Case{"raca", "--normals smooth", "--normals: expected plane or interpolated, found 'smooth'"},
+          Case{"raca", "--accel 0", "--accel: expected spheres or bvh, found '0'"},
+          Case{"compare-renderers", "--raca-aa grids", "--raca-aa: expected none, corners, adaptive or grid, found "
+                                                       "'grids' (did you mean 'grid'?)"}}) {
+        SCOPED_TRACE(c.args);
+        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(first_line(r.err), std::string(c.program) + ": error: " + c.message + " (see " + c.program + " --help)");
+    }
+    // Any case of a name is that name.
+    EXPECT_EQ(srtest::run_program("softgra", f.both() + out + " --shading PHONG").status, 0);
+}
+
+// Numbers are decimal, finite and in range; the range is said in a few words.
+TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
+    Files f;
+    const std::string out = " -o " + f.dir.file("x.png");
+    struct Case {
+        const char* program;
+        std::string args, message;
+    };
+    for (const Case& c : {Case{"softgra", "--gamma nan", "--gamma: expected a decimal number, found 'nan'"},
+                          Case{"softgra", "--gamma inf", "--gamma: expected a decimal number, found 'inf'"},
+                          Case{"softgra", "--gamma 0x10", "--gamma: expected a decimal number, found '0x10'"},
+                          Case{"softgra", "--gamma 0", "--gamma: expected a number in (0, 100], found 0"},
+                          Case{"raca", "--aa-threshold nan", "--aa-threshold: expected a decimal number, found 'nan'"},
+                          Case{"raca", "--aa-threshold 2", "--aa-threshold: expected a number in [0, 1], found 2"},
+                          Case{"raca", "--aa-depth 9", "--aa-depth: expected a whole number in [1, 8], found 9"},
+                          Case{"softgra", "--threads -1", "--threads: expected a whole number in [0, 1024], found '-1'"},
+                          Case{"softgra", "--threads 0x2", "--threads: expected a whole number in [0, 1024], found '0x2'"},
+                          Case{"softgra", "--threads 1e3", "--threads: expected a whole number in [0, 1024], found '1e3'"},
+                          Case{"softgra", "--size -5 10", "--size: expected a whole number in [1, 1048576], found '-5'"},
+                          Case{"softgra", "--max-polygons -1",
+                               "--max-polygons: expected a whole number >= 0, found '-1'"},
+                          Case{"compare-renderers", "--size 0 0", "--size: expected a whole number in [1, 65536], found 0"},
+                          Case{"compare-renderers", "--size -5 10",
+                               "--size: expected a whole number in [1, 65536], found '-5'"},
+                          Case{"compare-renderers", "--threads -1",
+                               "--threads: expected a whole number in [0, 1024], found '-1'"}}) {
+        SCOPED_TRACE(c.args);
+        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(first_line(r.err), std::string(c.program) + ": error: " + c.message + " (see " + c.program + " --help)");
+        EXPECT_TRUE(r.out.empty());
+    }
+    EXPECT_FALSE(srtest::file_exists(f.dir.file("x.png")));
+}
+
+// Every output an option names is checked before the render, as -o is: exit 1 with the
+// reason, nothing written (raca used to render and write its image first).
+TEST(EveryProgram, OutputPathsAreCheckedBeforeRendering) {
+    Files f;
+    const std::string image = f.dir.file("x.png"), gone = f.dir.file("gone");
+    struct Case {
+        const char* program;
+        std::string args;
+    };
+    for (const Case& c : {Case{"raca", "-o " + image + " --aa-map " + gone + "/m.png"},
+                          Case{"softgra", "-o " + image + " --stats-json " + gone + "/s.json"},
+                          Case{"raca", "-o " + image + " --stats-json " + gone + "/s.json"},
+                          Case{"compare-renderers", "--heatmap " + gone + "/d.png"},
+                          Case{"compare-renderers", "--raca-out " + gone + "/r.png"}}) {
+        SCOPED_TRACE(c.args);
+        const srtest::RunResult r = srtest::run_program(c.program, f.both() + " " + c.args);
+        EXPECT_EQ(r.status, 1);
+        EXPECT_EQ(r.err, std::string(c.program) + ": error: output folder '" + gone + "' does not exist\n");
+        EXPECT_TRUE(r.out.empty());
+        EXPECT_FALSE(srtest::file_exists(image));
+    }
+    const srtest::RunResult dir_out = srtest::run_program("softgra", f.both() + " -o " + f.dir.path());
+    EXPECT_EQ(dir_out.status, 1);
+}
+
+// An option that does nothing in the chosen mode says so.
+TEST(EveryProgram, OptionsThatDoNothingWarn) {
+    Files f;
+    const std::string out = " -o " + f.dir.file("x.png") + " --quiet";
+    struct Case {
+        const char* program;
+        std::string args, warning;
+    };
+    for (const Case& c : {Case{"raca", "--aa none --aa-map " + f.dir.file("m.png"),
+                               "--aa-map does nothing with --aa none (only adaptive subdivides)"},
+                          Case{"raca", "--aa corners --aa-depth 2",
+                               "--aa-depth does nothing with --aa corners (only adaptive subdivides)"},
+                          Case{"raca", "--aa-samples 4", "--aa-samples does nothing with --aa adaptive (only grid takes it)"},
+                          Case{"softgra", "--wireframe --shading phong",
+                               "--shading does nothing with --wireframe (edges take their polygon's colour)"}}) {
+        SCOPED_TRACE(c.args);
+        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, std::string(c.program) + ": warning: " + c.warning + "\n");
+    }
+    const srtest::RunResult pgm = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.pgm") + " --quiet");
+    EXPECT_EQ(pgm.err, "softgra: warning: .pgm holds grey: writing the luminance, as --mono does\n");
+    EXPECT_TRUE(srtest::run_program("softgra", f.both() + " -o " + f.dir.file("y.pgm") + " --quiet --mono").err.empty());
+    const srtest::RunResult exr = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.exr") + " --gamma 2.2");
+    EXPECT_EQ(exr.err, "softgra: warning: --gamma does nothing for .exr (floats are stored linear)\n");
+}
+
+// Swapped positionals: the message says which file looks like which.
+TEST(EveryProgram, SwappedFilesAreNamed) {
+    Files f;
+    const srtest::RunResult r = srtest::run_program("softgra", f.user + " " + f.scene + " -o " + f.dir.file("x.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(first_line(r.err).find(" (this looks like an object file: the object file comes first, then the user file)"),
+              std::string::npos)
+        << r.err;
+    // A user file given as the object file (with a good user file after it).
+    const srtest::RunResult s = srtest::run_program("raca", f.user + " " + f.user + " -o " + f.dir.file("x.png"));
+    EXPECT_EQ(s.status, 2);
+    EXPECT_NE(first_line(s.err).find(" (this looks like a user file: the object file comes first, then the user file)"),
+              std::string::npos)
+        << s.err;
+}
+
+TEST(Generators, MessagesUsageAndOutputFile) {
+    srtest::TempDir dir;
+    const srtest::RunResult red = srtest::run_program("sphere", "red 1");
+    EXPECT_EQ(red.status, 2);
+    EXPECT_EQ(red.err, "sphere: error: r: 'red' is not a number\n");
+    EXPECT_TRUE(red.out.empty());
+    const srtest::RunResult help = srtest::run_program("check", "--help");
+    EXPECT_NE(help.out.find("Usage: check NX NZ [SIZE [COLOR1 COLOR2]] [OPTIONS]"), std::string::npos) << help.out;
+    // -o FILE as well as stdout, the same bytes.
+    const srtest::RunResult to_stdout = srtest::run_program("sphere", "1 4 6");
+    const srtest::RunResult to_file = srtest::run_program("sphere", "1 4 6 -o " + dir.file("ball.obj"));
+    EXPECT_EQ(to_file.status, 0) << to_file.err;
+    EXPECT_TRUE(to_file.out.empty());
+    EXPECT_EQ(srtest::read_text(dir.file("ball.obj")), to_stdout.out);
+    const srtest::RunResult nowhere = srtest::run_program("donut", "1 0.3 -o " + dir.file("gone/d.obj"));
+    EXPECT_EQ(nowhere.status, 1);
+    EXPECT_EQ(nowhere.err, "donut: error: output folder '" + dir.file("gone") + "' does not exist\n");
+}
+
+// The extent of a scene, for placing and framing it without a script.
+TEST(EveryProgram, TheExtentOfAScene) {
+    Files f;
+    const srtest::RunResult stats = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --stats");
+    EXPECT_NE(stats.out.find("scene.bounds.min: -1 -1 0\n"), std::string::npos) << stats.out;
+    EXPECT_NE(stats.out.find("scene.bounds.max: 1 1 0\n"), std::string::npos) << stats.out;
+    EXPECT_NE(stats.out.find("scene.sphere.center: "), std::string::npos);
+    const std::string mesh = f.dir.write("m.obj", "v -1 0 0\nv 3 0 0\nv 0 2 0\nf 1 2 3\n");
+    const srtest::RunResult import = srtest::run_program("import", mesh);
+    EXPECT_NE(import.out.find("// bounds: min -1 0 0  max 3 2 0  centre 1 1 0  radius 2.23606798\n"), std::string::npos)
+        << import.out;
+    const srtest::RunResult lint = srtest::run_program("lint", f.scene + " --bounds");
+    EXPECT_EQ(lint.out, "bounds: min -1 -1 0  max 1 1 0  centre 0 0 0  radius 1.41421356\n");
+}
+
+// Misspelled or borrowed words in the input files get a hint.
+TEST(EveryProgram, HintsForInputFiles) {
+    Files f;
+    struct Case {
+        std::string scene, user, message;
+    };
+    const std::string good_user = kUser;
+    for (const Case& c : {Case{kScene, "eye 0 0 5\nlook 0 0 0\nlights 1 1 1 1\n", "unknown key 'lights' (did you mean 'light'?)"},
+                          Case{kScene, "eye 0 0 5\nlook 0 0 0\nspecular 0.3\n", "unknown key 'specular' (did you mean 'ks'?)"},
+                          Case{kScene, "eye 0 0 5\nlook 0 0 0\nresolution 8 6\n", "unknown key 'resolution' (did you mean 'size'?)"},
+                          Case{kScene, "eye 0 0 5\nlook 0 0 0\ngloss 3\nglos 4\n", "unknown key 'glos' (did you mean 'gloss'?)"},
+                          Case{kScene, "# a comment\neye 0 0 5\nlook 0 0 0\n", "unknown key '#' (comments start with '//'; '#' starts none)"},
+                          Case{"defin tri;\n", good_user, "expected 'define' or 'include', found 'defin' (did you mean 'define'?)"},
+                          Case{"# a comment\n", good_user, "comments start with '//'; '#' starts none"},
+                          Case{std::string(kScene) + "define scene call tri rotat z 5; defend;\n", good_user,
+                               "unknown transform 'rotat' (did you mean 'rotate'?)"},
+                          Case{"define a v1 0 0 0; defend;\n", good_user,
+                               "unknown statement 'v1' (vertex names start with an upper-case 'V')"}}) {
+        SCOPED_TRACE(c.message);
+        const std::string scene = f.dir.write("s.obj", c.scene), user = f.dir.write("u.txt", c.user);
+        const srtest::RunResult r = srtest::run_program("softgra", scene + " " + user + " -o " + f.dir.file("x.png"));
+        EXPECT_EQ(r.status, 2);
+        const std::string line = first_line(r.err);
+        EXPECT_EQ(line.substr(line.find(": error: ") + 9), c.message) << line;
+    }
+}
+
+TEST(EveryProgram, TileScriptChecksItsArguments) {
+    srtest::TempDir dir;
+    const std::string script = std::string(SR_SOURCE_DIR) + "/scripts/render-tiles.sh";
+    const srtest::RunResult no_renderer =
+        srtest::run_command(script + " nosuchrenderer s.obj u.txt " + dir.file("o.png") + " 8 8 4");
+    EXPECT_EQ(no_renderer.status, 2);
+    EXPECT_EQ(no_renderer.err,
+              "render-tiles: error: renderer 'nosuchrenderer' not found (give softgra or raca, a path or a name on PATH)\n");
+    const srtest::RunResult no_folder =
+        srtest::run_command(script + " " + srtest::program_path("softgra") + " s.obj u.txt " + dir.file("gone/o.png") + " 8 8 4");
+    EXPECT_EQ(no_folder.status, 1);
+    EXPECT_EQ(no_folder.err, "render-tiles: error: output folder '" + dir.file("gone") + "' does not exist\n");
+}
+
+}  // namespace
