@@ -97,7 +97,7 @@ std::vector<sr::Ray> ray_grid(double span) {
     return rays;
 }
 
-// Ray–sphere: rays that miss the object's bounding sphere (the first cull of §4).
+// Ray–sphere: rays that miss the object's bounding sphere (the first cull of paper §4).
 void BM_RaySphereMiss(benchmark::State& st) {
     const sr::Scene scene = scene_from(ngon(4));
     const sr::raca::Tracer tracer(scene, accel_of(st));

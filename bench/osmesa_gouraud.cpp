@@ -4,7 +4,7 @@
 // Both draw the scene's polygons with smooth shading and a depth test at W×H and at
 // 3W×3H; softgra's 3×3 mode sums the 3×3 samples of each pixel itself, llvmpipe's
 // 3W×3H frame is read back (glReadPixels) and box-filtered 3×3 on the CPU with the same
-// thread count. The vertex intensities are the spec §3 model at each polygon corner with
+// thread count. The vertex intensities are the model of docs/illumination.md at each polygon corner with
 // its vertex normal (what softgra --shading gouraud computes); they are computed once on
 // the CPU for Mesa and left out of its frame time, while softgra's render time includes
 // computing them. Prints `key: value` lines and, with --table, appends markdown rows.

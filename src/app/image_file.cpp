@@ -84,7 +84,7 @@ bool check_output_size(const std::string& path, int width, int height, std::stri
 namespace {
 
 /// The values written for each row: clamped to [0, 1], gamma-encoded for 8-bit formats,
-/// grey as the luminance of the clamped colour (spec §4), repeated in 3 channels where the
+/// grey as the luminance of the clamped colour (docs/tools.md), repeated in 3 channels where the
 /// format has no grey form.
 struct Rows {
     const Image& img;

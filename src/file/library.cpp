@@ -84,7 +84,7 @@ void ObjectLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>
         auto it = vertex_index_.find(r.name);
         if (it == vertex_index_.end())
             throw InputError(r.loc, "undefined vertex '" + r.name + "' in object '" + d.name + "'");
-        // A vertex repeated consecutively is ignored (spec §1).
+        // A vertex repeated consecutively is ignored (docs/scene-format.md).
         if (poly.vertices.empty() || poly.vertices.back() != it->second) poly.vertices.push_back(it->second);
     }
     while (poly.vertices.size() > 1 && poly.vertices.front() == poly.vertices.back()) poly.vertices.pop_back();

@@ -152,7 +152,7 @@ private:
         if (p.count >= 3) {
             glm::dvec3 n = newell_normal(pts_.data(), pts_.size());
             double len = glm::length(n);
-            // Zero area, relative to the polygon's own size: draws nothing (spec §1).
+            // Zero area, relative to the polygon's own size: draws nothing (docs/scene-format.md).
             if (len > numerics::kZeroArea * perimeter * perimeter) {
                 p.normal = n / len;
                 p.offset = glm::dot(p.normal, mean);

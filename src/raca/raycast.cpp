@@ -98,7 +98,7 @@ public:
                 progress.advance();
             });
         } else {
-            // §5: one ray through each of the (w+1)×(h+1) pixel corners, computed once.
+            // Paper §5: one ray through each of the (w+1)×(h+1) pixel corners, computed once.
             Progress progress("raca", static_cast<std::uint64_t>(2 * h + 1), opt_.progress);
             const int cw = w + 1;
             std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h + 1));
@@ -163,7 +163,7 @@ private:
     }
 
     /// The value of the square at fine-grid offset (fx, fy) of side `side` fine steps, with
-    /// corner values c00 c10 c01 c11. Where the corners agree, their mean; else (§5) split it
+    /// corner values c00 c10 c01 c11. Where the corners agree, their mean; else (paper §5) split it
     /// into 4 and take the mean of 8 values: the 4 corners and the 4 sub-squares' values.
     glm::vec3 refine(int x, int y, unsigned n, unsigned fx, const glm::vec3& c00, const glm::vec3& c10,
                      const glm::vec3& c01, const glm::vec3& c11, int level, int& reached, Worker& wr,

@@ -1,4 +1,4 @@
-# The object generators of spec §4, each a thin main over one small library (srtools):
+# The object generators of docs/tools.md, each a thin main over one small library (srtools):
 # argument checks and exit codes, the shapes, the lathe's profile reader, the object writer.
 add_library(srtools STATIC
   mesh_writer.cpp

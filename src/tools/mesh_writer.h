@@ -1,5 +1,5 @@
 #pragma once
-/// A polygon mesh as the generators build it, and its one writer: an object file (spec §1)
+/// A polygon mesh as the generators build it, and its one writer: an object file (docs/scene-format.md)
 /// with a single `define` block whose vertices are shared between neighbouring polygons.
 #include <cstdint>
 #include <ostream>

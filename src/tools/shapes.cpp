@@ -64,7 +64,7 @@ Mesh revolve(const std::vector<ProfilePoint>& input, const RevolveOptions& o) {
             continue;
         }
         for (int i = 0; i < n; ++i) {
-            // rotate y by 360·i/N turns (r, y, 0) into (r cos, y, −r sin) (spec §1's sense).
+            // rotate y by 360·i/N turns (r, y, 0) into (r cos, y, −r sin) (the sense docs/scene-format.md gives).
             const glm::dvec2 cs = unit_circle(i, n);
             const std::uint32_t v =
                 m.add_vertex(base + "_" + std::to_string(i), {pts[j].r * cs.x, pts[j].y, -pts[j].r * cs.y});

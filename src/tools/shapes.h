@@ -1,5 +1,5 @@
 #pragma once
-/// The generators' geometry (spec §4): a checkerboard, and surfaces of revolution about
+/// The generators' geometry (docs/tools.md): a checkerboard, and surfaces of revolution about
 /// the y axis, from which the donut, cylinder, sphere and lathe objects are all made.
 #include <string>
 #include <vector>

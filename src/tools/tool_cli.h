@@ -35,7 +35,7 @@ void add_generator_options(CLI::App& app, GeneratorOptions& opt);
 double positive_number(const std::string& what, const std::string& text);
 /// `text` as an integer ≥ `min` (and ≤ 1,000,000), else BadArguments naming `what`.
 int count(const std::string& what, const std::string& text, int min);
-/// `text` if it is a colour of spec §1 (a name or #RRGGBB), else BadArguments.
+/// `text` if it is a colour of docs/scene-format.md (a name or #RRGGBB), else BadArguments.
 std::string color(const std::string& what, const std::string& text);
 /// BadArguments unless `facets` ≤ max_facets.
 void check_facets(double facets);

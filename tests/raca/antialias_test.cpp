@@ -1,4 +1,4 @@
-// raca's antialiasing (paper §5, spec §4): none = pixel centre, corners = mean of the 4
+// raca's antialiasing (paper §5, docs/cli.md): none = pixel centre, corners = mean of the 4
 // corner rays, adaptive = subdivided where the corners differ by more than the threshold.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// raca against the illumination model and shadow rule (spec §3) computed here: lit
+// raca against the illumination model and shadow rule (docs/illumination.md) computed here: lit
 // polygons, two lights, shadow factors, background, --no-shadows, and the shadow-ray counts.
 #include <gtest/gtest.h>
 

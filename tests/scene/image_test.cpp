@@ -1,4 +1,4 @@
-// The one image writer (spec §3, §4): formats by extension through OpenImageIO, `.img` as
+// The one image writer (docs/illumination.md, docs/cli.md): formats by extension through OpenImageIO, `.img` as
 // binary PNM, mono luminance, 8-bit rounding, float precision in EXR, gamma, and writes
 // that fail without touching an existing file.
 #include <malloc.h>

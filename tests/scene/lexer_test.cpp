@@ -1,5 +1,5 @@
 // The tokenizer: token kinds, positions (line and byte column from 1), comments, CRLF,
-// the byte-order mark, and the number syntax of spec §1.
+// the byte-order mark, and the number syntax of docs/scene-format.md.
 #include <gtest/gtest.h>
 
 #include "sr/file/lexer.h"

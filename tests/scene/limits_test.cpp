@@ -1,4 +1,4 @@
-// The limits that protect the machine (spec §1): instance depth (--max-depth, default 64),
+// The limits that protect the machine (docs/scene-format.md): instance depth (--max-depth, default 64),
 // polygons after flattening (--max-polygons, default 20 million), and the memory the
 // flattened scene would take. Each is an input error found before memory is spent.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Malformed object files (spec §1): each must be refused with the exact headline
+// Malformed object files (docs/scene-format.md): each must be refused with the exact headline
 // `FILE:LINE:COL: error: WHAT`, the position being that of the offending token. Each case
 // is checked twice: through the library (parse + flatten of a string named test.obj),
 // and end to end through softgra (exit status 2, that headline as stderr's first line,

@@ -1,4 +1,4 @@
-// Well-formed object files (spec §1): free layout, comments, CRLF, byte-order mark,
+// Well-formed object files (docs/scene-format.md): free layout, comments, CRLF, byte-order mark,
 // colours, names, includes (relative, read once, cycles), and which object is rendered.
 #include <gtest/gtest.h>
 #include "sr/geometry/flatten.h"

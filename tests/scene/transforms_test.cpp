@@ -1,4 +1,4 @@
-// The transforms of `call` (spec §1): rotation sense, the order they are applied in,
+// The transforms of `call` (docs/scene-format.md): rotation sense, the order they are applied in,
 // scale and mirror, nesting, and that reflections keep polygons facing outward.
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// User files (spec §2): defaults, every key, lights, layout; every malformed line refused
+// User files (docs/user-file.md): defaults, every key, lights, layout; every malformed line refused
 // with its exact `FILE:LINE:COL: error:` headline, through the library and through softgra.
 // Also the camera built from a user file.
 #include <cmath>
@@ -202,7 +202,7 @@ TEST(ProgramUserErrors, MissingUserFile) {
     EXPECT_FALSE(srtest::file_exists(dir.file("o.png")));
 }
 
-// --- the camera of spec §2 ---
+// --- the camera of docs/user-file.md ---
 
 TEST(Camera, BasisFromLookAndUp) {
     sr::UserSettings u = user_from_text("eye 0 0 5\nlook 0 0 0\nup 0 3 0.5\nsize 200 100\nfov 90\n");

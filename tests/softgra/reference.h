@@ -1,6 +1,6 @@
 #pragma once
-/// An independent reference for the renderer tests (softgra, raca, stiff): spec §2's camera,
-/// §3's illumination model and a brute-force ray caster, written again from the spec in
+/// An independent reference for the renderer tests (softgra, raca, stiff): the camera of
+/// docs/user-file.md, the model of docs/illumination.md and a brute-force ray caster, written again in
 /// double precision. It shares no code with the renderers: the tests compare the
 /// renderers against it, so a bug in the renderers' shared pieces shows up here.
 #include <cmath>
@@ -29,7 +29,7 @@ inline std::string num(double v) {
 }
 inline std::string vec(const dvec3& v) { return num(v.x) + " " + num(v.y) + " " + num(v.z); }
 
-/// A colour given as #RRGGBB, with its 0..1 value (byte / 255, spec §1).
+/// A colour given as #RRGGBB, with its 0..1 value (byte / 255, docs/scene-format.md).
 struct Color {
     std::string text;
     dvec3 value;
@@ -74,7 +74,7 @@ struct Params {
     }
 };
 
-/// Spec §3: I = Ia·C + Σ S_i·Ip_i·Lc_i ⊙ (kd·C·max(0, L·N) + ks·(R·V)^n), clamped per channel.
+/// The model of docs/illumination.md: I = Ia·C + Σ S_i·Ip_i·Lc_i ⊙ (kd·C·max(0, L·N) + ks·(R·V)^n), clamped per channel.
 /// `n` is either side's unit normal; it is turned toward the eye here. `S` (if given) is
 /// the shadow factor per light.
 inline dvec3 shade(const Params& s, const dvec3& p, dvec3 n, const dvec3& c, const std::vector<double>& S = {}) {
@@ -97,7 +97,7 @@ inline dvec3 shade(const Params& s, const dvec3& p, dvec3 n, const dvec3& c, con
     return glm::clamp(out, 0.0, 1.0);
 }
 
-/// Spec §2's camera, written out again.
+/// The camera of docs/user-file.md, written out again.
 struct View {
     dvec3 eye, f, r, u;
     int w, h;

@@ -1,4 +1,4 @@
-// softgra against the illumination model (spec §3) computed here: flat, Gouraud and Phong
+// softgra against the illumination model (docs/illumination.md) computed here: flat, Gouraud and Phong
 // on simple polygons, pixel by pixel.
 #include <gtest/gtest.h>
 
@@ -281,7 +281,7 @@ TEST(SoftgraShading, PhongHighlightSitsAtTheMirrorPoint) {
 
 TEST(SoftgraShading, GouraudSmoothsSharedVertexNormals) {
     // Two triangles sharing the edge V2–V3 by vertex name, folded 90°: the shared vertices'
-    // normal is the normalized sum of both plane normals (spec §3), the others keep their
+    // normal is the normalized sum of both plane normals (docs/illumination.md), the others keep their
     // plane normal; on a triangle Gouraud is the screen-space blend of its vertex intensities.
     const std::string obj =
         "define fold\n V1 -1 -1 0; V2 0 -1 0; V3 0 1 0; V5 0 -1 -1;\n"

@@ -352,7 +352,7 @@ TEST(Stiff, ExtremeGlossAndZeroArea) {
 namespace big {
 
 /// A white floor y = 0 lit from straight above by one light; no specular term. At floor point
-/// P the model (spec §3) gives I = ambient + kd · (L − P)_y / |L − P|.
+/// P the model (docs/illumination.md) gives I = ambient + kd · (L − P)_y / |L − P|.
 Params floor_view(dvec3 eye, dvec3 look, double fov) {
     Params s;
     s.eye = eye;

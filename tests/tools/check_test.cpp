@@ -1,4 +1,4 @@
-// The check generator: a checkerboard floor (spec §4).
+// The check generator: a checkerboard floor (docs/tools.md).
 #include <cmath>
 
 #include "mesh_checks.h"

@@ -1,4 +1,4 @@
-// The donut, cylinder and sphere generators (spec §4).
+// The donut, cylinder and sphere generators (docs/tools.md).
 #include <cmath>
 #include <numbers>
 

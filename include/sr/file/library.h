@@ -38,7 +38,7 @@ struct Definition {
     int depth = 1;                     ///< 1 + the deepest call chain below
 };
 
-/// The composed matrix of a transform list, applied in the order written (spec §1).
+/// The composed matrix of a transform list, applied in the order written (docs/scene-format.md).
 glm::dmat4 compose(const std::vector<Transform>& transforms);
 
 class ObjectLibrary : public ObjectBuilder {

@@ -1,5 +1,5 @@
 #pragma once
-/// The object-file grammar (spec §1). The parser reads tokens and drives an ObjectBuilder;
+/// The object-file grammar (docs/scene-format.md). The parser reads tokens and drives an ObjectBuilder;
 /// it knows nothing of how objects are stored.
 #include <string>
 #include <string_view>
@@ -24,7 +24,7 @@ void parse_object_input(const InputFile& in, ObjectBuilder& builder,
 /// current folder.
 void parse_object_text(std::string_view text, const std::string& file_name, ObjectBuilder& builder);
 
-/// A colour name of spec §1 or `#RRGGBB`, components 0..1; false if it is neither.
+/// A colour name of docs/scene-format.md or `#RRGGBB`, components 0..1; false if it is neither.
 bool parse_color(std::string_view word, glm::vec3& out);
 
 /// Whether `s` is an object name: `[A-Za-z_][A-Za-z0-9_.-]*`.

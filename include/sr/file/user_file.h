@@ -1,5 +1,5 @@
 #pragma once
-/// The user file (spec §2): viewing and lighting parameters, one `KEY VALUES…` per line.
+/// The user file (docs/user-file.md): viewing and lighting parameters, one `KEY VALUES…` per line.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,7 +18,7 @@ struct Light {
     glm::vec3 color{1.0f};    ///< Lc, 0..1
 };
 
-/// Everything a user file says, with the spec's defaults filled in.
+/// Everything a user file says, with the defaults of docs/user-file.md filled in.
 struct UserSettings {
     glm::dvec3 eye{0.0};
     glm::dvec3 forward{0.0, 0.0, -1.0};  ///< unit viewing direction (from look or dir)

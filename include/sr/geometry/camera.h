@@ -1,5 +1,5 @@
 #pragma once
-/// The one camera both renderers use (spec §2): rays through image-plane points for raca,
+/// The one camera both renderers use (docs/user-file.md): rays through image-plane points for raca,
 /// perspective projection of world points for softgra. Row 0 is the top of the image.
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>

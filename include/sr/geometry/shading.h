@@ -1,5 +1,5 @@
 #pragma once
-/// The illumination model of spec §3, one function for both renderers:
+/// The illumination model of docs/illumination.md, one function for both renderers:
 ///   I = Ia·C + Σ_i S_i · Ip_i · Lc_i ⊙ ( kd·C·max(0, L_i·N) + ks·(R_i·V)^n )
 #include <algorithm>
 #include <cmath>

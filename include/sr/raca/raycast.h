@@ -14,8 +14,8 @@ namespace sr::raca {
 
 enum class Antialias {
     None,      ///< one ray through each pixel centre
-    Corners,   ///< the mean of the pixel's 4 corner rays (§5)
-    Adaptive,  ///< corners, subdivided where they differ (§5)
+    Corners,   ///< the mean of the pixel's 4 corner rays (paper §5)
+    Adaptive,  ///< corners, subdivided where they differ (paper §5)
     Grid       ///< the mean of samples×samples rays at stratum centres: the dense reference
 };
 

@@ -29,7 +29,7 @@ struct PixelWindow {
     PixelWindow or_whole(int width, int height) const { return empty() ? PixelWindow{0, 0, width, height} : *this; }
 };
 
-/// Luminance of spec §4.
+/// Luminance, as --mono writes it (docs/illumination.md).
 inline float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 }  // namespace sr

@@ -147,7 +147,7 @@ void write_pov(const sr::Scene& scene, const sr::UserSettings& user, int width, 
         out.vec(l.position) << " color rgb ";
         out.vec(l.intensity * glm::dvec3(l.color)) << " }\n";
     }
-    out << "\n// Spec §3: ambient Ia·C (ambient_light 1), diffuse kd·C·(L·N), phong ks·(R·V)^n\n"
+    out << "\n// The paper's model (docs/illumination.md): ambient Ia·C (ambient_light 1), diffuse kd·C·(L·N), phong ks·(R·V)^n\n"
         << "#declare SR_Finish = finish { ambient ";
     out.real(user.ambient) << " diffuse ";
     out.real(user.kd) << " phong ";
