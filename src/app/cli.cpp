@@ -209,7 +209,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
     try {
         if (auto status = check_arguments(app, opt, renderer)) return *status;
         auto t0 = std::chrono::steady_clock::now();
-        preload_image_io();  // on a thread of its own, while the scene loads
+        if (needs_image_module(opt.output)) preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
         if (auto status = frame(app, opt, job)) return *status;

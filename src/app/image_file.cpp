@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 
+#include "image_encoders.h"
 #include "image_module.h"
 #include "sr/util/atomic_file.h"
 #include "sr/util/error.h"
@@ -17,21 +18,30 @@ namespace sr {
 namespace fs = std::filesystem;
 
 const std::vector<OutputFormat>& output_formats() {
-    // Each writer encodes into memory (so that every write to the file is ours, checked);
+    // Each encoder writes into memory (so that every write to the file is ours, checked);
     // the sides are the limits of each format or of the library that writes it (libpng's
     // default 1,000,000; libjpeg's 65,500; 16-bit sizes in Targa and GIF; libwebp's
     // 16,383), the byte limits those of 32-bit file offsets (classic TIFF, BMP).
     constexpr int big = 1 << 30;
     constexpr std::uint64_t gib4 = std::uint64_t(1) << 32;
+    using E = OutputFormat::Encoder;
+    const E png = encoders::have_png() ? E::Png : E::Module;
     static const std::vector<OutputFormat> formats{
-        {".png", "png", false, true, 1'000'000, 0},   {".jpg", "jpeg", false, true, 65'500, 0},
-        {".jpeg", "jpeg", false, true, 65'500, 0},    {".tif", "tiff", false, true, big, gib4 - (1 << 20)},
-        {".tiff", "tiff", false, true, big, gib4 - (1 << 20)}, {".exr", "openexr", true, true, big, 0},
-        {".hdr", "hdr", true, false, big, 0},         {".bmp", "bmp", false, true, big, gib4 / 2 - (1 << 20)},
-        {".tga", "targa", false, true, 65'535, 0},    {".gif", "gif", false, false, 65'535, 0},
-        {".webp", "webp", false, false, 16'383, 0},   {".ppm", "pnm", false, true, big, 0},
-        {".pgm", "pnm", false, true, big, 0},         {".pnm", "pnm", false, true, big, 0},
-        {".img", "pnm", false, true, big, 0}};
+        {".png", png, "png", false, true, 1'000'000, 0},
+        {".jpg", E::Module, "jpeg", false, true, 65'500, 0},
+        {".jpeg", E::Module, "jpeg", false, true, 65'500, 0},
+        {".tif", E::Module, "tiff", false, true, big, gib4 - (1 << 20)},
+        {".tiff", E::Module, "tiff", false, true, big, gib4 - (1 << 20)},
+        {".exr", E::Module, "openexr", true, true, big, 0},
+        {".hdr", E::Module, "hdr", true, false, big, 0},
+        {".bmp", E::Module, "bmp", false, true, big, gib4 / 2 - (1 << 20)},
+        {".tga", E::Module, "targa", false, true, 65'535, 0},
+        {".gif", E::Module, "gif", false, false, 65'535, 0},
+        {".webp", E::Module, "webp", false, false, 16'383, 0},
+        {".ppm", E::Pnm, "pnm", false, true, big, 0},
+        {".pgm", E::Pnm, "pnm", false, true, big, 0},
+        {".pnm", E::Pnm, "pnm", false, true, big, 0},
+        {".img", E::Pnm, "pnm", false, true, big, 0}};
     return formats;
 }
 
@@ -47,6 +57,11 @@ const OutputFormat* output_format(const std::string& path) {
     for (const OutputFormat& f : output_formats())
         if (ext == f.extension) return &f;
     return nullptr;
+}
+
+bool needs_image_module(const std::string& path) {
+    const OutputFormat* f = output_format(path);
+    return !f || f->encoder == OutputFormat::Encoder::Module;
 }
 
 void preload_image_io() { image_io::preload(); }
@@ -133,23 +148,34 @@ void write_image(const std::string& path, const Image& img, const WriteOptions& 
     if (!check_output_name(path, why) || !check_output_size(path, img.width, img.height, why))
         throw RuntimeFailure(why);
     const OutputFormat& f = *output_format(path);
-    const sr_image_io_table_v1& io = image_io::table();
+    const sr_image_io_table_v1* io = f.encoder == OutputFormat::Encoder::Module ? &image_io::table() : nullptr;
     const bool mono = opt.mono || std::string(f.extension) == ".pgm";
     Rows rows{img, mono, !f.float_samples && opt.gamma != 1.0, mono && f.grey ? 1 : 3,
               static_cast<float>(1.0 / opt.gamma)};
+    // The temporary exists from here on: a signal while the image is encoded or written
+    // removes it (AtomicFile).
+    AtomicFile file(path);
+    if (!io) {
+        std::vector<std::uint8_t> bytes;
+        const bool ok = f.encoder == OutputFormat::Encoder::Png
+                            ? encoders::encode_png(img.width, img.height, rows.channels, Rows::fill, &rows,
+                                                   opt.attributes, bytes, why)
+                            : encoders::encode_pnm(img.width, img.height, rows.channels, Rows::fill, &rows, bytes, why);
+        if (!ok) throw RuntimeFailure("cannot write '" + path + "': " + why);
+        file.write(bytes.data(), bytes.size());
+        file.commit();
+        return;
+    }
     std::vector<const char*> attributes;
     for (const auto& [k, v] : opt.attributes) {
         attributes.push_back(k.c_str());
         attributes.push_back(v.c_str());
     }
-    // The temporary exists from here on: a signal while the image is encoded or written
-    // removes it (AtomicFile).
-    AtomicFile file(path);
     Sink sink{file, nullptr};
     char error[512] = "";
-    if (!io.encode(path.c_str(), f.oiio_name, img.width, img.height, rows.channels, f.float_samples,
-                   rows.encode_gamma ? static_cast<float>(opt.gamma) : 1.0f, Rows::fill, &rows, attributes.data(),
-                   static_cast<int>(attributes.size() / 2), Sink::take, &sink, error, sizeof error)) {
+    if (!io->encode(path.c_str(), f.oiio_name, img.width, img.height, rows.channels, f.float_samples,
+                    rows.encode_gamma ? static_cast<float>(opt.gamma) : 1.0f, Rows::fill, &rows, attributes.data(),
+                    static_cast<int>(attributes.size() / 2), Sink::take, &sink, error, sizeof error)) {
         if (sink.failure) std::rethrow_exception(sink.failure);
         throw RuntimeFailure("cannot write '" + path + "': " + error);
     }

@@ -211,6 +211,30 @@ TEST(ImageWriter, EveryListedFormatWrites) {
     EXPECT_EQ(folder_entries(dir.path()).size(), sr::output_formats().size());  // no temporary left
 }
 
+// PNG and the PNM family are encoded by the programs themselves (no OpenImageIO to load):
+// they must store the very bytes OpenImageIO stores for the same intensities — every
+// half step between two 8-bit levels, where rounding shows, and values outside [0, 1].
+TEST(ImageWriter, OwnEncodersStoreWhatOpenImageIODoes) {
+    srtest::TempDir dir;
+    sr::Image img(512, 2);
+    for (int x = 0; x < 512; ++x) {
+        img.at(x, 0) = glm::vec3(x / 510.0f, (x + 0.5f) / 511.0f, 1.0f - x / 509.0f);
+        img.at(x, 1) = glm::vec3(x * 0.01f - 2.0f, std::nextafter(x / 510.0f, 1.0f), std::nextafter(x / 510.0f, 0.0f));
+    }
+    for (const sr::WriteOptions& w : {sr::WriteOptions{}, sr::WriteOptions{true, 1.0, {}}, sr::WriteOptions{false, 2.2, {}}}) {
+        sr::write_image(dir.file("ref.tif"), img, w);  // through OpenImageIO
+        const std::vector<int> want = bytes_of(dir.file("ref.tif"));
+        for (const char* name : {"own.png", "own.ppm", "own.img"}) {
+            if (w.mono && std::string(name) != "own.png") continue;
+            sr::write_image(dir.file(name), img, w);
+            const std::vector<int> got = bytes_of(dir.file(name));
+            std::size_t first = 0;
+            while (first < got.size() && first < want.size() && got[first] == want[first]) ++first;
+            EXPECT_TRUE(got == want) << name << " mono " << w.mono << " gamma " << w.gamma << " first difference at " << first << ": " << (first < got.size() ? got[first] : -1) << " vs " << (first < want.size() ? want[first] : -1);
+        }
+    }
+}
+
 // Grey output: one channel where the format has a grey form, else three equal ones.
 TEST(ImageWriter, MonoWritesOneChannelOrThreeEqualOnes) {
     srtest::TempDir dir;

@@ -14,7 +14,13 @@ namespace sr {
 
 /// What one output extension writes.
 struct OutputFormat {
+    enum class Encoder {
+        Png,     ///< our own, through libpng (the image module where libpng was not found)
+        Pnm,     ///< our own
+        Module,  ///< OpenImageIO, in the image module
+    };
     const char* extension;     ///< lower case, with the dot: ".png"
+    Encoder encoder;
     const char* oiio_name;     ///< OpenImageIO's name of the format
     bool float_samples;        ///< stores the clamped intensities as 32-bit floats (else 8 bits)
     bool grey;                 ///< has a one-channel form (else grey is written as 3 equal channels)
@@ -36,9 +42,13 @@ struct WriteOptions {
     std::vector<std::pair<std::string, std::string>> attributes;
 };
 
+/// Whether writing `path` needs the image module (OpenImageIO): not for PNG and the PNM
+/// family, which the programs encode themselves.
+bool needs_image_module(const std::string& path);
+
 /// Starts loading the image reader and writer (OpenImageIO, a shared module) on a thread
 /// of its own, so that it is ready by the time the image is: call it as soon as an image
-/// will be written. Without it, the first call below loads it.
+/// that needs it will be written or read. Without it, the first use loads it.
 void preload_image_io();
 
 /// Whether `path` can be written as an image: a known extension, a folder that exists and
