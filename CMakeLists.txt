@@ -37,6 +37,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_library(srutil
   src/util/atomic_file.cpp
   src/util/error.cpp
+  src/util/fnv.cpp
   src/util/memory.cpp
   src/util/stats.cpp
   src/util/suggest.cpp

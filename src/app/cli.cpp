@@ -260,6 +260,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
                         {"sr:SceneHash", scene_digest},
                         {"sr:SettingsHash", hex64(settings_hash(job.input.user, options))}};
         stats.set_text("hash.scene", scene_digest);
+        if (opt.stats || !opt.stats_json.empty()) stats.set_text("hash.image", hex64(image_hash(img)));
         write_image(opt.output, img, w);
         auto t3 = std::chrono::steady_clock::now();
         stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());

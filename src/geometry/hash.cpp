@@ -1,28 +1,18 @@
 #include "sr/geometry/hash.h"
 
-#include <cstdio>
-#include <cstring>
+#include "sr/util/fnv.h"
 
 namespace sr {
 
-namespace {
 
-struct Fnv {
-    std::uint64_t h = 1469598103934665603ull;
-    void bytes(const void* p, std::size_t n) {
-        const auto* b = static_cast<const unsigned char*>(p);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-    }
-    template <class T>
-    void value(const T& v) {
-        bytes(&v, sizeof v);
-    }
-};
-
-}  // namespace
+std::uint64_t image_hash(const Image& img) {
+    Fnv1a f;
+    f.bytes(img.pixels.data(), img.pixels.size() * sizeof(glm::vec3));
+    return f.h;
+}
 
 std::uint64_t scene_hash(const Scene& s) {
-    Fnv f;
+    Fnv1a f;
     f.bytes(s.positions.data(), s.positions.size() * sizeof(glm::dvec3));
     f.bytes(s.corners.data(), s.corners.size() * sizeof(std::uint32_t));
     for (const Polygon& p : s.polygons) {
@@ -34,7 +24,7 @@ std::uint64_t scene_hash(const Scene& s) {
 }
 
 std::uint64_t settings_hash(const UserSettings& u, const std::string& extra) {
-    Fnv f;
+    Fnv1a f;
     f.value(u.eye);
     f.value(u.forward);
     f.value(u.up);
@@ -56,10 +46,5 @@ std::uint64_t settings_hash(const UserSettings& u, const std::string& extra) {
     return f.h;
 }
 
-std::string hex64(std::uint64_t v) {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-    return buf;
-}
 
 }  // namespace sr

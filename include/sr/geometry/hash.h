@@ -1,11 +1,13 @@
 #pragma once
 /// Fingerprints that trace an image back to its input: a 64-bit FNV-1a hash of the
-/// flattened scene's bytes, and of the viewing and lighting settings.
+/// flattened scene's bytes, of the viewing and lighting settings, and of the image.
 #include <cstdint>
 #include <string>
 
 #include "sr/geometry/scene.h"
 #include "sr/file/user_file.h"
+#include "sr/util/fnv.h"
+#include "sr/util/image.h"
 
 namespace sr {
 
@@ -14,7 +16,7 @@ namespace sr {
 std::uint64_t scene_hash(const Scene& scene);
 /// Hash of every value of a user file after defaults, plus `extra` (e.g. command-line options).
 std::uint64_t settings_hash(const UserSettings& user, const std::string& extra);
-/// 16 lower-case hex digits.
-std::string hex64(std::uint64_t v);
+/// Hash of an image's float pixels, row after row: the exact output of a render.
+std::uint64_t image_hash(const Image& img);
 
 }  // namespace sr
