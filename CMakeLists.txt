@@ -39,6 +39,7 @@ add_library(srutil
   src/util/error.cpp
   src/util/fnv.cpp
   src/util/memory.cpp
+  src/util/parallel.cpp
   src/util/stats.cpp
   src/util/suggest.cpp
   src/util/progress.cpp)

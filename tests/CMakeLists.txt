@@ -16,7 +16,7 @@ function(sr_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT SR_FP_TRAP=1)
 endfunction()
 
-foreach(part scene softgra raca tools stiff mesh lint cli work crop reliability reference)
+foreach(part util scene softgra raca tools stiff mesh lint cli work crop reliability reference)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -17,6 +17,7 @@
 #include "sr/geometry/hash.h"
 #include "sr/util/atomic_file.h"
 #include "sr/util/memory.h"
+#include "sr/util/fp_flags.h"
 #include "sr/util/parallel.h"
 
 namespace sr {

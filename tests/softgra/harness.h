@@ -14,7 +14,7 @@
 namespace ref {
 
 /// Runs a render and fails the test if it made a NaN or an infinity anywhere (not only in
-/// its output): floating-point exception flags, on every thread (sr/render/fp_flags.h).
+/// its output): floating-point exception flags, on every thread (sr/util/fp_flags.h).
 template <class Fn>
 sr::Image no_fp_exceptions(Fn&& render) {
     sr::Image img;

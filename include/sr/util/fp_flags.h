@@ -3,39 +3,62 @@
 /// and FE_OVERFLOW (an infinity was made). The renderers are written to raise none of them
 /// on any input the parser accepts; `--stats` reports them (`fp.*`) and the tests require
 /// them to be 0, so a NaN or infinity anywhere in the computation — not only in the output
-/// — is caught. The flags are sticky per thread: parallel_for collects its workers' flags.
+/// — is caught. The flags are sticky per thread: the workers of a parallel_for inside a
+/// watch report theirs to that watch (sr/util/parallel.h), so two renders in one process,
+/// each watched on its own thread, keep their flags apart.
 #include <atomic>
 #include <cfenv>
-#include <cstdlib>
 
-#include <fenv.h>  // feenableexcept (glibc)
+#include <fenv.h>  // feenableexcept, fegetexcept (glibc)
 
 namespace sr {
 
 constexpr int kFpWatched = FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW;
 
-/// The watched flags raised by parallel_for workers since the last watch_fp().
-inline std::atomic<int> fp_raised_by_workers{0};
+/// One watch: what its thread and the workers that served it raised.
+struct FpWatch {
+    std::atomic<int> raised{0};
+    int traps = 0;  ///< the exceptions that stop the program (SR_FP_TRAP=1), for the workers to set too
+};
+
+/// The watch that covers the calling thread (null outside any).
+FpWatch* current_fp_watch();
+/// Makes `w` the calling thread's watch; returns the previous one.
+FpWatch* set_fp_watch(FpWatch* w);
 
 /// Runs fn() and returns the watched floating-point exceptions it raised, on this thread and
 /// on the workers of any parallel_for inside it.
 /// With SR_FP_TRAP=1 in the environment the first one stops the program with SIGFPE
-/// instead (threads started inside inherit the trap), to find it in a debugger.
+/// instead (on the workers too), to find it in a debugger.
 /// The trap covers fn() only: the environment is restored after it, so code outside
-/// (OpenImageIO writing the image, the sanitizers' exit checks) runs as usual.
+/// (the image writer, the sanitizers' exit checks) runs as usual.
+template <class Fn>
+int watch_fp(Fn&& fn);
+
+/// Whether SR_FP_TRAP=1 is set.
+bool fp_trap_requested();
+
 template <class Fn>
 int watch_fp(Fn&& fn) {
     std::fenv_t saved;
     std::fegetenv(&saved);
-    if (const char* trap = std::getenv("SR_FP_TRAP"); trap && trap[0] == '1') feenableexcept(kFpWatched);
+    FpWatch watch;
+    if (fp_trap_requested()) {
+        feenableexcept(kFpWatched);
+        watch.traps = kFpWatched;
+    }
     std::feclearexcept(kFpWatched);
-    fp_raised_by_workers = 0;
+    FpWatch* outer = set_fp_watch(&watch);
     struct Restore {
         std::fenv_t& env;
-        ~Restore() { std::fesetenv(&env); }  // also when fn throws
-    } restore{saved};
+        FpWatch* outer;
+        ~Restore() {  // also when fn throws
+            set_fp_watch(outer);
+            std::fesetenv(&env);
+        }
+    } restore{saved, outer};
     fn();
-    return std::fetestexcept(kFpWatched) | fp_raised_by_workers.exchange(0);
+    return std::fetestexcept(kFpWatched) | watch.raised.load();
 }
 
 }  // namespace sr

@@ -1,50 +1,40 @@
 #pragma once
-/// Work split across threads: items handed out in order from a shared counter. Each item
-/// must write only its own output, so the result does not depend on the thread count.
+/// Work split across threads. One pool of worker threads, started when first needed and
+/// kept for the life of the process, serves every parallel phase of both renderers: no
+/// thread is started or joined per loop. Items are handed out in order from a shared
+/// counter, so a worker whose core is taken away simply takes fewer; each item must write
+/// only its own output, so the result does not depend on the thread count.
 #include <algorithm>
-#include <atomic>
 #include <exception>
-#include <mutex>
 #include <thread>
-#include <vector>
-
-#include "sr/util/fp_flags.h"
+#include <type_traits>
 
 namespace sr {
 
 /// The thread count to use for a `--threads` value (0: all cores).
 inline int resolve_threads(int requested) {
     if (requested > 0) return requested;
-    return std::max(1u, std::thread::hardware_concurrency());
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-/// Calls fn(item, worker) for item in [0, count) on `threads` workers (worker in [0, threads)).
+namespace detail {
+using ItemFn = void (*)(void* context, int item, int worker);
+/// Runs fn(context, item, worker) for item in [0, count) on the calling thread (worker 0)
+/// and up to threads − 1 pool workers; rethrows the first exception an item threw (the
+/// items not yet started are then skipped).
+void run_parallel(int count, int threads, ItemFn fn, void* context);
+}  // namespace detail
+
+/// Calls fn(item, worker) for item in [0, count) on `threads` threads (worker in
+/// [0, threads), worker 0 the calling thread). Called from inside an item, or while another
+/// thread's loop holds the pool, it runs on the calling thread alone.
 template <class Fn>
 void parallel_for(int count, int threads, Fn&& fn) {
-    threads = std::max(1, std::min(threads, count));
-    std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    auto work = [&](int worker) {
-        // This thread's floating-point flags are set aside, then what fn raised is collected.
-        const int before = std::fetestexcept(kFpWatched);
-        std::feclearexcept(kFpWatched);
-        try {
-            for (int i; (i = next.fetch_add(1)) < count;) fn(i, worker);
-            fp_raised_by_workers |= std::fetestexcept(kFpWatched);
-            std::feclearexcept(kFpWatched);
-            std::feraiseexcept(before);
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            next = count;
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    using F = std::remove_reference_t<Fn>;
+    detail::run_parallel(
+        count, std::max(1, std::min(threads, count)),
+        [](void* context, int item, int worker) { (*static_cast<F*>(context))(item, worker); },
+        const_cast<void*>(static_cast<const void*>(&fn)));
 }
 
 }  // namespace sr
