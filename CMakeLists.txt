@@ -67,6 +67,8 @@ target_link_libraries(srfile PUBLIC srutil)
 
 add_library(srgeometry
   src/geometry/flatten.cpp
+  src/geometry/placed_scene.cpp
+  src/geometry/polygon_shape.cpp
   src/geometry/camera.cpp
   src/geometry/interpolate.cpp
   src/geometry/hash.cpp)

@@ -61,8 +61,8 @@ TEST(Limits, CopiesOfEmptyObjectsAreRefused) {
     EXPECT_NE(e.find("1111111112 copies"), std::string::npos) << e;
     // 10^10 copies do not even have 32-bit indices.
     text = tower(11, 10, "V1 0 0 0;") + "define scene V1 0 0 0; V2 1 0 0; V3 0 1 0; P white V1 V2 V3; call l10; defend;\n";
-    EXPECT_EQ(object_error(text),
-              "test.obj:12:1: error: object 'scene' is too large to flatten (more than 2^32 vertices or corners)");
+    EXPECT_EQ(object_error(text), "test.obj:12:1: error: object 'scene' is too large to place (11111111112 copies, more "
+                                  "than 2^32)");
 }
 
 TEST(Limits, UnusedVerticesAreRefused) {
@@ -80,10 +80,16 @@ TEST(Limits, UnusedVerticesAreRefused) {
 
 TEST(Limits, MemoryBudgetIsSettable) {
     sr::Limits tight;
+    // The copies' matrices do not fit...
     tight.max_bytes = 10000;
     std::string e = object_error(tower(3, 10), tight);  // 100 polygons
-    EXPECT_TRUE(e.starts_with("test.obj:3:1: error: object 'l2' would take 0 MiB after flattening (300 vertices, "
-                              "111 copies), more than the 0 MiB allowed")) << e;
+    EXPECT_EQ(e, "test.obj:3:1: error: object 'l2' would take 0 MiB placed (3 vertices stored, 111 copies), more than "
+                 "the 0 MiB allowed");
+    // ... or they do, but their world-space copy does not.
+    tight.max_bytes = 30000;
+    e = object_error(tower(3, 10), tight);
+    EXPECT_EQ(e, "test.obj:3:1: error: object 'l2' would take 0 MiB after flattening (300 vertices, 111 copies), more "
+                 "than the 0 MiB allowed");
     tight.max_bytes = 1 << 20;
     EXPECT_EQ(object_error(tower(3, 10), tight), "no error");
 }

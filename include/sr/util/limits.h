@@ -7,7 +7,8 @@ namespace sr {
 /// Limits that protect the machine; exceeding one is an input error, found before memory is spent.
 struct Limits {
     int max_depth = 64;                       ///< instance nesting depth (an object calling itself counts 1 per level)
-    std::uint64_t max_polygons = 20'000'000;  ///< polygons after flattening
+    std::uint64_t max_polygons = 20'000'000;  ///< polygons after flattening (or stored, for a renderer that keeps copies)
+    std::uint64_t max_placed = 1'000'000'000'000;  ///< polygons placed, for a renderer that keeps copies as matrices
     /// Bytes the flattened scene (vertices, normals, corners, polygons, copies) may take;
     /// 0: half of the machine's physical memory. Guards against many vertices or empty copies.
     std::uint64_t max_bytes = 0;

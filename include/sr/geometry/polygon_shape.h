@@ -1,0 +1,34 @@
+#pragma once
+/// The world-space arithmetic of placed polygons, written once: where a placed copy's point
+/// lands, and a polygon's plane and bounding sphere from its world corners. flatten and both
+/// renderers (which place copies as they go) call these, so they agree to the bit.
+#include <cstddef>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "sr/geometry/scene.h"
+
+namespace sr {
+
+/// world = m · local, for a point of a copy placed with `m`.
+inline glm::dvec3 place_point(const glm::dmat4& m, const glm::dvec3& p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+
+/// A polygon's plane and sphere.
+struct PolygonShape {
+    glm::dvec3 normal{0.0};  ///< unit Newell normal (front side); zero for a zero-area polygon
+    double offset = 0.0;     ///< plane: dot(normal, x) == offset
+    Sphere sphere;           ///< encloses every corner (only where asked for)
+    bool degenerate() const { return normal == glm::dvec3(0.0); }
+};
+
+/// The shape of the polygon whose world corners, in drawing order, are points[0..count):
+/// the Newell normal about the mean, zero where its length is no more than kZeroArea times
+/// the perimeter squared (no area); the plane through the mean; with `sphere`, the sphere
+/// about the mean through the farthest corner. Where the polygon's extent is above 1e60 or
+/// below 1e-60, the measures are taken on the points scaled by a power of two (exactly),
+/// so the rule holds at every scale: `points` is then scaled in place (pass a copy).
+PolygonShape polygon_shape(glm::dvec3* points, std::size_t count, bool sphere = true);
+
+}  // namespace sr
