@@ -36,6 +36,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 #   srapp, srcompare, srcli, srtools  the application layer: loading, image files, command lines
 add_library(srutil
   src/util/atomic_file.cpp
+  src/util/big_array.cpp
   src/util/error.cpp
   src/util/fnv.cpp
   src/util/memory.cpp
@@ -89,7 +90,8 @@ else()
   message(STATUS "mesh import: off (no Assimp)")
 endif()
 
-add_library(srsoftgra src/softgra/scanline.cpp)
+add_library(srsoftgra src/softgra/scanline.cpp src/softgra/setup.cpp src/softgra/clip.cpp src/softgra/order.cpp
+            src/softgra/band.cpp)
 target_link_libraries(srsoftgra PUBLIC srgeometry)
 add_library(srraca src/raca/tracer.cpp src/raca/raycast.cpp)
 target_link_libraries(srraca PUBLIC srgeometry)

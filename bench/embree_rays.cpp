@@ -21,6 +21,7 @@
 #include "sr/raca/tracer.h"
 #include "sr/util/parallel.h"
 #include "sr/app/load.h"
+#include "sr/geometry/flatten.h"
 
 namespace {
 
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     const std::optional<sr::SceneInput> loaded = bench::load(obj, user_path);
     if (!loaded) return 2;
     const sr::SceneInput& in = *loaded;
-    const sr::Scene& scene = in.scene;
+    const sr::Scene scene = sr::flatten(in.scene);
     const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
     const sr::Camera cam(in.user, w, h);
     const sr::Sphere& world = scene.nodes[0].sphere;

@@ -26,6 +26,12 @@ sr::Scene scene_from(const std::string& text) {
     return sr::flatten(lib);
 }
 
+sr::PlacedScene placed_from(const std::string& text) {
+    sr::ObjectLibrary lib;
+    sr::parse_object_text(text, "<micro>", lib);
+    return sr::PlacedScene(lib, sr::PlacedScene::PolygonLimit::Placed);
+}
+
 /// A regular n-gon of radius 1 in the z = 0 plane, facing +z.
 std::string ngon(int n) {
     std::ostringstream s;
@@ -162,7 +168,7 @@ BENCHMARK(BM_ShadowRays)->Arg(0)->Arg(1)->ArgName("bvh");
 // one thread, on the small scene (96 × 48 torus over a 16 × 16 floor). Args: shading
 // (0 flat, 1 Gouraud, 2 Phong), supersampling (1 or 3).
 void BM_SoftgraRender(benchmark::State& st) {
-    const sr::Scene scene = scene_from(torus_scene(96, 48, 16));
+    const sr::PlacedScene scene = placed_from(torus_scene(96, 48, 16));
     const sr::UserSettings u = small_view(320, 240);
     sr::softgra::Options opt;
     opt.shading = static_cast<sr::softgra::Shading>(st.range(0));

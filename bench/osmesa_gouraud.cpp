@@ -28,6 +28,7 @@
 #include "sr/app/image_compare.h"
 #include "sr/app/image_file.h"
 #include "sr/app/load.h"
+#include "sr/geometry/flatten.h"
 #include "sr/geometry/shading.h"
 #include "sr/softgra/scanline.h"
 
@@ -133,7 +134,7 @@ int main(int argc, char** argv) {
     const std::optional<sr::SceneInput> loaded = bench::load(obj, user_path);
     if (!loaded) return 2;
     const sr::SceneInput& in = *loaded;
-    const sr::Scene& scene = in.scene;
+    const sr::Scene scene = sr::flatten(in.scene);
     const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
 
     double t0 = bench::now_seconds();
@@ -240,7 +241,7 @@ int main(int argc, char** argv) {
         opt.supersample = s;
         opt.threads = threads;
         const double t = bench::now_seconds();
-        sr::Image img = sr::softgra::render(scene, in.user, w, h, opt);
+        sr::Image img = sr::softgra::render(in.scene, in.user, w, h, opt);
         const double dt = bench::now_seconds() - t;
         if (out) *out = std::move(img);
         return dt;

@@ -187,7 +187,7 @@ fi
     data=$work/data/$s
     out=$data/raca.aa_sh.out
     n=$(polygons_of "$out")
-    pf=$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.flatten)" 'BEGIN { printf "%.3f", a + b }')
+    pf=$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.place)" 'BEGIN { printf "%.3f", a + b }')
     echo "| $s | $n | $pf | $(printf %.3f "$(stat_median "$out" time.render)") | $(printf %.3f "$(stat_median "$out" time.write)") | $(povray_time "$data/pov.aa_sh.err" Parse) | $(povray_time "$data/pov.aa_sh.err" Bounding) | $(povray_time "$data/pov.aa_sh.err" Trace) |"
   done
 } > "$res/phases.md"
@@ -252,7 +252,7 @@ fi
     e=$work/data/$s/embree.txt
     [ -s "$e" ] || continue
     out=$work/data/$s/raca.aa_sh.out
-    awk -v s="$s" -v th="$threads" -v pf="$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.flatten)" 'BEGIN { printf "%.3f", a + b }')" '
+    awk -v s="$s" -v th="$threads" -v pf="$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.place)" 'BEGIN { printf "%.3f", a + b }')" '
       /^polygons:/ { n = $2 } /^primary.rays:/ { rays = $2 } /^primary.embree_s:/ { es = $2 }
       /^primary.ours_ns_per_ray:/ { ns = $2 } /^primary.ours_box_tests_per_ray:/ { bt = $2 }
       /^primary.ours_polygon_tests_per_ray:/ { pt = $2 }

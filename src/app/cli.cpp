@@ -152,75 +152,50 @@ std::optional<int> frame(const CLI::App& app, const RenderOptions& opt, RenderJo
     return 1;
 }
 
-/// The scene's extent: the box of its vertices and the sphere around it.
-void scene_stats(const Scene& scene, Stats& stats) {
-    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (const glm::dvec3& p : scene.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
+/// What the scene holds, and (when statistics are asked for) its extent: the box of its
+/// placed vertices and the sphere about the box's centre through its corners.
+void scene_stats(const PlacedScene& scene, bool extent, Stats& stats) {
+    stats.set("polygons", scene.placed_polygons());
+    stats.set("objects", static_cast<std::uint64_t>(scene.placements().size()));
+    stats.set("objects.stored", static_cast<std::uint64_t>(scene.objects().size()));
+    stats.set("polygons.stored", scene.stored_polygons());
+    if (!extent) return;
+    const Box b = scene.bounds();
+    if (b.empty()) return;
     auto text = [](const glm::dvec3& v) {
         char buf[96];
         std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x, v.y, v.z);
         return std::string(buf);
     };
-    stats.set("polygons", static_cast<std::uint64_t>(scene.polygons.size()));
-    stats.set("polygons.degenerate", scene.degenerate_polygons);
-    stats.set("objects", static_cast<std::uint64_t>(scene.nodes.size()));
-    if (!scene.positions.empty()) {
-        stats.set_text("scene.bounds.min", text(lo));
-        stats.set_text("scene.bounds.max", text(hi));
-    }
-    if (!scene.nodes.empty()) {
-        stats.set_text("scene.sphere.center", text(scene.nodes[0].sphere.center));
-        char r[32];
-        std::snprintf(r, sizeof r, "%.9g", scene.nodes[0].sphere.radius);
-        stats.set_text("scene.sphere.radius", r);
-    }
-}
-
-/// Runs this program again with glibc's malloc asked to back its large blocks with
-/// transparent huge pages (the `glibc.malloc.hugetlb=1` tunable, read only at start-up),
-/// unless the environment already says anything about it. A large scene's vertex, polygon
-/// and edge arrays are hundreds of MB: in 4 KiB pages, touching them costs a page fault
-/// each — a quarter of softgra's time on the 1M-polygon scene — and in 2 MiB pages 512×
-/// fewer. If the exec fails, nothing changes. `GLIBC_TUNABLES=glibc.malloc.hugetlb=0`
-/// turns it off. (Not under the sanitizers, whose allocator does not use glibc's.)
-void restart_with_huge_pages(char** argv) {
-#ifndef __SANITIZE_ADDRESS__
-    const char* current = std::getenv("GLIBC_TUNABLES");
-    std::string tunables = current ? current : "";
-    if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
-    tunables.append(tunables.empty() ? "" : ":").append("glibc.malloc.hugetlb=1");
-    if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
-    ::execv("/proc/self/exe", argv);
-    if (current) ::setenv("GLIBC_TUNABLES", current, 1);  // exec failed: carry on as we are
-    else ::unsetenv("GLIBC_TUNABLES");
-#else
-    (void)argv;
-#endif
+    const glm::dvec3 c = 0.5 * b.lo + 0.5 * b.hi;
+    stats.set_text("scene.bounds.min", text(b.lo));
+    stats.set_text("scene.bounds.max", text(b.hi));
+    stats.set_text("scene.sphere.center", text(c));
+    char r[32];
+    std::snprintf(r, sizeof r, "%.9g", glm::length(b.hi - c));
+    stats.set_text("scene.sphere.radius", r);
 }
 
 }  // namespace
 
 int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const RendererProgram& renderer) {
     const std::string name = app.get_name();
-    restart_with_huge_pages(argv);
     if (auto status = cli::parse(app, argc, argv)) return *status;
     try {
         if (auto status = check_arguments(app, opt, renderer)) return *status;
         auto t0 = std::chrono::steady_clock::now();
         if (needs_image_module(opt.output)) preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
-        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits);
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits, renderer.polygon_limit);
         if (auto status = frame(app, opt, job)) return *status;
         job.options = opt;
         job.threads = resolve_threads(opt.threads);
         job.progress = !opt.quiet;
         Stats stats;
         stats.set_seconds("time.parse", job.input.parse_seconds);
-        stats.set_seconds("time.flatten", job.input.flatten_seconds);
-        scene_stats(job.input.scene, stats);
+        stats.set_seconds("time.place", job.input.place_seconds);
+        const bool want_stats = opt.stats || !opt.stats_json.empty();
+        scene_stats(job.input.scene, want_stats, stats);
         stats.set("width", job.width);
         stats.set("height", job.height);
         if (!opt.crop.empty()) {
@@ -261,7 +236,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
                         {"sr:SceneHash", scene_digest},
                         {"sr:SettingsHash", hex64(settings_hash(job.input.user, options))}};
         stats.set_text("hash.scene", scene_digest);
-        if (opt.stats || !opt.stats_json.empty()) stats.set_text("hash.image", hex64(image_hash(img)));
+        if (want_stats) stats.set_text("hash.image", hex64(image_hash(img)));
         write_image(opt.output, img, w);
         auto t3 = std::chrono::steady_clock::now();
         stats.set_seconds("time.write", std::chrono::duration<double>(t3 - t2).count());

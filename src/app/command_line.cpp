@@ -119,17 +119,12 @@ CLI::Validator whole(long long lo, long long hi) {
         range);
 }
 
-std::string describe_bounds(const std::vector<glm::dvec3>& points) {
-    if (points.empty()) return "empty";
-    glm::dvec3 lo = points.front(), hi = lo;
-    for (const glm::dvec3& p : points) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    const glm::dvec3 c = 0.5 * lo + 0.5 * hi;
+std::string describe_bounds(const Box& b) {
+    if (b.empty()) return "empty";
+    const glm::dvec3 c = 0.5 * b.lo + 0.5 * b.hi;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "min %.9g %.9g %.9g  max %.9g %.9g %.9g  centre %.9g %.9g %.9g  radius %.9g", lo.x,
-                  lo.y, lo.z, hi.x, hi.y, hi.z, c.x, c.y, c.z, glm::length(hi - c));
+    std::snprintf(buf, sizeof buf, "min %.9g %.9g %.9g  max %.9g %.9g %.9g  centre %.9g %.9g %.9g  radius %.9g", b.lo.x,
+                  b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z, c.x, c.y, c.z, glm::length(b.hi - c));
     return buf;
 }
 

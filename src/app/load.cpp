@@ -3,21 +3,21 @@
 #include <chrono>
 
 #include "sr/file/read_objects.h"
-#include "sr/geometry/flatten.h"
 
 namespace sr {
 
-SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits) {
+SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits,
+                      PlacedScene::PolygonLimit limit) {
     using clock = std::chrono::steady_clock;
     auto t0 = clock::now();
     SceneInput in;
     in.user = parse_user_file(user_path, limits.max_file_bytes);
     ObjectLibrary lib = read_objects(object_path, limits);
     auto t1 = clock::now();
-    in.scene = flatten(lib);
+    in.scene = PlacedScene(lib, limit);
     auto t2 = clock::now();
     in.parse_seconds = std::chrono::duration<double>(t1 - t0).count();
-    in.flatten_seconds = std::chrono::duration<double>(t2 - t1).count();
+    in.place_seconds = std::chrono::duration<double>(t2 - t1).count();
     return in;
 }
 

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
         sr::build_mesh(mesh, name, sr::FileLoc{in.name, 1, 1}, collector);
         collector.mesh.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
                                           " by import " SR_VERSION);
-        collector.mesh.comments.push_back("bounds: " + sr::cli::describe_bounds(mesh.positions));
+        collector.mesh.comments.push_back("bounds: " + sr::cli::describe_bounds(sr::box_of(mesh.positions)));
         std::ostringstream text;  // all or nothing
         sr::tools::write_object(text, collector.mesh);
         if (!output.empty()) {

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
         std::vector<int> depths;
         sr::Image img = sr::raca::render(job.input.scene, job.input.user, job.width, job.height, opt, &counts,
                                          map ? &depths : nullptr);
-        sr::raca::report(counts, job.input.scene.polygons.size(), stats);
+        sr::raca::report(counts, job.input.scene.placed_polygons(), stats);
         if (map) {
             sr::Image levels(job.window.width(), job.window.height());
             for (std::size_t i = 0; i < depths.size(); ++i)

@@ -4,21 +4,26 @@
 
 namespace sr {
 
-
 std::uint64_t image_hash(const Image& img) {
     Fnv1a f;
     f.bytes(img.pixels.data(), img.pixels.size() * sizeof(glm::vec3));
     return f.h;
 }
 
-std::uint64_t scene_hash(const Scene& s) {
+std::uint64_t scene_hash(const PlacedScene& s) {
     Fnv1a f;
-    f.bytes(s.positions.data(), s.positions.size() * sizeof(glm::dvec3));
-    f.bytes(s.corners.data(), s.corners.size() * sizeof(std::uint32_t));
-    for (const Polygon& p : s.polygons) {
-        f.value(p.first);
-        f.value(p.count);
-        f.value(p.color);
+    for (const StoredObject& o : s.objects()) {
+        f.value(o.positions.size());
+        f.bytes(o.positions.data(), o.positions.size() * sizeof(glm::dvec3));
+        f.value(o.corners.size());
+        f.bytes(o.corners.data(), o.corners.size() * sizeof(std::uint32_t));
+        f.bytes(o.starts.data(), o.starts.size() * sizeof(std::uint32_t));
+        f.bytes(o.colors.data(), o.colors.size() * sizeof(glm::vec3));
+    }
+    for (const Placement& p : s.placements()) {
+        f.value(p.object);
+        f.value(p.matrix);
+        f.value(p.mirrored);
     }
     return f.h;
 }

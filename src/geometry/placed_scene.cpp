@@ -27,6 +27,15 @@ Box place_box(const glm::dmat4& m, const Box& b) {
     return out;
 }
 
+Box box_of(const std::vector<glm::dvec3>& points) {
+    Box b{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
+    for (const glm::dvec3& p : points) {
+        b.lo = glm::min(b.lo, p);
+        b.hi = glm::max(b.hi, p);
+    }
+    return b;
+}
+
 namespace {
 
 std::string count_text(std::uint64_t n) {
@@ -45,11 +54,7 @@ StoredObject store(const Definition& d) {
         o.starts.push_back(static_cast<std::uint32_t>(o.corners.size()));
         o.colors.push_back(p.color);
     }
-    o.box = {glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
-    for (const glm::dvec3& p : o.positions) {
-        o.box.lo = glm::min(o.box.lo, p);
-        o.box.hi = glm::max(o.box.hi, p);
-    }
+    o.box = box_of(o.positions);
     return o;
 }
 
@@ -179,6 +184,17 @@ void PlacedScene::place_vertices(std::size_t i, std::vector<glm::dvec3>& out) co
     const StoredObject& o = objects_[p.object];
     out.resize(o.positions.size());
     for (std::size_t v = 0; v < o.positions.size(); ++v) out[v] = place_point(p.matrix, o.positions[v]);
+}
+
+Box PlacedScene::bounds() const {
+    Box b = box_of({});
+    for (const Placement& p : placements_)
+        for (const glm::dvec3& v : objects_[p.object].positions) {
+            const glm::dvec3 w = place_point(p.matrix, v);
+            b.lo = glm::min(b.lo, w);
+            b.hi = glm::max(b.hi, w);
+        }
+    return b;
 }
 
 std::uint32_t PlacedScene::placement_of(std::uint64_t polygon) const {

@@ -39,7 +39,8 @@ PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere)
         mean = glm::dvec3(std::ldexp(mean.x, exponent), std::ldexp(mean.y, exponent), std::ldexp(mean.z, exponent));
         radius = std::ldexp(radius, exponent);
     }
-    if (with_sphere) out.sphere = {mean, radius * (1.0 + numerics::kSphereMargin) + 1e-300};
+    out.sphere.center = mean;
+    if (with_sphere) out.sphere.radius = radius * (1.0 + numerics::kSphereMargin) + 1e-300;
     if (count >= 3) {
         const glm::dvec3 n = newell_normal(pts, count);
         const double len = glm::length(n);

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
             std::cout << sr::lint::format(d) << "\n";
             warnings += d.kind == sr::lint::Diagnostic::Kind::Warning;
         }
-        if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(sr::flatten(rec.library()).positions) << "\n";
+        if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(sr::PlacedScene(rec.library(), sr::PlacedScene::PolygonLimit::Stored).bounds()) << "\n";
         std::cout.flush();
         std::cerr << warnings << (warnings == 1 ? " warning" : " warnings") << "\n";
         return werror && warnings > 0 ? 1 : 0;

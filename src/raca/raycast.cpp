@@ -1,6 +1,7 @@
 #include "sr/raca/raycast.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -8,6 +9,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "sr/geometry/flatten.h"
 #include "sr/util/parallel.h"
 #include "sr/util/progress.h"
 #include "sr/geometry/interpolate.h"
@@ -348,7 +350,22 @@ Image render(const Scene& scene, const UserSettings& user, int width, int height
     return caster.run(counts, depth_map);
 }
 
+Image render(const PlacedScene& scene, const UserSettings& user, int width, int height, const Options& opt,
+             Counts* counts, std::vector<int>* depth_map) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Scene flat = flatten(scene);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Image img = render(flat, user, width, height, opt, counts, depth_map);
+    if (counts) {
+        counts->degenerate_polygons = flat.degenerate_polygons;
+        counts->flatten_seconds = seconds;
+    }
+    return img;
+}
+
 void report(const Counts& c, std::uint64_t polygons, Stats& s) {
+    s.set("polygons.degenerate", c.degenerate_polygons);
+    s.set_seconds("raca.time.flatten", c.flatten_seconds);
     s.set("raca.rays.primary", c.primary_rays);
     s.set("raca.rays.shadow", c.shadow_rays);
     s.set("raca.rays.shadow_blocked", c.shadow_rays_blocked);

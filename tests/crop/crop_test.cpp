@@ -33,8 +33,8 @@ int differing(const sr::Image& full, const sr::Image& part, const PixelWindow& w
     return bad;
 }
 
-const sr::Scene& scene() {
-    static const sr::Scene s = srtest::scene_from_text(cube_on_checker().text());
+const sr::PlacedScene& scene() {
+    static const sr::PlacedScene s = srtest::placed_from_text(cube_on_checker().text());
     return s;
 }
 const sr::UserSettings& user() {
@@ -129,7 +129,7 @@ TEST(SoftgraCrop, EmptyWindowCullsEverything) {
     sr::softgra::Counts c;
     const sr::Image img = sr::softgra::render(scene(), user(), kW, kH, o, &c);
     EXPECT_EQ(c.drawn, 0u);
-    EXPECT_EQ(c.culled_outside, scene().polygons.size());
+    EXPECT_EQ(c.culled_outside, scene().placed_polygons());
     for (const glm::vec3& p : img.pixels) EXPECT_EQ(p, user().background);
 }
 

@@ -28,7 +28,7 @@ sr::Image no_fp_exceptions(Fn&& render) {
 /// softgra on mesh `m` seen with `s`; both mapped p -> p·scale + t first.
 inline sr::Image softgra(const Mesh& m, const Params& s, int w, int h, sr::softgra::Options o,
                          sr::softgra::Counts* counts = nullptr, dvec3 t = dvec3(0), double scale = 1) {
-    const sr::Scene scene = srtest::scene_from_text(m.text(t, scale));
+    const sr::PlacedScene scene = srtest::placed_from_text(m.text(t, scale));
     const sr::UserSettings user = srtest::user_from_text(s.text(t, scale));
     return no_fp_exceptions([&] { return sr::softgra::render(scene, user, w, h, o, counts); });
 }

@@ -290,7 +290,7 @@ TEST(SoftgraShading, GouraudSmoothsSharedVertexNormals) {
     s.eye = {3, 0.5, 4};
     s.look = {0, 0, -0.3};
     s.lights = {{{4, 3, 5}, 0.8}};
-    const sr::Scene scene = srtest::scene_from_text(obj);
+    const sr::PlacedScene scene = srtest::placed_from_text(obj);
     const sr::UserSettings u = srtest::user_from_text(s.text());
     const int w = 60, h = 45;
     const sr::Image img = sr::softgra::render(scene, u, w, h, soft_opts(Shading::Gouraud));

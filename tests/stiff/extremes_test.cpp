@@ -93,9 +93,9 @@ TEST(Extremes, CameraVectorsOfAnySize) {
     Mesh square;
     square.poly(rgb(255, 255, 255), {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
     const std::string user = "eye 0 0 5\ndir 1e-200 1e-200 -1e-198\nsize 8 6\nambient 0.5\n";
-    const sr::Scene scene = srtest::scene_from_text(square.text());
-    const sr::Image a = sr::softgra::render(scene, srtest::user_from_text(user), 8, 6, soft_opts(Shading::Flat));
-    const sr::Image b = sr::raca::render(scene, srtest::user_from_text(user), 8, 6, raca_opts(Antialias::None));
+    const sr::Image a = sr::softgra::render(srtest::placed_from_text(square.text()), srtest::user_from_text(user), 8, 6,
+                                            soft_opts(Shading::Flat));
+    const sr::Image b = sr::raca::render(srtest::scene_from_text(square.text()), srtest::user_from_text(user), 8, 6, raca_opts(Antialias::None));
     EXPECT_EQ(a.at(4, 3).r, 0.5f);
     EXPECT_EQ(b.at(4, 3).r, 0.5f);
     // A position beyond what the renderers compute with is refused with the true reason.

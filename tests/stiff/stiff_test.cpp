@@ -406,9 +406,8 @@ TEST(Stiff, MillionPolygons) {
     text += "defend;\ndefine floor\n";
     for (int k = 0; k < 1000; ++k) text.append("call row translate 0 0 ").append(std::to_string(k - 500)).append(";\n");
     text += "defend;\n";
-    const sr::Scene scene = srtest::scene_from_text(text);
-    ASSERT_EQ(scene.polygons.size(), 1000000u);
-    ASSERT_EQ(scene.degenerate_polygons, 0u);
+    const sr::PlacedScene scene = srtest::placed_from_text(text);
+    ASSERT_EQ(scene.placed_polygons(), 1000000u);
     // Looking down at 53° from 1000 units: the whole view is floor.
     const Params s = big::floor_view({0, 800, 600}, {0, 0, 0}, 24);
     const sr::UserSettings user = srtest::user_from_text(s.text());

@@ -59,6 +59,12 @@ sr::Scene scene_from_text(const std::string& object_text) {
     return sr::flatten(lib);
 }
 
+sr::PlacedScene placed_from_text(const std::string& object_text) {
+    sr::ObjectLibrary lib;
+    sr::parse_object_text(object_text, "test.obj", lib);
+    return sr::PlacedScene(lib, sr::PlacedScene::PolygonLimit::Placed);
+}
+
 sr::UserSettings user_from_text(const std::string& user_text) { return sr::parse_user_text(user_text, "user.txt"); }
 
 sr::Image read_image(const std::string& path, int* channels) { return sr::read_image(path, channels); }

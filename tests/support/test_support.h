@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sr/app/image_file.h"
+#include "sr/geometry/placed_scene.h"
 #include "sr/geometry/scene.h"
 #include "sr/file/user_file.h"
 
@@ -39,6 +40,8 @@ std::string program_path(const std::string& program);
 
 /// Parses object-file text and flattens it (throws sr::InputError on bad input).
 sr::Scene scene_from_text(const std::string& object_text);
+/// Parses object-file text into the placed scene softgra draws (throws sr::InputError).
+sr::PlacedScene placed_from_text(const std::string& object_text);
 /// Parses user-file text (throws sr::InputError on bad input).
 sr::UserSettings user_from_text(const std::string& user_text);
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sr/app/load.h"
+#include "sr/geometry/flatten.h"
 #include "test_support.h"
 
 namespace {
@@ -43,14 +44,15 @@ TEST(ToolScenes, EveryFigureLoadsWithoutDegeneratePolygons) {
     for (const char* fig : figures) {
         const std::string folder = dir.file("out") + "/" + fig;
         sr::SceneInput in = sr::load_scene(folder + "/scene.obj", folder + "/user.txt", sr::Limits{});
-        EXPECT_GT(in.scene.polygons.size(), 400u) << fig;
-        EXPECT_EQ(in.scene.degenerate_polygons, 0u) << fig;
+        const sr::Scene flat = sr::flatten(in.scene);
+        EXPECT_GT(flat.polygons.size(), 400u) << fig;
+        EXPECT_EQ(flat.degenerate_polygons, 0u) << fig;
         // Every generated object is used: more placed copies than object files besides scene.obj.
         int objects = 0;
         for (const auto& e : std::filesystem::directory_iterator(folder))
             objects += e.path().extension() == ".obj" && e.path().filename() != "scene.obj";
         EXPECT_GE(objects, 4) << fig;
-        EXPECT_GT(in.scene.nodes.size(), static_cast<std::size_t>(objects)) << fig;
+        EXPECT_GT(in.scene.placements().size(), static_cast<std::size_t>(objects)) << fig;
     }
 }
 

@@ -15,9 +15,9 @@ sr::raca::Counts raca_counts(const sr::Scene& s, const sr::UserSettings& u, sr::
     return c;
 }
 
-sr::softgra::Counts softgra_counts(const sr::Scene& s, const sr::UserSettings& u, sr::softgra::Options o = {}) {
+sr::softgra::Counts softgra_counts(const std::string& scene, const sr::UserSettings& u, sr::softgra::Options o = {}) {
     sr::softgra::Counts c;
-    sr::softgra::render(s, u, 32, 24, o, &c);
+    sr::softgra::render(srtest::placed_from_text(scene), u, 32, 24, o, &c);
     return c;
 }
 
@@ -29,9 +29,9 @@ TEST(SkippedWork, NoSpecularTermWhenKsIsZero) {
     EXPECT_EQ(raca_counts(s, matte).shade.specular, 0u);
     sr::softgra::Options phong;
     phong.shading = sr::softgra::Shading::Phong;
-    EXPECT_GT(softgra_counts(s, glossy, phong).shade.specular, 0u);
-    EXPECT_EQ(softgra_counts(s, matte, phong).shade.specular, 0u);
-    EXPECT_GT(softgra_counts(s, matte, phong).shade.diffuse, 0u);
+    EXPECT_GT(softgra_counts(kSquare, glossy, phong).shade.specular, 0u);
+    EXPECT_EQ(softgra_counts(kSquare, matte, phong).shade.specular, 0u);
+    EXPECT_GT(softgra_counts(kSquare, matte, phong).shade.diffuse, 0u);
 }
 
 TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
@@ -128,12 +128,12 @@ TEST(SkippedWork, NoSubdivisionWhereCornersAgree) {
 }
 
 TEST(SkippedWork, SoftgraCullsBeforeSortingAndClipsOnlyWhatCrossesTheNearPlane) {
-    const sr::Scene s = srtest::scene_from_text(
+    const std::string s =
         std::string(kSquare) +
         "define behind V1 -1 -1 9; V2 1 -1 9; V3 1 1 9; V4 -1 1 9; P red V1 V2 V3 V4; defend;"
         "define aside V1 30 -1 0; V2 32 -1 0; V3 32 1 0; V4 30 1 0; P red V1 V2 V3 V4; defend;"
         "define across V1 -1 -0.5 -2; V2 1 -0.5 -2; V3 1 -0.5 9; V4 -1 -0.5 9; P blue V1 V2 V3 V4; defend;"
-        "define scene call sq; call behind; call aside; call across; defend;");
+        "define scene call sq; call behind; call aside; call across; defend;";
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\n");
     const sr::softgra::Counts c = softgra_counts(s, u);
     EXPECT_EQ(c.polygons_in, 4u);
@@ -144,7 +144,7 @@ TEST(SkippedWork, SoftgraCullsBeforeSortingAndClipsOnlyWhatCrossesTheNearPlane) 
 }
 
 TEST(SkippedWork, NoPerSampleShadingInFlatOrGouraud) {
-    const sr::Scene s = srtest::scene_from_text(kSquare);
+    const std::string s = kSquare;
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\n");
     sr::softgra::Options o;
     o.shading = sr::softgra::Shading::Flat;

@@ -46,6 +46,8 @@ struct RendererProgram {
     std::function<Image(const RenderJob&, Stats&)> render;
     /// Its own options as a command line, for the image's metadata.
     std::function<std::string()> settings;
+    /// What --max-polygons counts for it (PlacedScene::PolygonLimit).
+    PlacedScene::PolygonLimit polygon_limit = PlacedScene::PolygonLimit::Placed;
 };
 
 /// Adds the options both renderers take to `app`.

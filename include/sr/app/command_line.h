@@ -12,6 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
+#include "sr/geometry/placed_scene.h"
+
 namespace sr::cli {
 
 /// Parses argv into `app`. Returns nothing when the program should go on, else the exit
@@ -38,9 +40,9 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
                         const std::vector<std::pair<std::string, E>>& choices, const std::string& help,
                         const std::string& default_name);
 
-/// The extent of a set of points, for a user placing or framing it: "min X Y Z  max X Y Z
+/// The extent of a box of points, for a user placing or framing them: "min X Y Z  max X Y Z
 /// centre X Y Z  radius R" (the sphere about the box's centre through its corners).
-std::string describe_bounds(const std::vector<glm::dvec3>& points);
+std::string describe_bounds(const Box& box);
 
 /// N for an `NxN` value with N in 1..16 (a supersampling grid), 0 for anything else.
 int grid_of(const std::string& value);

@@ -3,18 +3,21 @@
 #include <string>
 
 #include "sr/file/user_file.h"
-#include "sr/geometry/scene.h"
+#include "sr/geometry/placed_scene.h"
 #include "sr/util/limits.h"
 
 namespace sr {
 
 struct SceneInput {
-    Scene scene;
+    PlacedScene scene;
     UserSettings user;
-    double parse_seconds = 0, flatten_seconds = 0;
+    double parse_seconds = 0;  ///< reading both files
+    double place_seconds = 0;  ///< walking the calls into placed copies
 };
 
-/// Parses both files and flattens the scene; throws InputError on any bad input.
-SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits);
+/// Parses both files and places the scene's copies, counting polygons for --max-polygons
+/// as `limit` says; throws InputError on any bad input.
+SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits,
+                      PlacedScene::PolygonLimit limit = PlacedScene::PolygonLimit::Placed);
 
 }  // namespace sr

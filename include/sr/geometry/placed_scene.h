@@ -22,13 +22,16 @@ struct Box {
     bool empty() const { return hi.x < lo.x; }
 };
 
+/// The box of `points` (empty for none).
+Box box_of(const std::vector<glm::dvec3>& points);
+
 /// One object of the library, as the renderers read it.
 struct StoredObject {
     std::vector<glm::dvec3> positions;   ///< its vertices, in its own coordinates
     std::vector<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
     std::vector<std::uint32_t> starts;   ///< polygon k is corners[starts[k] .. starts[k + 1])
     std::vector<glm::vec3> colors;       ///< per polygon, 0..1
-    Box box;                             ///< of the vertices its polygons use (empty without polygons)
+    Box box;                             ///< of all its vertices (empty without any)
     std::uint32_t polygon_count() const { return static_cast<std::uint32_t>(colors.size()); }
 };
 
@@ -67,6 +70,9 @@ public:
     Box world_box(std::size_t i) const;
     /// The world positions of placement `i`'s vertices, into `out`.
     void place_vertices(std::size_t i, std::vector<glm::dvec3>& out) const;
+    /// The box of every placed vertex, each copy's vertices placed as flatten places them
+    /// (time in proportion to the placed vertices: for --stats and lint --bounds).
+    Box bounds() const;
     /// The placement holding placed polygon `polygon` (binary search).
     std::uint32_t placement_of(std::uint64_t polygon) const;
 

@@ -19,7 +19,7 @@ inline glm::dvec3 place_point(const glm::dmat4& m, const glm::dvec3& p) { return
 struct PolygonShape {
     glm::dvec3 normal{0.0};  ///< unit Newell normal (front side); zero for a zero-area polygon
     double offset = 0.0;     ///< plane: dot(normal, x) == offset
-    Sphere sphere;           ///< encloses every corner (only where asked for)
+    Sphere sphere;           ///< its centre is the corners' mean; its radius (only where asked for) encloses them
     bool degenerate() const { return normal == glm::dvec3(0.0); }
 };
 

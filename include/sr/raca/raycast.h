@@ -4,6 +4,7 @@
 /// mean of its 4 corners, refined adaptively where they differ (paper §5).
 #include <cstdint>
 
+#include "sr/geometry/placed_scene.h"
 #include "sr/raca/tracer.h"
 #include "sr/util/stats.h"
 #include "sr/util/image.h"
@@ -43,12 +44,19 @@ struct Counts {
     std::uint64_t pixels_subdivided = 0;
     TraceCounts trace;
     ShadeCounts shade;
+    std::uint64_t degenerate_polygons = 0;  ///< zero-area polygons of the placed scene (never hit)
+    double flatten_seconds = 0;             ///< making the world-space copy of a placed scene
 };
 
 /// Renders `scene` into a width×height image, or into the pixels of `opt.window` of it (the
 /// same values a full render has there: every ray is placed on the full image's grid).
 /// `depth_map`, if given, receives how many levels each pixel was subdivided (0 .. opt.depth).
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
+             Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
+
+/// The same for a placed scene: its world-space copy is made first (flatten), and its
+/// zero-area polygons counted.
+Image render(const PlacedScene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 
 /// Adds the counts to `stats` under `raca.` keys.

@@ -27,6 +27,7 @@
 
 #include "sr/geometry/camera.h"
 #include "sr/app/load.h"
+#include "sr/geometry/flatten.h"
 
 namespace {
 
@@ -202,10 +203,11 @@ int main(int argc, char** argv) {
         sr::SceneInput in = sr::load_scene(scene_path, user_path, sr::Limits{});
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
         const std::string source = scene_path + " " + user_path;
+        const sr::Scene flat = sr::flatten(in.scene);
         if (output == "-") {
             std::ios::sync_with_stdio(false);
             Out out(std::cout);
-            write_pov(in.scene, in.user, w, h, shadows, source, out);
+            write_pov(flat, in.user, w, h, shadows, source, out);
             out.flush();
             std::cout.flush();
             if (!std::cout) throw sr::RuntimeFailure("cannot write to stdout");
@@ -213,7 +215,7 @@ int main(int argc, char** argv) {
             std::ostringstream text;
             {
                 Out out(text);
-                write_pov(in.scene, in.user, w, h, shadows, source, out);
+                write_pov(flat, in.user, w, h, shadows, source, out);
             }
             sr::write_file_atomically(output, text.str());
         }

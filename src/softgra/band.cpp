@@ -1,0 +1,193 @@
+// softgra's band kernel: the sample rows of one band, each from the paper's active polygon
+// list and the active edges of those polygons, the nearest polygon kept along each span
+// (a one-row depth buffer), three sample rows summed into a pixel row.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "frame.h"
+#include "sr/util/numerics.h"
+
+namespace sr::softgra {
+
+namespace {
+
+/// Appends polygon `sp`'s edges to `edges`; returns how many.
+std::uint32_t make_edges(const Frame& f, const ScreenPolygon& sp, std::vector<SVtx>& sv, std::vector<Edge>& edges) {
+    sv.clear();
+    if (sp.extra != kNone) {
+        const SVtx* first = f.extra.data() + sp.extra;
+        sv.assign(first, first + sp.extra_count);
+    } else {
+        const bool gouraud = !f.opt.wireframe && f.opt.shading == Shading::Gouraud;
+        const bool phong = !f.opt.wireframe && f.opt.shading == Shading::Phong;
+        const std::uint64_t base = f.vertex_base[sp.placement];
+        const std::uint32_t n = f.corner_count(sp);
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const Projected& q = f.projected[base + f.corner_vertex(sp, k)];
+            const glm::dvec3 a = gouraud ? glm::dvec3(f.corner_value(sp, k))
+                                 : phong ? f.corner_normal(sp, k)
+                                         : glm::dvec3(0.0);
+            sv.push_back({q.x, q.y, q.iz, a});
+        }
+    }
+    const std::size_t first_edge = edges.size();
+    for (std::size_t i = 0; i < sv.size(); ++i) {
+        const auto* a = &sv[i];
+        const auto* b = &sv[(i + 1) % sv.size()];
+        if (a->y == b->y) continue;  // horizontal: crosses no row centre
+        if (a->y > b->y) std::swap(a, b);
+        // Rows whose centre yc satisfies a.y <= yc < b.y: the top-left fill rule.
+        const int r0 = f.grid.row_of(a->y), r1 = f.grid.row_of(b->y);
+        if (r0 >= r1) continue;
+        const double inv = 1.0 / (b->y - a->y);
+        edges.push_back({r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, glm::vec3(a->a),
+                         glm::vec3((b->a - a->a) * inv)});
+    }
+    return static_cast<std::uint32_t>(edges.size() - first_edge);
+}
+
+// The active edges of one polygon on this row, paired left to right into spans
+// (even–odd, so concave polygons and notches are right).
+void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32_t count, int row, BandScratch& sc) {
+    const Grid& g = f.grid;
+    const double yc = row + 0.5;
+    sc.crossings.clear();
+    for (std::uint32_t e = 0; e < count; ++e) {
+        const Edge& ed = edges[e];
+        if (row < ed.row0 || row >= ed.row1) continue;
+        const double t = yc - ed.y0;
+        sc.crossings.push_back({ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, ed.a0 + static_cast<float>(t) * ed.da});
+    }
+    std::sort(sc.crossings.begin(), sc.crossings.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
+    const bool interpolate = !f.opt.wireframe && f.opt.shading != Shading::Flat;
+    const ScreenPolygon& self = f.screen[si];
+    const std::int32_t pid = static_cast<std::int32_t>(si);
+    for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2) {
+        const Crossing& l = sc.crossings[k];
+        const Crossing& r = sc.crossings[k + 1];
+        if (!(r.x > l.x)) continue;
+        // Samples whose centre xc satisfies l.x <= xc < r.x.
+        const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), double(g.cbase), double(g.sx1)));
+        const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), double(g.cbase), double(g.sx1)));
+        if (c0 >= c1) continue;
+        ++sc.counts.spans;
+        const double inv = 1.0 / (r.x - l.x);
+        const double diz = (r.iz - l.iz) * inv;
+        const glm::vec3 da = (r.a - l.a) * static_cast<float>(inv);
+        for (int c = c0; c < c1; ++c) {
+            const double t = (c + 0.5) - l.x;
+            const double iz = l.iz + t * diz;
+            const std::size_t k2 = static_cast<std::size_t>(c - g.cbase);
+            const double cur = sc.iz[k2];
+            // 1/z larger is nearer; coplanar within rounding: the lower polygon index wins.
+            const double tol = numerics::kTie * cur;
+            if (iz > cur + tol || (iz >= cur - tol && sc.id[k2] >= 0 && before(self, f.screen[sc.id[k2]]))) {
+                sc.iz[k2] = iz;
+                sc.id[k2] = pid;
+                if (interpolate) sc.attr[k2] = l.a + static_cast<float>(t) * da;
+            }
+        }
+        sc.counts.samples_tested += static_cast<std::uint64_t>(c1 - c0);
+    }
+}
+
+void resolve(const Frame& f, int row, BandScratch& sc) {
+    const Grid& g = f.grid;
+    const double yc = row + 0.5;
+    for (int c = g.sx0; c < g.sx1; ++c) {
+        const std::size_t k = static_cast<std::size_t>(c - g.cbase);
+        glm::vec3 color = f.user.background;
+        const std::int32_t id = sc.id[k];
+        if (id >= 0) {
+            const ScreenPolygon& sp = f.screen[id];
+            switch (f.opt.shading) {
+                case Shading::Flat: color = sp.flat; break;
+                case Shading::Gouraud: color = glm::vec3(sc.attr[k]); break;
+                case Shading::Phong: {
+                    // The world point on this sample's ray at the interpolated depth.
+                    Ray ray = f.cam.ray((c + 0.5) / g.ss, yc / g.ss);
+                    glm::dvec3 pos = ray.origin + ray.direction / sc.iz[k];
+                    const glm::dvec3 a(sc.attr[k]);
+                    const double len = glm::length(a);
+                    glm::dvec3 n = len > 0 ? a / len : f.plane(sp).normal;
+                    color = f.shade_point(pos, n, sp.flat, sc.counts.shade);
+                    ++sc.counts.samples_shaded;
+                    break;
+                }
+            }
+        }
+        sc.sum[static_cast<std::size_t>((c - g.sx0) / g.ss)] += color;
+    }
+}
+
+// A sample is on a visible edge where the visible polygon changes within one pixel's
+// width to its left or above: edges come out about one pixel wide at any --aa. The rows
+// above are a ring: row r's ids at (r mod ss).
+void resolve_wireframe(const Frame& f, int row, BandScratch& sc) {
+    const Grid& g = f.grid;
+    const std::size_t cols = static_cast<std::size_t>(g.sx1 - g.cbase);
+    auto above = [&](int k, int c) { return sc.history[static_cast<std::size_t>((row - k + g.ss) % g.ss) * cols + c]; };
+    for (int c = g.sx0 - g.cbase; c < g.sx1 - g.cbase; ++c) {  // scratch columns of the window
+        std::int32_t id = sc.id[c], other = id;
+        for (int k = 1; k <= g.ss && other == id; ++k) {
+            if (c - k >= 0 && sc.id[c - k] != id) other = sc.id[c - k];
+            else if (above(k, c) != id) other = above(k, c);
+        }
+        glm::vec3 color = f.user.background;
+        if (other != id) color = f.screen[id >= 0 ? id : other].flat;
+        sc.sum[static_cast<std::size_t>((c + g.cbase - g.sx0) / g.ss)] += color;
+    }
+}
+
+}  // namespace
+
+// Rows and columns are those of the full image's sample grid; the scratch rows hold
+// columns [cbase, sx1), the image the window's pixels.
+void scan_band(const Frame& f, int band, BandScratch& sc, Image& img) {
+    const Grid& g = f.grid;
+    const int row_begin = g.sy0 + band * kBandRows * g.ss;
+    const int row_end = std::min(g.win.y1 * g.ss, row_begin + kBandRows * g.ss);
+    // Wireframe compares each sample with the ss rows above: scan those first.
+    const int pre = f.opt.wireframe ? std::min(g.ss, row_begin) : 0;
+    const std::size_t cols = static_cast<std::size_t>(g.sx1 - g.cbase);
+    sc.iz.resize(cols);
+    sc.id.resize(cols);
+    sc.attr.resize(cols);
+    sc.sum.assign(static_cast<std::size_t>(g.win.width()), glm::vec3(0.0f));
+    sc.active.clear();
+    sc.edges.clear();
+    if (f.opt.wireframe) sc.history.assign(static_cast<std::size_t>(g.ss) * cols, -1);
+    const std::uint32_t* list = f.band_items.data() + f.band_start[band];
+    const std::size_t size = f.band_start[band + 1] - f.band_start[band];
+    std::size_t next = 0;
+    for (int row = row_begin - pre; row < row_end; ++row) {
+        ++sc.counts.sub_lines;
+        // Active polygon list: enter at the top row (its edges are made then), leave
+        // after the bottom row.
+        while (next < size && f.screen[list[next]].top <= row) {
+            const std::uint32_t i = list[next++];
+            const std::uint32_t first = static_cast<std::uint32_t>(sc.edges.size());
+            sc.active.push_back({i, first, make_edges(f, f.screen[i], sc.sv, sc.edges)});
+        }
+        std::erase_if(sc.active, [&](const BandScratch::Active& a) { return f.screen[a.polygon].bottom <= row; });
+        std::fill(sc.iz.begin(), sc.iz.end(), 0.0);  // 1/depth 0: infinitely far
+        std::fill(sc.id.begin(), sc.id.end(), -1);
+        for (const BandScratch::Active& a : sc.active) fill_spans(f, a.polygon, sc.edges.data() + a.first_edge, a.count, row, sc);
+        if (f.opt.wireframe) {
+            if (row >= row_begin) resolve_wireframe(f, row, sc);
+            std::copy(sc.id.begin(), sc.id.end(), sc.history.begin() + static_cast<std::ptrdiff_t>((row % g.ss) * cols));
+        } else {
+            resolve(f, row, sc);
+        }
+        if ((row + 1) % g.ss == 0 && row >= row_begin) {
+            const float norm = 1.0f / static_cast<float>(g.ss * g.ss);
+            const int y = row / g.ss - g.win.y0;
+            for (int x = 0; x < g.win.width(); ++x) img.at(x, y) = sc.sum[x] * norm;
+            std::fill(sc.sum.begin(), sc.sum.end(), glm::vec3(0.0f));
+        }
+    }
+}
+
+}  // namespace sr::softgra

@@ -1,0 +1,168 @@
+#pragma once
+/// softgra's frame: what the set-up (setup.cpp) makes once and the band kernel (band.cpp)
+/// reads — the polygons on the sample grid, sorted by their top row, with the shared
+/// projections and attributes of their corners, and each band's list of polygons.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sr/geometry/camera.h"
+#include "sr/geometry/placed_scene.h"
+#include "sr/geometry/shading.h"
+#include "sr/softgra/scanline.h"
+#include "sr/util/big_array.h"
+
+namespace sr::softgra {
+
+/// A corner on the sample grid: position, 1/depth, attribute.
+struct SVtx {
+    double x, y, iz;
+    glm::dvec3 a;
+};
+
+/// The projection of a placed vertex onto the sample grid, shared by its polygons.
+struct Projected {
+    double x, y, iz;
+};
+
+/// A polygon's plane (Gouraud and Phong need every copy's planes before any is drawn).
+struct Plane {
+    glm::dvec3 normal;  ///< zero for a zero-area polygon
+    double offset;
+};
+
+constexpr std::uint32_t kNone = ~0u;
+
+/// A polygon ready for scanning. Its edges are made when it enters a band's active list,
+/// from its vertices' shared projections — or, if it was clipped, from the outline kept
+/// for it (Frame::extra) — so no edge list of the whole scene is kept.
+struct ScreenPolygon {
+    int top, bottom;             ///< sample rows [top, bottom)
+    std::uint32_t placement;     ///< its copy
+    std::uint32_t local;         ///< its index in that copy's object
+    std::uint32_t corner_base;   ///< Gouraud: its first value in Frame::corner_values, or kNone: its vertices' own
+    std::uint32_t extra;         ///< a clipped outline's first corner in Frame::extra, or kNone
+    std::uint32_t extra_count;   ///< and its corner count
+    glm::vec3 flat;              ///< flat: its intensity; wireframe and Phong: its colour
+    float facing;                ///< +1 if the eye sees the front, -1 the back
+};
+
+/// Whether `a` comes before `b` in the scene (flatten's order): copies are in that order,
+/// and each copy's polygons are its object's, in order. The lower wins a depth tie.
+inline bool before(const ScreenPolygon& a, const ScreenPolygon& b) {
+    return a.placement < b.placement || (a.placement == b.placement && a.local < b.local);
+}
+
+/// The sample grid of the image (or of its --crop window).
+struct Grid {
+    int ss = 1;        ///< samples per pixel along each axis
+    int w = 0, h = 0;  ///< the full image, in pixels
+    int sh = 0;        ///< its height in sample rows
+    PixelWindow win;   ///< the pixels rendered
+    int sx0 = 0, sx1 = 0, sy0 = 0;  ///< the window on the sample grid
+    int cbase = 0;                  ///< the first sample column scanned (wireframe scans a margin)
+    Grid(int width, int height, const Options& opt);
+    /// The first sample row whose centre is at or below y (the top-left fill rule), in [0, sh].
+    int row_of(double y) const;
+};
+
+struct Frame {
+    const PlacedScene& scene;
+    const UserSettings& user;
+    const Options& opt;
+    Grid grid;
+    Camera cam;
+    Lighting lighting;
+    std::vector<std::uint64_t> vertex_base;  ///< per placement: its first vertex in the arrays below
+    std::vector<std::uint64_t> plane_base;   ///< per placement: its first polygon in `planes`
+    BigArray<Projected> projected;           ///< per vertex of a copy in view (those behind the near plane unread)
+    BigArray<glm::dvec3> normals;            ///< Gouraud, Phong: unit vertex normals (zero where they cancel)
+    BigArray<Plane> planes;                  ///< Gouraud, Phong: per polygon of a copy in view
+    /// Gouraud: the intensity at each vertex, shaded for the colour and side of the first
+    /// polygon around it (`vertex_polygon`, its index in the copy's object, kNone where no
+    /// value is kept) seen from side `vertex_facing`.
+    BigArray<glm::vec3> vertex_value;
+    BigArray<std::uint32_t> vertex_polygon;
+    BigArray<std::int8_t> vertex_facing;
+    BigArray<glm::vec3> corner_values;       ///< Gouraud: the corners of polygons whose vertices' values do not serve
+    /// The drawn polygons, in scene order (with the unused slots of those culled between:
+    /// each range of the set-up writes its own).
+    BigArray<ScreenPolygon> screen;
+    BigArray<SVtx> extra;                    ///< the outlines of clipped polygons
+    /// Per band b: the polygons reaching into it, by top row, ties in scene order:
+    /// band_items[band_start[b] .. band_start[b + 1]) are indices in `screen`.
+    std::vector<std::size_t> band_start;
+    BigArray<std::uint32_t> band_items;
+
+    Frame(const PlacedScene& s, const UserSettings& u, int width, int height, const Options& o);
+
+    /// The corner `k` (in drawing order) of screen polygon `sp`: its vertex in its object.
+    std::uint32_t corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const;
+    std::uint32_t corner_count(const ScreenPolygon& sp) const;
+    /// Phong: the unit normal at corner `k`, turned toward the eye: the vertex normal, or the
+    /// polygon's where the vertex's cancel.
+    glm::dvec3 corner_normal(const ScreenPolygon& sp, std::uint32_t k) const;
+    const Plane& plane(const ScreenPolygon& sp) const { return planes[plane_base[sp.placement] + sp.local]; }
+    /// Gouraud: the intensity at corner `k`.
+    glm::vec3 corner_value(const ScreenPolygon& sp, std::uint32_t k) const {
+        return sp.corner_base != kNone ? corner_values[sp.corner_base + k]
+                                       : vertex_value[vertex_base[sp.placement] + corner_vertex(sp, k)];
+    }
+    /// Intensity at world point `p`, normal `n` (turned toward the eye), colour `c`.
+    glm::vec3 shade_point(const glm::dvec3& p, const glm::dvec3& n, const glm::vec3& c, ShadeCounts& counts) const;
+};
+
+constexpr int kBandRows = 8;  // pixel rows per band: the unit of parallel work of the scan
+
+/// Makes the frame's screen polygons, their attributes and the bands' lists (setup.cpp).
+void set_up(Frame& f, Counts& counts);
+
+/// Where one range of the set-up wrote its drawn polygons: screen[begin .. begin + count).
+struct Slots {
+    std::uint32_t begin, count;
+};
+
+/// Orders the drawn polygons by top row, ties in scene order, and makes each band's list
+/// of those reaching into it (order.cpp).
+void make_band_lists(Frame& f, const std::vector<Slots>& drawn);
+
+/// A polygon edge on the sample grid. Each quantity q at sample row centre yc is
+/// q0 + (yc - y0)·dq, evaluated from the edge's top each row rather than accumulated, so a
+/// band that starts mid-edge computes the same bits as one that started at its top.
+struct Edge {
+    int row0, row1;     ///< sample rows whose centres it crosses: [row0, row1)
+    double y0, x0, dx;  ///< top vertex; dx/dy
+    double iz0, diz;    ///< 1/depth, linear in screen space
+    glm::vec3 a0, da;   ///< attribute (screen-space linear, as the paper interpolates); float
+                        ///< is ample for an intensity or a normal and keeps edges small
+};
+
+struct Crossing {
+    double x, iz;
+    glm::vec3 a;
+};
+
+/// One worker's scratch for the bands it scans: a sample row of depth, polygon and
+/// attribute, the wireframe's last rows, a pixel row's sum, the active lists.
+struct BandScratch {
+    std::vector<double> iz;
+    std::vector<std::int32_t> id;  ///< the screen polygon seen, -1 for none
+    std::vector<glm::vec3> attr;
+    std::vector<std::int32_t> history;  ///< wireframe: the ids of the last ss rows, a ring of rows
+    std::vector<glm::vec3> sum;
+    struct Active {
+        std::uint32_t polygon;            ///< in Frame::screen
+        std::uint32_t first_edge, count;  ///< in `edges`
+    };
+    std::vector<Active> active;        ///< the active polygon list
+    std::vector<Edge> edges;           ///< the active polygons' edges (this band's)
+    std::vector<SVtx> sv;              ///< one polygon's corners while its edges are made
+    std::vector<Crossing> crossings;   ///< the active edges of one polygon on this row
+    Counts counts;
+};
+
+/// Scans band `band` into `img` (band.cpp).
+void scan_band(const Frame& f, int band, BandScratch& scratch, Image& img);
+
+}  // namespace sr::softgra

@@ -1,0 +1,72 @@
+// softgra's polygon order: the drawn polygons sorted by top row, ties in scene order (the
+// paper's sorted polygon list), as a counting sort — rows are small integers — whose ranges
+// are placed in parallel, each into its own slots; then each band's list of the polygons
+// that reach into it, in that order. Nothing here depends on the thread count.
+#include <algorithm>
+
+#include "frame.h"
+#include "sr/util/parallel.h"
+
+namespace sr::softgra {
+
+void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
+    const Grid& g = f.grid;
+    const int threads = f.opt.threads;
+    const std::size_t rows = static_cast<std::size_t>(g.sh) + 1, np = drawn.size();
+
+    // at[k · rows + r]: where range k's first polygon of top row r goes in `order`.
+    std::vector<std::uint64_t> at(np * rows, 0);
+    parallel_for(static_cast<int>(np), threads, [&](int k, int) {
+        for (std::uint32_t i = drawn[k].begin; i < drawn[k].begin + drawn[k].count; ++i)
+            ++at[k * rows + static_cast<std::size_t>(f.screen[i].top)];
+    });
+    std::uint64_t total = 0;
+    for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t k = 0; k < np; ++k) {
+            const std::uint64_t n = at[k * rows + r];
+            at[k * rows + r] = total;
+            total += n;
+        }
+    BigArray<std::uint32_t> order(total);
+    parallel_for(static_cast<int>(np), threads, [&](int k, int) {
+        for (std::uint32_t i = drawn[k].begin; i < drawn[k].begin + drawn[k].count; ++i)
+            order[at[k * rows + static_cast<std::size_t>(f.screen[i].top)]++] = i;
+    });
+    at = {};
+
+    // Bands: kBandRows pixel rows of the window each.
+    const int bands = (g.win.height() + kBandRows - 1) / kBandRows;
+    const int band_rows = kBandRows * g.ss;
+    auto each_band = [&](const ScreenPolygon& sp, auto&& fn) {
+        const int last_row = sp.bottom - 1 + (f.opt.wireframe ? g.ss : 0);
+        if (last_row < g.sy0) return;  // wholly above the window
+        const int first = std::max(0, sp.top - g.sy0) / band_rows, last = (last_row - g.sy0) / band_rows;
+        for (int b = first; b <= std::min(last, bands - 1); ++b) fn(b);
+    };
+    constexpr std::size_t kChunk = 16384;
+    const std::size_t chunks = (total + kChunk - 1) / kChunk;
+    // slot[k · bands + b]: where chunk k's first entry in band b goes.
+    std::vector<std::size_t> slot(chunks * static_cast<std::size_t>(bands), 0);
+    parallel_for(static_cast<int>(chunks), threads, [&](int k, int) {
+        for (std::size_t i = k * kChunk; i < std::min<std::size_t>(total, (k + 1) * kChunk); ++i)
+            each_band(f.screen[order[i]], [&](int b) { ++slot[k * bands + b]; });
+    });
+    f.band_start.assign(static_cast<std::size_t>(bands) + 1, 0);
+    std::size_t entries = 0;
+    for (int b = 0; b < bands; ++b) {
+        f.band_start[b] = entries;
+        for (std::size_t k = 0; k < chunks; ++k) {
+            const std::size_t m = slot[k * bands + b];
+            slot[k * bands + b] = entries;
+            entries += m;
+        }
+    }
+    f.band_start[bands] = entries;
+    f.band_items.resize(entries);
+    parallel_for(static_cast<int>(chunks), threads, [&](int k, int) {
+        for (std::size_t i = k * kChunk; i < std::min<std::size_t>(total, (k + 1) * kChunk); ++i)
+            each_band(f.screen[order[i]], [&](int b) { f.band_items[slot[k * bands + b]++] = order[i]; });
+    });
+}
+
+}  // namespace sr::softgra
