@@ -2,6 +2,8 @@
 /// softgra's frame: what the set-up (setup.cpp) makes once and the band kernel (band.cpp)
 /// reads — the polygons on the sample grid, sorted by their top row, with the shared
 /// projections and attributes of their corners, and each band's list of polygons.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -64,7 +66,9 @@ struct Grid {
     int cbase = 0;                  ///< the first sample column scanned (wireframe scans a margin)
     Grid(int width, int height, const Options& opt);
     /// The first sample row whose centre is at or below y (the top-left fill rule), in [0, sh].
-    int row_of(double y) const;
+    int row_of(double y) const {
+        return static_cast<int>(std::clamp(std::ceil(y - 0.5), 0.0, static_cast<double>(sh)));
+    }
 };
 
 struct Frame {
@@ -98,8 +102,16 @@ struct Frame {
     Frame(const PlacedScene& s, const UserSettings& u, int width, int height, const Options& o);
 
     /// The corner `k` (in drawing order) of screen polygon `sp`: its vertex in its object.
-    std::uint32_t corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const;
-    std::uint32_t corner_count(const ScreenPolygon& sp) const;
+    /// A reflection turns counter-clockwise into clockwise: the corners are taken in reverse.
+    std::uint32_t corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const {
+        const Placement& pl = scene.placements()[sp.placement];
+        const StoredObject& o = scene.objects()[pl.object];
+        return o.corners[pl.mirrored ? o.starts[sp.local + 1] - 1 - k : o.starts[sp.local] + k];
+    }
+    std::uint32_t corner_count(const ScreenPolygon& sp) const {
+        const StoredObject& o = scene.objects()[scene.placements()[sp.placement].object];
+        return o.starts[sp.local + 1] - o.starts[sp.local];
+    }
     /// Phong: the unit normal at corner `k`, turned toward the eye: the vertex normal, or the
     /// polygon's where the vertex's cancel.
     glm::dvec3 corner_normal(const ScreenPolygon& sp, std::uint32_t k) const;
@@ -154,6 +166,7 @@ struct BandScratch {
     struct Active {
         std::uint32_t polygon;            ///< in Frame::screen
         std::uint32_t first_edge, count;  ///< in `edges`
+        int bottom;                       ///< the polygon's last row + 1
     };
     std::vector<Active> active;        ///< the active polygon list
     std::vector<Edge> edges;           ///< the active polygons' edges (this band's)

@@ -30,24 +30,8 @@ Grid::Grid(int width, int height, const Options& opt)
     cbase = std::max(0, sx0 - margin);
 }
 
-int Grid::row_of(double y) const {
-    return static_cast<int>(std::clamp(std::ceil(y - 0.5), 0.0, static_cast<double>(sh)));
-}
-
 Frame::Frame(const PlacedScene& s, const UserSettings& u, int width, int height, const Options& o)
     : scene(s), user(u), opt(o), grid(width, height, o), cam(u, width, height), lighting(u) {}
-
-std::uint32_t Frame::corner_count(const ScreenPolygon& sp) const {
-    const StoredObject& o = scene.objects()[scene.placements()[sp.placement].object];
-    return o.starts[sp.local + 1] - o.starts[sp.local];
-}
-
-std::uint32_t Frame::corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const {
-    const Placement& pl = scene.placements()[sp.placement];
-    const StoredObject& o = scene.objects()[pl.object];
-    // A reflection turns counter-clockwise into clockwise: the corners are taken in reverse.
-    return o.corners[pl.mirrored ? o.starts[sp.local + 1] - 1 - k : o.starts[sp.local] + k];
-}
 
 glm::dvec3 Frame::corner_normal(const ScreenPolygon& sp, std::uint32_t k) const {
     const glm::dvec3& n = normals[vertex_base[sp.placement] + corner_vertex(sp, k)];
