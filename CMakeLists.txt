@@ -155,8 +155,7 @@ add_subdirectory(bench)
 
 add_executable(import src/cmd/import.cpp)
 target_link_libraries(import PRIVATE srtools)
-add_executable(lint src/lint/main.cpp src/lint/checks.cpp)
-target_link_libraries(lint PRIVATE srgeometry srcli)
+add_subdirectory(src/lint)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srutil, ::srfile, ::srgeometry, ::srsoftgra,

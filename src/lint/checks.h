@@ -2,7 +2,9 @@
 /// The lint checks: what renders badly, found in an object file (read through a builder
 /// that keeps the polygon statements as written) and in a user file. Each check is one
 /// small function; lint_objects() runs those of the object file, check_gloss() the user
-/// file's. docs/lint.md says what each warning means and how to fix it.
+/// file's. docs/lint.md says what each warning means and how to fix it. Defined by family:
+/// recording_library.cpp, polygon_checks.cpp, edge_checks.cpp (T-junctions, winding),
+/// placement_checks.cpp (calls), user_file_checks.cpp, lint_objects.cpp (all of it).
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 // lint: warns, as a compiler does, about what in an object file (and a user file) renders
-// badly. The checks are in checks.{h,cpp}; docs/lint.md explains each warning.
+// badly. The checks are declared in checks.h; docs/lint.md explains each warning.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
