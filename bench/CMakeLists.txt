@@ -7,7 +7,7 @@ target_link_libraries(sr-accuracy PRIVATE srsoftgra srraca srcompare CLI11::CLI1
 find_package(embree 3 CONFIG QUIET)
 if(embree_FOUND)
   add_executable(embree_rays embree_rays.cpp)
-  target_link_libraries(embree_rays PRIVATE srraca CLI11::CLI11 embree)
+  target_link_libraries(embree_rays PRIVATE srraca srapp CLI11::CLI11 embree)
   message(STATUS "bench: embree_rays (Embree ${embree_VERSION})")
 else()
   message(STATUS "bench: embree_rays off (no Embree 3)")
