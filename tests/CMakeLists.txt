@@ -1,9 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Shared helpers for tests: temporary files, running the programs, scenes from strings.
-add_library(srtestsupport STATIC support/test_support.cpp)
-target_include_directories(srtestsupport PUBLIC support)
+# The tests' support code, included as "support/NAME.h" by every suite: temporary files,
+# running the programs, scenes and errors from strings (test_support.h, input_errors.h); the
+# independent reference model (reference.h), shared scenes (scenes.h), in-process renders
+# (render.h) and image assertions (image_checks.h).
+add_library(srtestsupport STATIC
+  support/test_support.cpp
+  support/input_errors.cpp
+  support/reference.cpp
+  support/scenes.cpp
+  support/render.cpp
+  support/image_checks.cpp)
+target_include_directories(srtestsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(srtestsupport PUBLIC srsoftgra srraca srapp GTest::gtest)
 target_compile_definitions(srtestsupport PUBLIC SR_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 SR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 

@@ -1,9 +1,12 @@
 // One command-line convention for every program (docs/cli.md), and hints that say how to
 // fix a mistake. Each table row runs one program; the rows are grouped per concern so that
 // the suite starts few test processes.
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -21,6 +24,26 @@ struct Files {
     std::string scene = dir.write("scene.obj", kScene), user = dir.write("user.txt", kUser);
     std::string both() const { return scene + " " + user; }
 };
+
+/// A command line that must be refused as a usage error: `program` on the scratch files
+/// (writing x.png) with `args` added, and the message it must give.
+struct UsageCase {
+    const char* program;
+    std::string args, message;
+};
+
+/// Runs each case and checks it is refused before any work: status 2, stderr's first line
+/// `PROGRAM: error: MESSAGE (see PROGRAM --help)`, nothing on standard output.
+void expect_usage_errors(const Files& f, const std::vector<UsageCase>& cases) {
+    const std::string out = " -o " + f.dir.file("x.png");
+    for (const UsageCase& c : cases) {
+        SCOPED_TRACE(c.args);
+        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(first_line(r.err), std::string(c.program) + ": error: " + c.message + " (see " + c.program + " --help)");
+        EXPECT_TRUE(r.out.empty());
+    }
+}
 
 TEST(EveryProgram, VersionHelpAndUnknownOptions) {
     for (const char* p : kPrograms) {
@@ -60,60 +83,40 @@ TEST(EveryProgram, MisspelledOptionsAreNamed) {
 // Enumerations take their names only, and say which they are.
 TEST(EveryProgram, EnumeratedOptions) {
     Files f;
-    const std::string out = " -o " + f.dir.file("x.png");
-    struct Case {
-        const char* program;
-        std::string args, message;
-    };
-    for (const Case& c :
-         {Case{"softgra", "--shading phon", "--shading: expected flat, gouraud or phong, found 'phon' (did you mean 'phong'?)"},
-          Case{"softgra", "--shading 2", "--shading: expected flat, gouraud or phong, found '2'"},
-          Case{"raca", "--aa 1", "--aa: expected none, corners, adaptive or grid, found '1'"},
-          Case{"raca", "--normals smooth", "--normals: expected plane or interpolated, found 'smooth'"},
-          Case{"raca", "--accel 0", "--accel: expected spheres or bvh, found '0'"},
-          Case{"compare-renderers", "--raca-aa grids", "--raca-aa: expected none, corners, adaptive or grid, found "
-                                                       "'grids' (did you mean 'grid'?)"}}) {
-        SCOPED_TRACE(c.args);
-        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
-        EXPECT_EQ(r.status, 2);
-        EXPECT_EQ(first_line(r.err), std::string(c.program) + ": error: " + c.message + " (see " + c.program + " --help)");
-    }
+    expect_usage_errors(
+        f, {{"softgra", "--shading phon", "--shading: expected flat, gouraud or phong, found 'phon' (did you mean 'phong'?)"},
+            {"softgra", "--shading 2", "--shading: expected flat, gouraud or phong, found '2'"},
+            {"raca", "--aa 1", "--aa: expected none, corners, adaptive or grid, found '1'"},
+            {"raca", "--normals smooth", "--normals: expected plane or interpolated, found 'smooth'"},
+            {"raca", "--accel 0", "--accel: expected spheres or bvh, found '0'"},
+            {"compare-renderers", "--raca-aa grids", "--raca-aa: expected none, corners, adaptive or grid, found "
+                                                     "'grids' (did you mean 'grid'?)"}});
     // Any case of a name is that name.
-    EXPECT_EQ(srtest::run_program("softgra", f.both() + out + " --shading PHONG").status, 0);
+    EXPECT_EQ(srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --shading PHONG").status, 0);
 }
 
 // Numbers are decimal, finite and in range; the range is said in a few words.
 TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
     Files f;
-    const std::string out = " -o " + f.dir.file("x.png");
-    struct Case {
-        const char* program;
-        std::string args, message;
-    };
-    for (const Case& c : {Case{"softgra", "--gamma nan", "--gamma: expected a decimal number, found 'nan'"},
-                          Case{"softgra", "--gamma inf", "--gamma: expected a decimal number, found 'inf'"},
-                          Case{"softgra", "--gamma 0x10", "--gamma: expected a decimal number, found '0x10'"},
-                          Case{"softgra", "--gamma 0", "--gamma: expected a number in (0, 100], found 0"},
-                          Case{"raca", "--aa-threshold nan", "--aa-threshold: expected a decimal number, found 'nan'"},
-                          Case{"raca", "--aa-threshold 2", "--aa-threshold: expected a number in [0, 1], found 2"},
-                          Case{"raca", "--aa-depth 9", "--aa-depth: expected a whole number in [1, 8], found 9"},
-                          Case{"softgra", "--threads -1", "--threads: expected a whole number in [0, 1024], found '-1'"},
-                          Case{"softgra", "--threads 0x2", "--threads: expected a whole number in [0, 1024], found '0x2'"},
-                          Case{"softgra", "--threads 1e3", "--threads: expected a whole number in [0, 1024], found '1e3'"},
-                          Case{"softgra", "--size -5 10", "--size: expected a whole number in [1, 1048576], found '-5'"},
-                          Case{"softgra", "--max-polygons -1",
-                               "--max-polygons: expected a whole number >= 0, found '-1'"},
-                          Case{"compare-renderers", "--size 0 0", "--size: expected a whole number in [1, 65536], found 0"},
-                          Case{"compare-renderers", "--size -5 10",
-                               "--size: expected a whole number in [1, 65536], found '-5'"},
-                          Case{"compare-renderers", "--threads -1",
-                               "--threads: expected a whole number in [0, 1024], found '-1'"}}) {
-        SCOPED_TRACE(c.args);
-        const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
-        EXPECT_EQ(r.status, 2);
-        EXPECT_EQ(first_line(r.err), std::string(c.program) + ": error: " + c.message + " (see " + c.program + " --help)");
-        EXPECT_TRUE(r.out.empty());
-    }
+    expect_usage_errors(
+        f, {{"softgra", "--gamma nan", "--gamma: expected a decimal number, found 'nan'"},
+            {"softgra", "--gamma inf", "--gamma: expected a decimal number, found 'inf'"},
+            {"softgra", "--gamma 0x10", "--gamma: expected a decimal number, found '0x10'"},
+            {"softgra", "--gamma 0", "--gamma: expected a number in (0, 100], found 0"},
+            {"raca", "--aa-threshold nan", "--aa-threshold: expected a decimal number, found 'nan'"},
+            {"raca", "--aa-threshold 2", "--aa-threshold: expected a number in [0, 1], found 2"},
+            {"raca", "--aa-depth 9", "--aa-depth: expected a whole number in [1, 8], found 9"},
+            {"softgra", "--threads -1", "--threads: expected a whole number in [0, 1024], found '-1'"},
+            {"softgra", "--threads 0x2", "--threads: expected a whole number in [0, 1024], found '0x2'"},
+            {"softgra", "--threads 1e3", "--threads: expected a whole number in [0, 1024], found '1e3'"},
+            {"softgra", "--size -5 10", "--size: expected a whole number in [1, 1048576], found '-5'"},
+            {"softgra", "--max-polygons -1",
+             "--max-polygons: expected a whole number >= 0, found '-1'"},
+            {"compare-renderers", "--size 0 0", "--size: expected a whole number in [1, 65536], found 0"},
+            {"compare-renderers", "--size -5 10",
+             "--size: expected a whole number in [1, 65536], found '-5'"},
+            {"compare-renderers", "--threads -1",
+             "--threads: expected a whole number in [0, 1024], found '-1'"}});
     EXPECT_FALSE(srtest::file_exists(f.dir.file("x.png")));
 }
 

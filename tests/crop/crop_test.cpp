@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 

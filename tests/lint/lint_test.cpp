@@ -9,7 +9,7 @@
 #include "checks.h"
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -32,10 +32,11 @@ Linted lint(const srtest::TempDir& dir, const std::string& obj_text, const std::
             const std::string& options = "") {
     Linted r;
     r.obj = dir.write("scene.obj", obj_text);
-    std::string args = "'" + r.obj + "'";
+    std::string args = srtest::shell_quote(r.obj);
     if (!user_text.empty()) {
         r.user = dir.write("user.txt", user_text);
-        args += " '" + r.user + "'";
+        args += ' ';
+        args += srtest::shell_quote(r.user);
     }
     srtest::RunResult run = srtest::run_program("lint", args + " " + options);
     r.status = run.status;
@@ -50,6 +51,18 @@ std::string at(const std::string& file, int line, int column) {
 
 std::string note_at(const std::string& file, int line, int column) {
     return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": note: ";
+}
+
+/// Lints `obj_text` (and `user_text`, when given) and checks that it gives exactly one
+/// warning, `what` at LINE:COL of the object file (of the user file, when given), and exit
+/// status 0.
+void expect_only_warning(const std::string& obj_text, int line, int column, const std::string& what,
+                         const std::string& user_text = "") {
+    srtest::TempDir dir;
+    const Linted r = lint(dir, obj_text, user_text);
+    EXPECT_EQ(r.status, 0);
+    ASSERT_EQ(r.lines.size(), 1u) << r.err;
+    EXPECT_EQ(r.lines[0], at(user_text.empty() ? r.obj : r.user, line, column) + what);
 }
 
 const char* const kUser = "eye 0 0 5\nlook 0 0 0\n";
@@ -70,8 +83,7 @@ defend;
 }  // namespace
 
 TEST(Lint, NonPlanarPolygon) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define warp
+    expect_only_warning(R"(define warp
   V1 0 0 0;
   V2 1 0 0;
   V3 1 1 0;
@@ -79,11 +91,9 @@ TEST(Lint, NonPlanarPolygon) {
   V5 0 1 0;
   P white V1 V2 V3 V4 V5;
 defend;
-)");
-    EXPECT_EQ(r.status, 0);
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 7, 3) + "polygon 1 of 'warp' is not planar: vertex 'V4' lies 0.048 from its "
-                                            "plane (0.0266 of its size)");
+)",
+                        7, 3, "polygon 1 of 'warp' is not planar: vertex 'V4' lies 0.048 from its "
+                        "plane (0.0266 of its size)");
 }
 
 TEST(Lint, SlightlyNonPlanarWithinToleranceAtAnyScale) {
@@ -103,62 +113,53 @@ TEST(Lint, SlightlyNonPlanarWithinToleranceAtAnyScale) {
 }
 
 TEST(Lint, ConcavePolygon) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define ell
+    expect_only_warning(R"(define ell
   V1 0 0 0; V2 2 0 0; V3 2 1 0; V4 1 1 0; V5 1 2 0; V6 0 2 0;
   P white V1 V2 V3 V4 V5 V6;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 3, 3) + "polygon 1 of 'ell' is concave at vertex 'V4'");
+)",
+                        3, 3, "polygon 1 of 'ell' is concave at vertex 'V4'");
 }
 
 TEST(Lint, SelfCrossingPolygon) {
-    srtest::TempDir dir;  // a pentagram: every corner turns left, but the outline winds twice
-    Linted r = lint(dir, R"(define star
+    // a pentagram: every corner turns left, but the outline winds twice
+    expect_only_warning(R"(define star
   V1 1 0 0; V2 0.309017 0.951057 0; V3 -0.809017 0.587785 0; V4 -0.809017 -0.587785 0; V5 0.309017 -0.951057 0;
   P white V1 V3 V5 V2 V4;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 3, 3) + "polygon 1 of 'star' crosses itself (its outline winds 2 times)");
+)",
+                        3, 3, "polygon 1 of 'star' crosses itself (its outline winds 2 times)");
 }
 
 TEST(Lint, ZeroAreaPolygon) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define flat
+    expect_only_warning(R"(define flat
   V1 0 0 0; V2 1 1 1; V3 2 2 2; V4 0 1 0;
   P white V1 V2 V3;
   P white V1 V2 V4;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 3, 3) + "polygon 1 of 'flat' has zero area and draws nothing");
+)",
+                        3, 3, "polygon 1 of 'flat' has zero area and draws nothing");
 }
 
 TEST(Lint, SliverPolygon) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define thin
+    // area / longest² = 0.0005 warns; 0.005 does not.
+    expect_only_warning(R"(define thin
   V1 0 0 0; V2 1 0 0; V3 0.5 0.001 0;
   V4 0 1 0; V5 1 1 0; V6 0.5 1.01 0;
   P white V1 V2 V3;
   P white V4 V5 V6;
 defend;
-)");
-    // area / longest² = 0.0005 warns; 0.005 does not.
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 4, 3) + "polygon 1 of 'thin' is a sliver (area / longest edge^2 = 0.0005 < 0.001)");
+)",
+                        4, 3, "polygon 1 of 'thin' is a sliver (area / longest edge^2 = 0.0005 < 0.001)");
 }
 
 TEST(Lint, RepeatedVertexConsecutive) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define rep
+    expect_only_warning(R"(define rep
   V1 0 0 0; V2 1 0 0; V3 1 1 0; V4 0 1 0;
   P white V1 V2 V2 V3 V4;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 3, 3) + "repeated vertex in polygon 1 of 'rep': 'V2' (2 times)");
+)",
+                        3, 3, "repeated vertex in polygon 1 of 'rep': 'V2' (2 times)");
 }
 
 TEST(Lint, RepeatedVerticesNotConsecutive) {
@@ -181,17 +182,16 @@ TEST(Lint, RepeatsLeavingTwoVerticesHaveZeroArea) {
 }
 
 TEST(Lint, TJunction) {
-    srtest::TempDir dir;  // V7 splits the right squares' shared side, but not the left square's edge V2-V3
-    Linted r = lint(dir, R"(define tee
+    // V7 splits the right squares' shared side, but not the left square's edge V2-V3
+    expect_only_warning(R"(define tee
   V1 0 0 0; V2 1 0 0; V3 1 2 0; V4 0 2 0;
   V5 2 0 0; V6 2 1 0; V7 1 1 0; V8 2 2 0;
   P white V1 V2 V3 V4;
   P white V2 V5 V6 V7;
   P white V7 V6 V8 V3;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 4, 3) + "T-junction: vertex 'V7' lies inside edge V2-V3 of polygon 1 of 'tee'");
+)",
+                        4, 3, "T-junction: vertex 'V7' lies inside edge V2-V3 of polygon 1 of 'tee'");
 }
 
 TEST(Lint, TJunctionOnALongEdgeAmongManySmallPolygons) {
@@ -213,16 +213,14 @@ TEST(Lint, TJunctionOnALongEdgeAmongManySmallPolygons) {
 }
 
 TEST(Lint, InconsistentWinding) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, R"(define pair
+    expect_only_warning(R"(define pair
   V1 0 0 0; V2 1 0 0; V3 1 1 0; V4 0 1 0; V5 2 0 0; V6 2 1 0;
   P white V1 V2 V3 V4;
   P white V3 V6 V5 V2;
 defend;
-)");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.obj, 4, 3) + "polygon 2 of 'pair' runs edge V2->V3 the same way as polygon 1 (3:3): "
-                                            "neighbours wound inconsistently");
+)",
+                        4, 3, "polygon 2 of 'pair' runs edge V2->V3 the same way as polygon 1 (3:3): "
+                        "neighbours wound inconsistently");
 }
 
 TEST(Lint, MirroredCall) {
@@ -282,19 +280,18 @@ defend;
 }
 
 TEST(Lint, GlossZero) {
-    srtest::TempDir dir;
-    Linted r = lint(dir, kCube, std::string(kUser) + "ks 0.5\ngloss 0\n");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.user, 4, 1) + "gloss 0: the specular term is ks wherever R.V > 0, a flat brightening "
-                                             "of half of each lit surface instead of a highlight");
+    expect_only_warning(kCube, 4, 1,
+                        "gloss 0: the specular term is ks wherever R.V > 0, a flat brightening of half of each lit "
+                        "surface instead of a highlight",
+                        std::string(kUser) + "ks 0.5\ngloss 0\n");
 }
 
 TEST(Lint, GlossAboveTenThousand) {
+    expect_only_warning(kCube, 3, 3,
+                        "gloss 20000 is above 10^4: the highlight is a spot 0.954 degrees wide at half height, "
+                        "easily missed between vertices and samples",
+                        std::string(kUser) + "  gloss 20000 // a mirror?\n");
     srtest::TempDir dir;
-    Linted r = lint(dir, kCube, std::string(kUser) + "  gloss 20000 // a mirror?\n");
-    ASSERT_EQ(r.lines.size(), 1u) << r.err;
-    EXPECT_EQ(r.lines[0], at(r.user, 3, 3) + "gloss 20000 is above 10^4: the highlight is a spot 0.954 degrees wide "
-                                             "at half height, easily missed between vertices and samples");
     EXPECT_TRUE(lint(dir, kCube, std::string(kUser) + "gloss 10000\n").lines.empty());
     EXPECT_TRUE(lint(dir, kCube, std::string(kUser) + "gloss 0.5\n").lines.empty());
 }
@@ -314,7 +311,7 @@ TEST(Lint, MeshFilesAreCheckedToo) {
     if (!sr::mesh_import_available()) GTEST_SKIP() << "built without Assimp";
     srtest::TempDir dir;
     std::string mesh = dir.write("warp.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0.1\nv 0 1 0\nf 1 2 3 4 5\n");
-    srtest::RunResult run = srtest::run_program("lint", "'" + mesh + "'");
+    srtest::RunResult run = srtest::run_program("lint", srtest::shell_quote(mesh));
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(run.out, at(mesh, 1, 1) + "polygon 1 of 'warp' is not planar: vertex 'V4' lies 0.048 from its "
                                         "plane (0.0266 of its size)\n");
@@ -391,7 +388,7 @@ TEST(Lint, BadUserFileIsAnError) {
 
 TEST(Lint, MissingFileIsAnError) {
     srtest::TempDir dir;
-    srtest::RunResult run = srtest::run_program("lint", "'" + dir.file("none.obj") + "'");
+    srtest::RunResult run = srtest::run_program("lint", srtest::shell_quote(dir.file("none.obj")));
     EXPECT_EQ(run.status, 2);
     EXPECT_EQ(run.err.substr(0, run.err.find('\n')), dir.file("none.obj") + ":1:1: error: cannot open file: No such file or directory");
 }

@@ -11,7 +11,7 @@
 #include "sr/file/read_objects.h"
 #include "sr/file/mesh_import.h"
 #include "sr/softgra/scanline.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 

@@ -1,4 +1,3 @@
 # raca: pixel values against the model and shadow rule computed in the tests
-# (../softgra/reference.h), antialiasing, ray numerics, and the cross-check with softgra.
+# (support/reference.h), antialiasing, ray numerics, and the cross-check with softgra.
 sr_test(raca_tests shading_test.cpp antialias_test.cpp numerics_test.cpp)
-target_include_directories(raca_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../softgra)

@@ -4,7 +4,8 @@
 
 #include <functional>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
 
 namespace {
 
@@ -65,14 +66,9 @@ Mesh aa_scene() {
 }
 
 Params aa_view() {
-    Params s;
-    s.eye = {0.1, 0.2, 4};
-    s.look = {0, 0, 0};
-    s.lights = {{{2, 2, 4}, 0.7}};
-    s.ks = 0.1;
-    s.gloss = 4;
-    s.background = rgb(10, 20, 30);
-    return s;
+    return {.eye = {0.1, 0.2, 4}, .look = {0, 0, 0},
+            .lights = {{{2, 2, 4}, 0.7}},
+            .ks = 0.1, .gloss = 4, .background = rgb(10, 20, 30)};
 }
 
 TEST(RacaAntialias, CornersIsTheMeanOfTheFourCornerRays) {
@@ -104,19 +100,11 @@ TEST(RacaAntialias, NoneIsThePixelCentre) {
     const Mesh m = aa_scene();
     const Params s = aa_view();
     const int w = 40, h = 30;
-    const View v(s, w, h);
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None), &c);
     EXPECT_EQ(c.primary_rays, std::uint64_t(w) * h);
     EXPECT_EQ(c.pixels_subdivided, 0u);
-    int n = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
-            ++n;
-            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, true)), 1e-5);
-        }
-    EXPECT_GT(n, w * h * 9 / 10);
+    EXPECT_GT(compare_centres(img, m, s, true, 1e-5).checked, w * h * 9 / 10);
 }
 
 TEST(RacaAntialias, AdaptiveMatchesTheReferenceSubdivisionAtDepthOneAndTwo) {

@@ -5,15 +5,15 @@
 
 #include <iostream>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
 using namespace ref;
 using sr::raca::Accel;
 using sr::raca::Antialias;
-
-const Color kRed = rgb(255, 0, 0), kGreen = rgb(0, 255, 0), kBlue = rgb(0, 0, 255);
 
 /// A small square high up, far outside the view and away from every light path: it makes
 /// a flat scene non-convex, so raca casts its shadow rays (a convex scene needs none).
@@ -44,39 +44,11 @@ Mesh acne_floor(bool with_box) {
 }
 
 Params grazing_view() {
-    Params s;
-    s.eye = {0.5, 3.5, 5};
-    s.look = {0, 0, 0};
-    s.fov = 55;
     // The floor's plane is y = -0.12 x + 0.07 z: light 1 is 1.6 above it 40 away (2.3°),
     // light 2 1.2 above it 6 away (12°).
-    s.lights = {{{-40, 1.6 + 40 * 0.12, 0}, 0.8}, {{3, 1.2, 5}, 0.4, rgb(255, 230, 200)}};
-    s.ambient = 0.1;
-    s.kd = 0.7;
-    s.ks = 0.2;
-    s.gloss = 8;
-    s.shadow = 0.35;
-    s.background = rgb(0, 0, 40);
-    return s;
-}
-
-int check_centres(const sr::Image& img, const Mesh& m, const Params& s, bool shadows, double tol, int* wrong = nullptr) {
-    const View v(s, img.width, img.height);
-    int n = 0, bad = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, shadows)) continue;
-            ++n;
-            const dvec3 want = ray_sample(m, s, v, x + 0.5, y + 0.5, shadows);
-            if (max_channel_diff(px(img, x, y), want) > tol) {
-                if (++bad <= 10)
-                    ADD_FAILURE() << "pixel " << x << "," << y << " got " << img.at(x, y).r << " " << img.at(x, y).g
-                                  << " " << img.at(x, y).b << " want " << want.r << " " << want.g << " " << want.b;
-            }
-        }
-    if (wrong) *wrong = bad;
-    EXPECT_EQ(bad, 0);
-    return n;
+    return {.eye = {0.5, 3.5, 5}, .look = {0, 0, 0}, .fov = 55,
+            .lights = {{{-40, 1.6 + 40 * 0.12, 0}, 0.8}, {{3, 1.2, 5}, 0.4, rgb(255, 230, 200)}},
+            .ambient = 0.1, .kd = 0.7, .ks = 0.2, .gloss = 8, .shadow = 0.35, .background = rgb(0, 0, 40)};
 }
 
 TEST(RacaNumerics, NoShadowAcneUnderAGrazingLight) {
@@ -92,11 +64,11 @@ TEST(RacaNumerics, NoShadowAcneUnderAGrazingLight) {
     EXPECT_FALSE(c.convex_scene);
     EXPECT_GT(c.shadow_rays, 2000u);
     EXPECT_EQ(c.shadow_rays_blocked, 0u) << "speckles: shadow rays blocked by the floor itself";
-    EXPECT_GT(check_centres(img, bare, s, true, 1e-5), 2000);
+    EXPECT_GT(compare_centres(img, bare, s, true, 1e-5).checked, 2000);
     // With a box: exactly the geometric shadows.
     const Mesh boxed = acne_floor(true);
     const sr::Image img2 = raca(boxed, s, w, h, raca_opts(Antialias::None));
-    EXPECT_GT(check_centres(img2, boxed, s, true, 1e-5), 2000);
+    EXPECT_GT(compare_centres(img2, boxed, s, true, 1e-5).checked, 2000);
     dump("raca_grazing", img2);
     {
         // The box's long shadow under the grazing light covers many floor pixels.
@@ -157,7 +129,7 @@ TEST(RacaNumerics, NoShadowAcneOnCoplanarDecals) {
         EXPECT_FALSE(c.convex_scene);
         EXPECT_GT(c.shadow_rays, 3000u);
         EXPECT_EQ(c.shadow_rays_blocked, 0u) << "moved by " << t.x << " scaled " << k;
-        check_centres(img, m, s, true, 1e-4);
+        compare_centres(img, m, s, true, 1e-4);
         if (t.x == 0 && k == 1) dump("raca_decals", img);
     }
 }
@@ -175,7 +147,7 @@ TEST(RacaNumerics, GrazingPrimaryRays) {
     for (Antialias aa : {Antialias::None, Antialias::Adaptive}) {
         const sr::Image img = raca(m, s, w, h, raca_opts(aa));
         EXPECT_EQ(bad_pixels(img), 0);
-        if (aa == Antialias::None) check_centres(img, m, s, true, 1e-5);
+        if (aa == Antialias::None) compare_centres(img, m, s, true, 1e-5);
         // Every pixel below the horizon row is floor.
         for (int y = h / 2 + 1; y < h; ++y)
             for (int x = 0; x < w; ++x) ASSERT_NE(img.at(x, y), glm::vec3(0.0f)) << x << "," << y;
@@ -336,42 +308,22 @@ TEST(RacaNumerics, CoplanarOverlapGoesToTheLowerSceneIndex) {
     // Two overlapping squares in one slanted plane (their hit distances differ only by
     // rounding): the polygon earlier in the scene wins, in either order, with either culling
     // structure, also far from the origin — softgra's rule, so the renderers agree.
-    const dvec3 n = glm::normalize(dvec3(0.3, 0.4, 0.866));
-    const dvec3 e1 = glm::normalize(glm::cross(dvec3(0, 1, 0), n)), e2 = glm::cross(n, e1);
-    auto square = [&](double a0, double b0, double a1, double b1) {
-        return std::vector<dvec3>{a0 * e1 + b0 * e2, a1 * e1 + b0 * e2, a1 * e1 + b1 * e2, a0 * e1 + b1 * e2};
-    };
-    Params s;
-    s.eye = {0.2, 0.3, 4};
-    s.lights = {{{1, 1, 3}, 0.5}};
-    s.ambient = 0.3;
-    s.kd = 0.5;
-    s.ks = 0;
+    const Params s = coplanar_pair_view();
     const int w = 48, h = 40;
-    const View v(s, w, h);
-    for (int order = 0; order < 2; ++order) {
-        Mesh m;
-        const auto a = square(-1, -1, 0.4, 0.4), b = square(-0.4, -0.4, 1, 1);
-        m.poly(order ? kGreen : kRed, order ? b : a);
-        m.poly(order ? kRed : kGreen, order ? a : b);
+    for (bool swapped : {false, true}) {
+        const CoplanarPair pair = coplanar_pair(swapped);
+        const Mesh& m = pair.mesh;
         for (Accel accel : {Accel::Spheres, Accel::Bvh})
             for (dvec3 t : {dvec3(0), dvec3(1e5, 1e5, -1e5)}) {
                 const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None, true, 1, accel), nullptr, t);
                 const sr::Image soft = softgra(m, s, w, h, soft_opts(sr::softgra::Shading::Phong), nullptr, t);
                 int overlap = 0;
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x) {
-                        if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-                        const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-                        if (hit.poly < 0) continue;
-                        const dvec2 q(glm::dot(hit.point, e1), glm::dot(hit.point, e2));
-                        if (q.x < -0.4 || q.x > 0.4 || q.y < -0.4 || q.y > 0.4) continue;
-                        ++overlap;
-                        const glm::vec3 p = img.at(x, y);
-                        const bool first_wins = order == 0 ? p.r > 0 && p.g == 0 : p.g > 0 && p.r == 0;
-                        EXPECT_TRUE(first_wins) << x << "," << y;
-                        EXPECT_LE(max_channel_diff(px(img, x, y), px(soft, x, y)), 1e-5) << x << "," << y;
-                    }
+                for_each_stable_centre(m, s, w, h, false, [&](int x, int y, const Hit& hit) {
+                    if (hit.poly < 0 || !pair.in_overlap(hit.point)) return;
+                    ++overlap;
+                    EXPECT_TRUE(pair.first_wins(img.at(x, y))) << x << "," << y;
+                    EXPECT_LE(max_channel_diff(px(img, x, y), px(soft, x, y)), 1e-5) << x << "," << y;
+                });
                 EXPECT_GT(overlap, 50);
             }
     }

@@ -2,7 +2,9 @@
 // polygons, two lights, shadow factors, background, --no-shadows, and the shadow-ray counts.
 #include <gtest/gtest.h>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -11,44 +13,13 @@ using sr::raca::Antialias;
 
 constexpr double kTol = 1e-5;
 
-/// Compares every pixel whose ray-cast outcome is clear (see ref::stable) with the reference
-/// at its centre; returns how many were compared.
-int check_centres(const sr::Image& img, const Mesh& m, const Params& s, bool shadows, double tol = kTol) {
-    const View v(s, img.width, img.height);
-    int n = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, shadows)) continue;
-            ++n;
-            const dvec3 want = ray_sample(m, s, v, x + 0.5, y + 0.5, shadows);
-            EXPECT_LE(max_channel_diff(px(img, x, y), want), tol)
-                << "pixel " << x << "," << y << " got " << img.at(x, y).r << " " << img.at(x, y).g << " "
-                << img.at(x, y).b << " want " << want.r << " " << want.g << " " << want.b;
-        }
-    return n;
-}
-
 /// A floor with a square hovering over it, two lights: the shadow scene.
-Mesh shadow_scene() {
-    Mesh m;
-    m.rect_y(rgb(200, 200, 200), -3, -3, 3, 3, 0);
-    m.rect_y(rgb(60, 120, 230), -0.6, -0.5, 0.5, 0.6, 1);
-    return m;
-}
+Mesh shadow_scene() { return floor_and_square(rgb(60, 120, 230), -0.6, -0.5, 0.5, 0.6); }
 
 Params shadow_view() {
-    Params s;
-    s.eye = {0.5, 5, 6};
-    s.look = {0, 0, 0};
-    s.fov = 50;
-    s.lights = {{{0.2, 4, -0.1}, 0.6}, {{4, 3, 3}, 0.5, rgb(255, 200, 150)}};
-    s.ambient = 0.12;
-    s.kd = 0.6;
-    s.ks = 0.25;
-    s.gloss = 12;
-    s.shadow = 0.3;
-    s.background = rgb(30, 10, 50);
-    return s;
+    return {.eye = {0.5, 5, 6}, .look = {0, 0, 0}, .fov = 50,
+            .lights = {{{0.2, 4, -0.1}, 0.6}, {{4, 3, 3}, 0.5, rgb(255, 200, 150)}},
+            .ambient = 0.12, .kd = 0.6, .ks = 0.25, .gloss = 12, .shadow = 0.3, .background = rgb(30, 10, 50)};
 }
 
 TEST(RacaShading, LitTiltedSquareAtPixelCentres) {
@@ -60,7 +31,7 @@ TEST(RacaShading, LitTiltedSquareAtPixelCentres) {
     s.ks = 0.4;
     s.background = rgb(20, 40, 60);
     const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None));
-    EXPECT_GT(check_centres(img, m, s, true), 1500);
+    EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 1500);
     EXPECT_EQ(img.at(0, 0), glm::vec3(s.background.value));
 }
 
@@ -69,7 +40,7 @@ TEST(RacaShading, TwoLightsAndAShadowAtPixelCentres) {
     const Params s = shadow_view();
     const int w = 64, h = 48;
     const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None));
-    EXPECT_GT(check_centres(img, m, s, true), 2000);
+    EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 2000);
     dump("raca_shadow", img);
 
     // By hand at the floor point under the square's middle: in the first light's shadow only,
@@ -101,7 +72,7 @@ TEST(RacaShading, NoShadowsLightsEveryPointFully) {
     const Params s = shadow_view();
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None, false), &c);
-    EXPECT_GT(check_centres(img, m, s, false), 2000);
+    EXPECT_GT(compare_centres(img, m, s, false, kTol).checked, 2000);
     EXPECT_EQ(c.shadow_rays, 0u);
     EXPECT_EQ(c.shadow_rays_blocked, 0u);
 }
@@ -111,7 +82,7 @@ TEST(RacaShading, ShadowFactorZeroLeavesOnlyTheOtherLight) {
     Params s = shadow_view();
     s.shadow = 0;
     const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None));
-    EXPECT_GT(check_centres(img, m, s, true), 2000);
+    EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 2000);
     // Where only light 1 reaches and it is blocked, the floor is ambient plus light 2's terms.
     Params only2 = s;
     only2.lights = {s.lights[1]};
@@ -125,17 +96,13 @@ TEST(RacaShading, ShadowFactorZeroLeavesOnlyTheOtherLight) {
 TEST(RacaShading, EyeInsideAClosedCube) {
     // The eye (and the light) inside the root bounding sphere and inside a closed cube of six
     // separately defined squares: every pixel is a wall, lit from inside (no shadows fall).
-    const Mesh m = cube({0, 0, 0}, 1, rgb(220, 80, 60), rgb(80, 200, 90), rgb(90, 110, 230));
-    Params s;
-    s.eye = {0.2, 0.1, 0.3};
-    s.look = {0.5, 0.2, -1};
-    s.fov = 100;
-    s.lights = {{{-0.3, 0.5, 0.2}, 0.8}};
+    const Mesh m = closed_cube();
+    const Params s = inside_closed_cube_view();
     for (auto accel : {sr::raca::Accel::Spheres, sr::raca::Accel::Bvh}) {
         sr::raca::Counts c;
         const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None, true, 1, accel), &c);
         for (const glm::vec3& p : img.pixels) ASSERT_NE(p, glm::vec3(s.background.value));
-        EXPECT_GT(check_centres(img, m, s, true), 64 * 48 * 9 / 10);
+        EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 64 * 48 * 9 / 10);
         EXPECT_EQ(c.shadow_rays_blocked, 0u);
         if (accel == sr::raca::Accel::Bvh) dump("raca_inside_cube", img);
     }
@@ -178,7 +145,7 @@ TEST(RacaStats, ShadowRaysOnlyWhereTheLightCanContribute) {
 TEST(RacaStats, ConvexSceneSeenFromOutsideNeedsNoShadowRays) {
     // A closed cube seen from outside cannot shadow itself: no shadow ray, same pixels as
     // with shadows computed. Seen from inside, shadow rays are cast (and find nothing).
-    const Mesh m = cube({0, 0, 0}, 1, rgb(220, 80, 60), rgb(80, 200, 90), rgb(90, 110, 230));
+    const Mesh m = closed_cube();
     Params s;
     s.eye = {2.5, 2, 4};
     s.lights = {{{3, 4, 2}, 0.7}, {{-4, 1, 3}, 0.4}};
@@ -186,7 +153,7 @@ TEST(RacaStats, ConvexSceneSeenFromOutsideNeedsNoShadowRays) {
     const sr::Image img = raca(m, s, 40, 30, raca_opts(Antialias::None), &c);
     EXPECT_TRUE(c.convex_scene);
     EXPECT_EQ(c.shadow_rays, 0u);
-    EXPECT_GT(check_centres(img, m, s, true), 300);
+    EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 300);
     s.eye = {0.2, 0.1, 0.3};
     s.look = {0.5, 0.2, -1};
     s.lights = {{{-0.3, 0.5, 0.2}, 0.8}};
@@ -194,7 +161,7 @@ TEST(RacaStats, ConvexSceneSeenFromOutsideNeedsNoShadowRays) {
     const sr::Image in = raca(m, s, 40, 30, raca_opts(Antialias::None), &inside);
     EXPECT_GT(inside.shadow_rays, 1000u);
     EXPECT_EQ(inside.shadow_rays_blocked, 0u);
-    EXPECT_GT(check_centres(in, m, s, true), 1000);
+    EXPECT_GT(compare_centres(in, m, s, true, kTol).checked, 1000);
 }
 
 TEST(RacaStats, CommandLineStatsReportShadowRays) {

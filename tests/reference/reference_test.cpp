@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -38,7 +38,8 @@ TEST(Reference, RendersAsRecorded) {
         const srtest::RunResult r = srtest::run_program(
             renderer, folder + "/scene.obj " + folder + "/user.txt -o " + dir.file("x.ppm") + " --size 160 120 --threads 2 --quiet --stats" + options);
         ASSERT_EQ(r.status, 0) << line << "\n" << r.err;
-        EXPECT_EQ("\n" + field("\n" + r.out, "hash.image"), "\n" + want) << line;
+        const std::string got = field("\n" + r.out, "hash.image");
+        EXPECT_EQ("\n" + got, "\n" + want) << line;  // each hash on a line of its own
         ++checked;
     }
     EXPECT_GE(checked, 29);

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "sr/file/mesh_import.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 

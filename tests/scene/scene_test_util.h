@@ -8,13 +8,14 @@
 
 #include <gtest/gtest.h>
 
-#include "sr/util/error.h"
-#include "sr/geometry/flatten.h"
 #include "sr/file/library.h"
 #include "sr/file/parser.h"
-#include "sr/geometry/scene.h"
 #include "sr/file/user_file.h"
-#include "test_support.h"
+#include "sr/geometry/flatten.h"
+#include "sr/geometry/scene.h"
+#include "sr/util/error.h"
+#include "support/input_errors.h"
+#include "support/test_support.h"
 
 namespace scenetest {
 
@@ -24,39 +25,10 @@ inline const char* const kGoodUser = "eye 0 0 10\nlook 0 0 0\nsize 8 6\nlight 5 
 inline const char* const kGoodObject =
     "define tri\n  V1 -1 -1 0;\n  V2 1 -1 0;\n  V3 0 1 0;\n  P white V1 V2 V3;\ndefend;\n";
 
-/// The headline of the InputError that parsing + flattening `text` (named test.obj) throws,
-/// or "no error" when it parses.
-inline std::string object_error(const std::string& text, sr::Limits limits = {}) {
-    try {
-        sr::ObjectLibrary lib(limits);
-        sr::parse_object_text(text, "test.obj", lib);
-        sr::flatten(lib);
-    } catch (const sr::InputError& e) {
-        return e.headline();
-    }
-    return "no error";
-}
-
-/// The same for an object file on disk.
-inline std::string object_file_error(const std::string& path, sr::Limits limits = {}) {
-    try {
-        sr::ObjectLibrary lib = sr::load_object_file(path, limits);
-        sr::flatten(lib);
-    } catch (const sr::InputError& e) {
-        return e.headline();
-    }
-    return "no error";
-}
-
-/// The headline of the InputError that parsing `text` as a user file (user.txt) throws.
-inline std::string user_error(const std::string& text) {
-    try {
-        sr::parse_user_text(text, "user.txt");
-    } catch (const sr::InputError& e) {
-        return e.headline();
-    }
-    return "no error";
-}
+// The error headlines of texts and files (support/input_errors.h).
+using srtest::object_error;
+using srtest::object_file_error;
+using srtest::user_error;
 
 inline std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 

@@ -5,7 +5,9 @@
 
 #include <set>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -14,18 +16,6 @@ using sr::softgra::Shading;
 
 constexpr double kTol = 1e-5;
 
-/// Ambient 1 and no lights: every sample shows its polygon's colour exactly.
-Params unlit(dvec3 eye = {0, 0, 5}, dvec3 look = {0, 0, 0}) {
-    Params s;
-    s.eye = eye;
-    s.look = look;
-    s.ambient = 1;
-    s.kd = 0;
-    s.ks = 0;
-    s.background = rgb(0, 0, 0);
-    return s;
-}
-
 /// The world point in the plane z = 0 that projects to image point (x, y), eye on +z axis.
 dvec3 at_pixel(const Params& s, int w, int h, double x, double y) {
     const View v(s, w, h);
@@ -33,7 +23,6 @@ dvec3 at_pixel(const Params& s, int w, int h, double x, double y) {
     return s.eye + (-s.eye.z / d.z) * d;
 }
 
-const Color kRed = rgb(255, 0, 0), kGreen = rgb(0, 255, 0), kBlue = rgb(0, 0, 255), kWhite = rgb(255, 255, 255);
 
 TEST(SoftgraNumerics, EdgeOnPolygonsDrawNothing) {
     // Squares in the planes x = 0 and y = 0, which contain the eye: seen exactly edge-on.
@@ -210,16 +199,7 @@ TEST(SoftgraNumerics, PolygonsCrossingTheEyePlaneAreClippedWithoutStreaks) {
     EXPECT_EQ(c.clipped, 2u);
     EXPECT_EQ(c.drawn, 2u);
     EXPECT_EQ(bad_pixels(img), 0);
-    const View v(s, w, h);
-    int checked = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-            ++checked;
-            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, false)), 1e-4)
-                << x << "," << y;
-        }
-    EXPECT_GT(checked, w * h * 9 / 10);
+    EXPECT_GT(compare_centres(img, m, s, false, 1e-4).checked, w * h * 9 / 10);
     dump("softgra_eye_plane", img);
 
     // Wholly behind the eye: culled, nothing drawn.
@@ -264,7 +244,6 @@ TEST(SoftgraNumerics, GlossZeroAndHuge) {
     s.kd = 0.4;
     s.ks = 0.3;
     const int w = 64, h = 48;
-    const View v(s, w, h);
     for (double gloss : {0.0, 1e5}) {
         s.gloss = gloss;
         for (Shading sh : {Shading::Gouraud, Shading::Phong}) {
@@ -272,17 +251,15 @@ TEST(SoftgraNumerics, GlossZeroAndHuge) {
             EXPECT_EQ(bad_pixels(img), 0);
             if (sh != Shading::Phong) continue;
             int inside_cone = 0, outside_cone = 0;
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) {
-                    const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-                    if (hit.poly < 0 || !stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-                    const dvec3 l = glm::normalize(s.eye - hit.point);
-                    const double rv = 2 * l.z * l.z - 1;
-                    if (std::abs(rv) < 1e-3) continue;  // on the cone: either side is right
-                    (rv > 0 ? inside_cone : outside_cone)++;
-                    EXPECT_LE(max_channel_diff(px(img, x, y), shade(s, hit.point, {0, 0, 1}, dvec3(1))), 1e-4)
-                        << "gloss " << gloss << " pixel " << x << "," << y;
-                }
+            for_each_stable_centre(m, s, w, h, false, [&](int x, int y, const Hit& hit) {
+                if (hit.poly < 0) return;
+                const dvec3 l = glm::normalize(s.eye - hit.point);
+                const double rv = 2 * l.z * l.z - 1;
+                if (std::abs(rv) < 1e-3) return;  // on the cone: either side is right
+                (rv > 0 ? inside_cone : outside_cone)++;
+                EXPECT_LE(max_channel_diff(px(img, x, y), shade(s, hit.point, {0, 0, 1}, dvec3(1))), 1e-4)
+                    << "gloss " << gloss << " pixel " << x << "," << y;
+            });
             EXPECT_GT(inside_cone, 100);
             EXPECT_GT(outside_cone, 100);
         }
@@ -299,21 +276,17 @@ TEST(SoftgraNumerics, ConcavePolygonsShowWhatIsBehindTheirNotches) {
     m.rect_z(kBlue, -2, -1.5, 2, 1.5, -1);
     Params s = unlit({0.1, 0.2, 5}, {0, 0, 0});
     const int w = 64, h = 48;
-    const View v(s, w, h);
     for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         const sr::Image img = softgra(m, s, w, h, soft_opts(sh));
         int notch = 0;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-                const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-                const glm::vec3 want = hit.poly < 0 ? glm::vec3(0) : glm::vec3(m.polys[hit.poly].color.value);
-                EXPECT_LE(max_channel_diff(px(img, x, y), dvec3(want)), kTol) << x << "," << y;
-                // In the U's notch (between its arms) or the L's corner: the wall.
-                if (hit.poly == 2 && hit.point.y > -0.4 && hit.point.y < 0.9 &&
-                    ((hit.point.x > -1.1 && hit.point.x < -0.7) || (hit.point.x > 0.7 && hit.point.x < 1.4)))
-                    ++notch;
-            }
+        for_each_stable_centre(m, s, w, h, false, [&](int x, int y, const Hit& hit) {
+            const glm::vec3 want = hit.poly < 0 ? glm::vec3(0) : glm::vec3(m.polys[hit.poly].color.value);
+            EXPECT_LE(max_channel_diff(px(img, x, y), dvec3(want)), kTol) << x << "," << y;
+            // In the U's notch (between its arms) or the L's corner: the wall.
+            if (hit.poly == 2 && hit.point.y > -0.4 && hit.point.y < 0.9 &&
+                ((hit.point.x > -1.1 && hit.point.x < -0.7) || (hit.point.x > 0.7 && hit.point.x < 1.4)))
+                ++notch;
+        });
         EXPECT_GT(notch, 60);
         if (sh == Shading::Phong) dump("softgra_concave", img);
     }
@@ -322,40 +295,21 @@ TEST(SoftgraNumerics, ConcavePolygonsShowWhatIsBehindTheirNotches) {
 TEST(SoftgraNumerics, CoplanarOverlapGoesToTheLowerSceneIndex) {
     // Two overlapping squares in one slanted plane (coordinates that round differently):
     // where both cover a sample the polygon earlier in the scene wins, in either order.
-    const dvec3 n = glm::normalize(dvec3(0.3, 0.4, 0.866));
-    const dvec3 e1 = glm::normalize(glm::cross(dvec3(0, 1, 0), n)), e2 = glm::cross(n, e1);
-    auto square = [&](double a0, double b0, double a1, double b1) {
-        return std::vector<dvec3>{a0 * e1 + b0 * e2, a1 * e1 + b0 * e2, a1 * e1 + b1 * e2, a0 * e1 + b1 * e2};
-    };
-    Params s = unlit({0.2, 0.3, 4}, {0, 0, 0});
-    s.lights = {{{1, 1, 3}, 0.5}};
-    s.ambient = 0.3;
-    s.kd = 0.5;
+    const Params s = coplanar_pair_view();
     const int w = 48, h = 40;
-    const View v(s, w, h);
-    for (int order = 0; order < 2; ++order) {
-        Mesh m;
-        const auto a = square(-1, -1, 0.4, 0.4), b = square(-0.4, -0.4, 1, 1);
-        m.poly(order ? kGreen : kRed, order ? b : a);
-        m.poly(order ? kRed : kGreen, order ? a : b);
+    for (bool swapped : {false, true}) {
+        const CoplanarPair pair = coplanar_pair(swapped);
+        const Mesh& m = pair.mesh;
         for (Shading sh : {Shading::Flat, Shading::Phong})
             for (dvec3 t : {dvec3(0), dvec3(1e5, 1e5, -1e5)}) {
                 const sr::Image img = softgra(m, s, w, h, soft_opts(sh), nullptr, t);
                 int overlap = 0;
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x) {
-                        if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-                        const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-                        if (hit.poly < 0) continue;
-                        const dvec2 q(glm::dot(hit.point, e1), glm::dot(hit.point, e2));
-                        if (q.x < -0.4 || q.x > 0.4 || q.y < -0.4 || q.y > 0.4) continue;
-                        ++overlap;
-                        ASSERT_EQ(hit.poly, 0);
-                        const glm::vec3 p = img.at(x, y);
-                        // The first polygon's colour: red has no green, green no red.
-                        const bool first_wins = order == 0 ? p.r > 0 && p.g == 0 : p.g > 0 && p.r == 0;
-                        EXPECT_TRUE(first_wins) << x << "," << y;
-                    }
+                for_each_stable_centre(m, s, w, h, false, [&](int x, int y, const Hit& hit) {
+                    if (hit.poly < 0 || !pair.in_overlap(hit.point)) return;
+                    ++overlap;
+                    ASSERT_EQ(hit.poly, 0);
+                    EXPECT_TRUE(pair.first_wins(img.at(x, y))) << x << "," << y;
+                });
                 EXPECT_GT(overlap, 50);
             }
     }
@@ -510,26 +464,15 @@ TEST(SoftgraNumerics, FanVertexOnThePixelCentreIsNeverAHole) {
 TEST(SoftgraNumerics, EyeInsideAClosedCube) {
     // Looking at the inside walls: every wall crosses the eye plane; every pixel is a wall,
     // shaded with the normal turned toward the eye.
-    const Mesh m = cube({0, 0, 0}, 1, rgb(220, 80, 60), rgb(80, 200, 90), rgb(90, 110, 230));
-    Params s;
-    s.eye = {0.2, 0.1, 0.3};
-    s.look = {0.5, 0.2, -1};
-    s.fov = 100;
-    s.lights = {{{-0.3, 0.5, 0.2}, 0.8}};
+    const Mesh m = closed_cube();
+    const Params s = inside_closed_cube_view();
     const int w = 64, h = 48;
-    const View v(s, w, h);
     sr::softgra::Counts c;
     const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong), &c);
     EXPECT_GE(c.clipped, 4u);
-    int checked = 0;
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            EXPECT_NE(img.at(x, y), glm::vec3(s.background.value)) << x << "," << y;
-            if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-            ++checked;
-            EXPECT_LE(max_channel_diff(px(img, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, false)), 1e-4) << x << "," << y;
-        }
-    EXPECT_GT(checked, w * h * 9 / 10);
+        for (int x = 0; x < w; ++x) EXPECT_NE(img.at(x, y), glm::vec3(s.background.value)) << x << "," << y;
+    EXPECT_GT(compare_centres(img, m, s, false, 1e-4).checked, w * h * 9 / 10);
     dump("softgra_inside_cube", img);
 }
 

@@ -2,7 +2,9 @@
 // on simple polygons, pixel by pixel.
 #include <gtest/gtest.h>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -19,35 +21,26 @@ Mesh facing_square(const Color& c) {
 }
 
 Params facing_view() {
-    Params s;
-    s.eye = {0, 0, 5};
-    s.look = {0, 0, 0};
-    s.fov = 45;
-    s.ambient = 0.1;
-    s.kd = 0.6;
-    s.ks = 0.3;
-    s.gloss = 10;
-    s.background = rgb(20, 40, 60);
-    return s;
+    return {.eye = {0, 0, 5}, .look = {0, 0, 0}, .fov = 45,
+            .ambient = 0.1, .kd = 0.6, .ks = 0.3, .gloss = 10, .background = rgb(20, 40, 60)};
+}
+
+/// Gouraud's value at image point `p`: the intensities I at the triangle's projected corners
+/// q, interpolated linearly on the image (barycentric coordinates in image space).
+dvec3 interpolate_on_image(const dvec2 q[3], const dvec3 I[3], const dvec2& p) {
+    const double area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
+    const double b1 = ((p.x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (p.y - q[0].y)) / area;
+    const double b2 = ((q[1].x - q[0].x) * (p.y - q[0].y) - (p.x - q[0].x) * (q[1].y - q[0].y)) / area;
+    return (1 - b1 - b2) * I[0] + b1 * I[1] + b2 * I[2];
 }
 
 /// Checks every pixel whose centre is clearly inside or outside the scene's polygons against
 /// `expect(x, y, hit)`; returns how many pixels were checked.
 template <class Expect>
 int check_pixels(const sr::Image& img, const Mesh& m, const Params& s, Expect&& expect, double tol = kTol) {
-    const View v(s, img.width, img.height);
-    int checked = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, false)) continue;
-            const Hit h = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-            const dvec3 want = h.poly < 0 ? s.background.value : expect(x, y, h);
-            EXPECT_LE(max_channel_diff(px(img, x, y), want), tol)
-                << "pixel " << x << "," << y << " got " << img.at(x, y).r << " " << img.at(x, y).g << " "
-                << img.at(x, y).b << " want " << want.r << " " << want.g << " " << want.b;
-            ++checked;
-        }
-    return checked;
+    return compare_centres_with(img, m, s, false, tol, [&](int x, int y, const Hit& h) {
+               return h.poly < 0 ? s.background.value : dvec3(expect(x, y, h));
+           }).checked;
 }
 
 TEST(SoftgraShading, FlatSquareLitFromTheEye) {
@@ -118,11 +111,7 @@ TEST(SoftgraShading, GouraudIsLinearInScreenSpaceOnATiltedTriangle) {
     }
     const sr::Image img = softgra(m, s, 50, 40, soft_opts(Shading::Gouraud));
     const int n = check_pixels(img, m, s, [&](int x, int y, const Hit&) {
-        const dvec2 p(x + 0.5, y + 0.5);
-        const double area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
-        const double b1 = ((p.x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (p.y - q[0].y)) / area;
-        const double b2 = ((q[1].x - q[0].x) * (p.y - q[0].y) - (p.x - q[0].x) * (q[1].y - q[0].y)) / area;
-        return (1 - b1 - b2) * I[0] + b1 * I[1] + b2 * I[2];
+        return interpolate_on_image(q, I, dvec2(x + 0.5, y + 0.5));
     });
     EXPECT_GT(n, 300);
 }
@@ -312,11 +301,7 @@ TEST(SoftgraShading, GouraudSmoothsSharedVertexNormals) {
             q[k] = v.project(t.p[k]);
             I[k] = shade(s, t.p[k], t.n[k], dvec3(1));
         }
-        const dvec2 p(x + 0.5, y + 0.5);
-        const double area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
-        const double b1 = ((p.x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (p.y - q[0].y)) / area;
-        const double b2 = ((q[1].x - q[0].x) * (p.y - q[0].y) - (p.x - q[0].x) * (q[1].y - q[0].y)) / area;
-        return (1 - b1 - b2) * I[0] + b1 * I[1] + b2 * I[2];
+        return interpolate_on_image(q, I, dvec2(x + 0.5, y + 0.5));
     });
     EXPECT_GT(n, 300);
     // Flat shading: one constant per triangle, the model at its vertex mean.

@@ -3,8 +3,10 @@
 // reference model), or is refused with a located error; never a wrong image.
 #include <gtest/gtest.h>
 
-#include "../scene/scene_test_util.h"
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/input_errors.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -20,19 +22,10 @@ void expect_both_right(const Mesh& m, const Params& s, int w, int h, int min_che
     const sr::Image none = raca(m, s, w, h, raca_opts(Antialias::None), nullptr, t, k);
     const sr::Image adaptive = raca(m, s, w, h, raca_opts(Antialias::Adaptive), nullptr, t, k);
     for (const sr::Image* img : {&phong, &gouraud, &none, &adaptive}) EXPECT_EQ(bad_pixels(*img), 0);
-    // The reference sees the same scene in its own units (it has no scale to undo).
-    const View v(s, w, h);
-    int checked = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
-            ++checked;
-            EXPECT_LE(max_channel_diff(px(phong, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, false)), 1e-5)
-                << "softgra phong " << x << "," << y;
-            EXPECT_LE(max_channel_diff(px(none, x, y), ray_sample(m, s, v, x + 0.5, y + 0.5, true)), 1e-5)
-                << "raca " << x << "," << y;
-        }
-    EXPECT_GE(checked, min_checked);
+    // The reference sees the same scene in its own units (it has no scale to undo). softgra
+    // casts no shadows: its pixels are checked wherever the polygon hit is clear.
+    compare_centres(phong, m, s, false, 1e-5, "softgra phong");
+    EXPECT_GE(compare_centres(none, m, s, true, 1e-5, "raca").checked, min_checked);
 }
 
 // softgra used to draw only background from fov 1e-40° down (a screen coordinate of 1e52
@@ -99,7 +92,7 @@ TEST(Extremes, CameraVectorsOfAnySize) {
     EXPECT_EQ(a.at(4, 3).r, 0.5f);
     EXPECT_EQ(b.at(4, 3).r, 0.5f);
     // A position beyond what the renderers compute with is refused with the true reason.
-    EXPECT_EQ(scenetest::user_error("eye 0 0 1e155\nlook 0 0 0\n"),
+    EXPECT_EQ(srtest::user_error("eye 0 0 1e155\nlook 0 0 0\n"),
               "user.txt:1:9: error: 'eye' coordinate 1e155 is beyond 1e+150, the largest the renderers compute with");
 }
 
@@ -107,21 +100,21 @@ TEST(Extremes, CameraVectorsOfAnySize) {
 // dropped in silence).
 TEST(Extremes, OverflowingPlacementsAreErrorsAtTheCall) {
     const std::string square = "define sq V1 -1 -1 0; V2 1 -1 0; V3 1 1 0; V4 -1 1 0; P white V1 V2 V3 V4; defend;\n";
-    EXPECT_EQ(scenetest::object_error(square + "define scene\n  call sq scale 1e200 scale 1e200;\ndefend;\n"),
+    EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq scale 1e200 scale 1e200;\ndefend;\n"),
               "test.obj:3:3: error: the transforms of this call overflow a double (a factor or an offset reaches infinity)");
-    EXPECT_EQ(scenetest::object_error(square + "define scene\n  call sq translate 1e308 0 0 scale 10;\ndefend;\n"),
+    EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq translate 1e308 0 0 scale 10;\ndefend;\n"),
               "test.obj:3:3: error: the transforms of this call overflow a double (a factor or an offset reaches infinity)");
-    EXPECT_EQ(scenetest::object_error(square + "define a\n  call sq scale 1e200;\ndefend;\n"
+    EXPECT_EQ(srtest::object_error(square + "define a\n  call sq scale 1e200;\ndefend;\n"
                                                "define scene\n  call a scale 1e200;\ndefend;\n"),
               "test.obj:3:3: error: placed here, 'sq' is transformed beyond what a double holds (the transforms of "
               "the calls that lead here multiply up)");
-    EXPECT_EQ(scenetest::object_error(square + "define scene\n  call sq scale 1e160;\ndefend;\n"),
+    EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq scale 1e160;\ndefend;\n"),
               "test.obj:3:3: error: placed here, vertex 'V1' of 'sq' has a coordinate of 1e+160, beyond the 1e+150 the "
               "renderers compute with");
-    EXPECT_EQ(scenetest::object_error("define big V1 1e308 0 0; V2 0 1e308 0; V3 0 0 1e308; P red V1 V2 V3; defend;\n"),
+    EXPECT_EQ(srtest::object_error("define big V1 1e308 0 0; V2 0 1e308 0; V3 0 0 1e308; P red V1 V2 V3; defend;\n"),
               "test.obj:1:1: error: vertex 'V1' of 'big' has a coordinate of 1e+308, beyond the 1e+150 the renderers "
               "compute with");
-    EXPECT_EQ(scenetest::object_error(square + "define scene\n  call sq scale 1e149;\ndefend;\n"), "no error");
+    EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq scale 1e149;\ndefend;\n"), "no error");
 }
 
 }  // namespace

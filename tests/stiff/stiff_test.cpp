@@ -4,7 +4,9 @@
 // inside a closed object, rays parallel to a plane, 1×1 images.
 #include <gtest/gtest.h>
 
-#include "harness.h"
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -40,33 +42,11 @@ Renders render_all(const Mesh& m, const Params& s, int w, int h, dvec3 t = dvec3
     return r;
 }
 
-/// How many stable pixel centres differ from the ray-cast reference by more than `tol`;
-/// `checked` gets how many were compared.
-int wrong_centres(const sr::Image& img, const Mesh& m, const Params& s, bool shadows, double tol, int& checked) {
-    const View v(s, img.width, img.height);
-    int wrong = 0;
-    checked = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, shadows)) continue;
-            ++checked;
-            const dvec3 want = ray_sample(m, s, v, x + 0.5, y + 0.5, shadows);
-            if (max_channel_diff(px(img, x, y), want) > tol) {
-                if (++wrong <= 5)
-                    ADD_FAILURE() << "pixel " << x << "," << y << " got " << img.at(x, y).r << " " << img.at(x, y).g << " "
-                                  << img.at(x, y).b << " want " << want.r << " " << want.g << " " << want.b;
-            }
-        }
-    return wrong;
-}
-
 /// The Phong and raca images at pixel centres against the reference.
 void expect_model(const Renders& r, const Mesh& m, const Params& s, double tol, int min_checked) {
-    int n = 0;
-    EXPECT_EQ(wrong_centres(r.phong, m, s, false, tol, n), 0) << "softgra phong";
-    EXPECT_GE(n, min_checked);
-    EXPECT_EQ(wrong_centres(r.none_lit, m, s, false, tol, n), 0) << "raca --no-shadows";
-    EXPECT_EQ(wrong_centres(r.none, m, s, true, tol, n), 0) << "raca";
+    EXPECT_GE(compare_centres(r.phong, m, s, false, tol, "softgra phong", 5).checked, min_checked);
+    compare_centres(r.none_lit, m, s, false, tol, "raca --no-shadows", 5);
+    compare_centres(r.none, m, s, true, tol, "raca", 5);
 }
 
 TEST(Stiff, FarFromTheOriginAndTiny) {
@@ -169,22 +149,12 @@ TEST(Stiff, EyeExactlyInAPolygonsPlane) {
 }
 
 /// A floor holding a light, and a square above it (see the two tests below).
-Mesh light_on_floor_scene() {
-    Mesh m;
-    m.rect_y(rgb(200, 200, 200), -3, -3, 3, 3, 0);
-    m.rect_y(rgb(100, 200, 255), -0.8, -0.8, 0.8, 0.8, 1);
-    return m;
-}
+Mesh light_on_floor_scene() { return floor_and_square(rgb(100, 200, 255), -0.8, -0.8, 0.8, 0.8); }
 
 Params light_on_floor_view() {
-    Params s;
-    s.eye = {0.3, 0.3, 2.5};
-    s.look = {0, 0.6, 0};
-    s.fov = 60;
-    s.lights = {{{0, 0, 0}, 0.9}};
-    s.ks = 0.5;
-    s.gloss = 3;
-    return s;
+    return {.eye = {0.3, 0.3, 2.5}, .look = {0, 0.6, 0}, .fov = 60,
+            .lights = {{{0, 0, 0}, 0.9}},
+            .ks = 0.5, .gloss = 3};
 }
 
 TEST(Stiff, LightExactlyOnASurface) {
@@ -198,19 +168,15 @@ TEST(Stiff, LightExactlyOnASurface) {
     EXPECT_EQ(bad_pixels(lit), 0);
     EXPECT_EQ(c.shadow_rays_blocked, 0u);
     const Renders r = render_all(m, s, w, h);
-    const View v(s, w, h);
     int square_px = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
-            const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-            if (hit.poly != 1) continue;
-            ++square_px;
-            const dvec3 want = shade(s, hit.point, {0, 1, 0}, m.polys[1].color.value);
-            EXPECT_GT(want.b, s.ambient + 0.1);
-            EXPECT_LE(max_channel_diff(px(r.none, x, y), want), 1e-5) << "raca square " << x << "," << y;
-            EXPECT_LE(max_channel_diff(px(r.phong, x, y), want), 1e-5) << "softgra square " << x << "," << y;
-        }
+    for_each_stable_centre(m, s, w, h, true, [&](int x, int y, const Hit& hit) {
+        if (hit.poly != 1) return;
+        ++square_px;
+        const dvec3 want = shade(s, hit.point, {0, 1, 0}, m.polys[1].color.value);
+        EXPECT_GT(want.b, s.ambient + 0.1);
+        EXPECT_LE(max_channel_diff(px(r.none, x, y), want), 1e-5) << "raca square " << x << "," << y;
+        EXPECT_LE(max_channel_diff(px(r.phong, x, y), want), 1e-5) << "softgra square " << x << "," << y;
+    });
     EXPECT_GT(square_px, 50);
 }
 
@@ -223,18 +189,15 @@ TEST(Stiff, LightExactlyOnASurfaceLeavesThatSurfaceUnlit) {
     const Params s = light_on_floor_view();
     const int w = 40, h = 30;
     const Renders r = render_all(m, s, w, h);
-    const View v(s, w, h);
     int floor_px = 0;
     const dvec3 ambient = s.ambient * m.polys[0].color.value;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
-            if (trace(m, s.eye, v.dir(x + 0.5, y + 0.5)).poly != 0) continue;
-            ++floor_px;
-            EXPECT_LE(max_channel_diff(px(r.phong, x, y), ambient), 1e-5) << "softgra floor " << x << "," << y;
-            EXPECT_LE(max_channel_diff(px(r.none, x, y), ambient), 1e-5) << "raca floor " << x << "," << y;
-            EXPECT_LE(max_channel_diff(px(r.flat, x, y), ambient), 1e-5) << "flat floor " << x << "," << y;
-        }
+    for_each_stable_centre(m, s, w, h, true, [&](int x, int y, const Hit& hit) {
+        if (hit.poly != 0) return;
+        ++floor_px;
+        EXPECT_LE(max_channel_diff(px(r.phong, x, y), ambient), 1e-5) << "softgra floor " << x << "," << y;
+        EXPECT_LE(max_channel_diff(px(r.none, x, y), ambient), 1e-5) << "raca floor " << x << "," << y;
+        EXPECT_LE(max_channel_diff(px(r.flat, x, y), ambient), 1e-5) << "flat floor " << x << "," << y;
+    });
     EXPECT_GT(floor_px, 100);
 }
 
@@ -253,25 +216,21 @@ TEST(Stiff, LightInsideAClosedObject) {
     const int w = 48, h = 36;
     const Renders r = render_all(m, s, w, h);
     expect_model(r, m, s, 1e-5, 1000);
-    const View v(s, w, h);
     int floor_px = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (!stable(m, s, v, x + 0.5, y + 0.5, true)) continue;
-            const Hit hit = trace(m, s.eye, v.dir(x + 0.5, y + 0.5));
-            if (hit.poly < 0) continue;
-            const dvec3 c = m.polys[hit.poly].color.value;
-            if (hit.poly == 0) {
-                ++floor_px;
-                const dvec3 shadowed = shade(s, hit.point, {0, 1, 0}, c, {s.shadow});
-                EXPECT_LE(max_channel_diff(px(r.none, x, y), shadowed), 1e-5) << x << "," << y;
-                EXPECT_LE(max_channel_diff(px(r.phong, x, y), shade(s, hit.point, {0, 1, 0}, c)), 1e-5) << x << "," << y;
-            } else {
-                EXPECT_LE(max_channel_diff(px(r.none, x, y), s.ambient * c), 1e-5) << x << "," << y;
-                EXPECT_LE(max_channel_diff(px(r.phong, x, y), s.ambient * c), 1e-5) << x << "," << y;
-                EXPECT_LE(max_channel_diff(px(r.flat, x, y), s.ambient * c), 1e-5) << x << "," << y;
-            }
+    for_each_stable_centre(m, s, w, h, true, [&](int x, int y, const Hit& hit) {
+        if (hit.poly < 0) return;
+        const dvec3 c = m.polys[hit.poly].color.value;
+        if (hit.poly == 0) {
+            ++floor_px;
+            const dvec3 shadowed = shade(s, hit.point, {0, 1, 0}, c, {s.shadow});
+            EXPECT_LE(max_channel_diff(px(r.none, x, y), shadowed), 1e-5) << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.phong, x, y), shade(s, hit.point, {0, 1, 0}, c)), 1e-5) << x << "," << y;
+        } else {
+            EXPECT_LE(max_channel_diff(px(r.none, x, y), s.ambient * c), 1e-5) << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.phong, x, y), s.ambient * c), 1e-5) << x << "," << y;
+            EXPECT_LE(max_channel_diff(px(r.flat, x, y), s.ambient * c), 1e-5) << x << "," << y;
         }
+    });
     EXPECT_GT(floor_px, 500);
 }
 
@@ -339,9 +298,7 @@ TEST(Stiff, ExtremeGlossAndZeroArea) {
         const Renders r = render_all(m, s, 40, 30);
         for (const sr::Image* img : {&r.flat, &r.gouraud, &r.phong, &r.none, &r.adaptive})
             for (const glm::vec3& p : img->pixels) ASSERT_EQ(p.r, p.g);  // no red anywhere
-        int n = 0;
-        const int wrong = wrong_centres(r.none, m, s, true, 1e-4, n);
-        EXPECT_EQ(wrong, 0);
+        compare_centres(r.none, m, s, true, 1e-4, "raca", 5);
     }
 }
 

@@ -1,4 +1,4 @@
-#include "test_support.h"
+#include "support/test_support.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +33,18 @@ std::string TempDir::write(const std::string& name, const std::string& text) con
     fs::create_directories(fs::path(p).parent_path());
     std::ofstream(p, std::ios::binary) << text;
     return p;
+}
+
+std::string shell_quote(const std::string& s) {
+    std::string out(1, '\'');
+    for (char c : s) {
+        if (c == '\'')
+            out += "'\\''";
+        else
+            out += c;
+    }
+    out += '\'';
+    return out;
 }
 
 std::string program_path(const std::string& program) { return std::string(SR_BIN_DIR) + "/" + program; }

@@ -29,6 +29,9 @@ struct RunResult {
     std::string out, err;
 };
 
+/// `s` quoted for the shell: in single quotes, each single quote inside written '\''.
+std::string shell_quote(const std::string& s);
+
 /// Runs `build/bin/PROGRAM ARGS` (ARGS is a shell-quoted string) and captures its output.
 RunResult run_program(const std::string& program, const std::string& args, const std::string& stdin_text = "");
 

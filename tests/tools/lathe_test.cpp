@@ -33,7 +33,7 @@ double cup_volume(int n) {
 TEST(ToolLathe, CupFromFileCountsAndWatertight) {
     srtest::TempDir dir;
     const std::string path = dir.write("cup.txt", cup);
-    toolstest::Generated g = generate("lathe", "'" + path + "' 16");
+    toolstest::Generated g = generate("lathe", srtest::shell_quote(path) + " 16");
     // 5 segments, none along the axis: 5·N facets; 2·N of them triangles at the two axis points.
     EXPECT_EQ(g.scene.polygons.size(), 5u * 16u);
     EXPECT_EQ(toolstest::count_with(g.scene, 3), 2 * 16);
@@ -43,10 +43,7 @@ TEST(ToolLathe, CupFromFileCountsAndWatertight) {
     for (const glm::dvec3& p : g.scene.positions) on_axis += p.x == 0 && p.z == 0;
     EXPECT_EQ(on_axis, 2);
     EXPECT_EQ(g.name, "lathe");
-    toolstest::expect_no_degenerate(g.scene);
-    toolstest::expect_distinct_positions(g.scene);
-    toolstest::expect_watertight(g.scene);
-    toolstest::expect_planar(g.scene, 1e-12);
+    toolstest::expect_clean_solid(g.scene);
 }
 
 TEST(ToolLathe, CounterClockwiseProfileFacesOutOfTheMaterial) {
@@ -144,12 +141,12 @@ TEST(ToolLathe, RefusesBadProfilesWithTheirPlace) {
                           Case{"0 0\n1 x\n", "p.txt:2:3: error:"}, Case{"0 0\n1 nan\n", "p.txt:2:3: error:"},
                           Case{"0 0;\n1 1\n", "p.txt:1:4: error:"}}) {
         const std::string path = dir.write("p.txt", c.text);
-        srtest::RunResult r = srtest::run_program("lathe", "'" + path + "'");
+        srtest::RunResult r = srtest::run_program("lathe", srtest::shell_quote(path));
         EXPECT_EQ(r.status, 2) << c.text;
         EXPECT_EQ(r.out, "") << c.text;
         EXPECT_EQ(r.err.rfind(path.substr(0, path.size() - 5) + c.where, 0), 0u) << c.text << " -> " << r.err;
     }
-    srtest::RunResult r = srtest::run_program("lathe", "'" + dir.file("missing.txt") + "'");
+    srtest::RunResult r = srtest::run_program("lathe", srtest::shell_quote(dir.file("missing.txt")));
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.out, "");
     EXPECT_NE(r.err.find("missing.txt:1:1: error:"), std::string::npos);

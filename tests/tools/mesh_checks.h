@@ -17,7 +17,7 @@
 #include "sr/geometry/flatten.h"
 #include "sr/file/parser.h"
 #include "sr/geometry/scene.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace toolstest {
 
@@ -86,6 +86,15 @@ inline void expect_planar(const sr::Scene& s, double tol) {
     for (const sr::Polygon& p : s.polygons)
         for (std::uint32_t i = 0; i < p.count; ++i)
             ASSERT_NEAR(glm::dot(p.normal, s.corner_position(p, i)), p.offset, tol);
+}
+
+/// What every generated solid must be: no degenerate polygon, no vertex copied, watertight,
+/// and planar to 1e-12.
+inline void expect_clean_solid(const sr::Scene& s) {
+    expect_no_degenerate(s);
+    expect_distinct_positions(s);
+    expect_watertight(s);
+    expect_planar(s, 1e-12);
 }
 
 /// Counts polygons whose normal does not point the way `outward(centroid)` says.

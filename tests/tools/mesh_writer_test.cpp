@@ -9,7 +9,7 @@
 #include "mesh_writer.h"
 #include "shapes.h"
 #include "sr/file/lexer.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 using sr::tools::format_number;
 

@@ -14,10 +14,7 @@ TEST(ToolDonut, DefaultsCountsWatertight) {
     EXPECT_EQ(toolstest::count_with(g.scene, 4), 24 * 12);
     EXPECT_EQ(g.scene.positions.size(), 24u * 12u);  // NU·NV shared vertices
     EXPECT_EQ(g.name, "donut");
-    toolstest::expect_no_degenerate(g.scene);
-    toolstest::expect_distinct_positions(g.scene);
-    toolstest::expect_watertight(g.scene);
-    toolstest::expect_planar(g.scene, 1e-12);
+    toolstest::expect_clean_solid(g.scene);
 }
 
 TEST(ToolDonut, OnTheTorusFacingOutward) {
@@ -61,10 +58,7 @@ TEST(ToolCylinder, CappedCountsWatertight) {
     EXPECT_EQ(toolstest::count_with(g.scene, 4), 24);
     EXPECT_EQ(toolstest::count_with(g.scene, 24), 2);
     EXPECT_EQ(g.scene.positions.size(), 48u);  // 2N, shared by sides and caps
-    toolstest::expect_no_degenerate(g.scene);
-    toolstest::expect_distinct_positions(g.scene);
-    toolstest::expect_watertight(g.scene);
-    toolstest::expect_planar(g.scene, 1e-12);
+    toolstest::expect_clean_solid(g.scene);
     EXPECT_EQ(inward_count(g.scene, [](const glm::dvec3& c) { return c - glm::dvec3(0, 1, 0); }), 0);
     const double exact = 24 * 0.5 * 0.5 * std::sin(2 * std::numbers::pi / 24) / 2 * 2;  // the prism's volume
     EXPECT_NEAR(toolstest::signed_volume(g.scene), exact, 1e-12);
@@ -123,10 +117,7 @@ TEST(ToolSphere, DefaultsCountsTrianglesAtThePoles) {
     EXPECT_EQ(toolstest::count_with(g.scene, 4), (12 - 2) * 24);  // quads between
     EXPECT_EQ(g.scene.positions.size(), 11u * 24u + 2u);         // (NLAT−1)·NLON + 2 poles
     EXPECT_EQ(g.name, "sphere");
-    toolstest::expect_no_degenerate(g.scene);
-    toolstest::expect_distinct_positions(g.scene);
-    toolstest::expect_watertight(g.scene);
-    toolstest::expect_planar(g.scene, 1e-12);
+    toolstest::expect_clean_solid(g.scene);
 }
 
 TEST(ToolSphere, OnTheSphereFacingOutward) {

@@ -9,7 +9,7 @@
 
 #include "sr/app/load.h"
 #include "sr/geometry/flatten.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -18,8 +18,9 @@ const char* const figures[] = {"fig3", "fig4", "fig5", "fig6"};
 std::string build_dir() { return std::filesystem::path(SR_BIN_DIR).parent_path().string(); }
 
 int run_script(const std::string& script, const std::string& args, const srtest::TempDir& dir) {
-    const std::string cmd = "'" + std::string(SR_SOURCE_DIR) + "/scenes/" + script + "' '" + build_dir() + "' " + args +
-                            " >'" + dir.file("script.out") + "' 2>'" + dir.file("script.err") + "'";
+    const std::string cmd = srtest::shell_quote(std::string(SR_SOURCE_DIR) + "/scenes/" + script) + " " +
+                            srtest::shell_quote(build_dir()) + " " + args + " >" +
+                            srtest::shell_quote(dir.file("script.out")) + " 2>" + srtest::shell_quote(dir.file("script.err"));
     return std::system(cmd.c_str());
 }
 
@@ -40,7 +41,7 @@ double mean_luminance(const sr::Image& img) {
 
 TEST(ToolScenes, EveryFigureLoadsWithoutDegeneratePolygons) {
     srtest::TempDir dir;
-    ASSERT_EQ(run_script("generate.sh", "'" + dir.file("out") + "'", dir), 0) << srtest::read_text(dir.file("script.err"));
+    ASSERT_EQ(run_script("generate.sh", srtest::shell_quote(dir.file("out")), dir), 0) << srtest::read_text(dir.file("script.err"));
     for (const char* fig : figures) {
         const std::string folder = dir.file("out") + "/" + fig;
         sr::SceneInput in = sr::load_scene(folder + "/scene.obj", folder + "/user.txt", sr::Limits{});
@@ -58,7 +59,7 @@ TEST(ToolScenes, EveryFigureLoadsWithoutDegeneratePolygons) {
 
 TEST(ToolScenes, RenderFiguresScriptDrawsEachFigure) {
     srtest::TempDir dir;
-    ASSERT_EQ(run_script("render-figures.sh", "'" + dir.file("out") + "' --size 160 120", dir), 0)
+    ASSERT_EQ(run_script("render-figures.sh", srtest::shell_quote(dir.file("out")) + " --size 160 120", dir), 0)
         << srtest::read_text(dir.file("script.err"));
     struct Expect {
         const char* fig;

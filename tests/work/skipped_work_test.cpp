@@ -3,7 +3,7 @@
 
 #include "sr/raca/raycast.h"
 #include "sr/softgra/scanline.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 
