@@ -2,6 +2,7 @@
 
 #include "sr/file/lexer.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -88,22 +89,88 @@ std::string assimp_name(const InputFile& in) {
     return "stdin";
 }
 
+bool ply_blank(char c) { return c == ' ' || c == '\t'; }
+
+/// Checks the header of what Assimp's PLY reader takes for PLY (a first line starting
+/// "ply", the next starting "format") before Assimp reads it: Assimp 5.2 reads a header
+/// without an `end_header` line forever, and allocates what an `element` line announces
+/// before it reads a byte of it. An element can have no more instances than there are
+/// bytes after the header.
+void check_ply_header(const InputFile& in) {
+    const std::string_view b = in.bytes;
+    auto line_end = [&](std::size_t from) { return std::min(b.find('\n', from), b.size()); };
+    auto words_at = [&](std::size_t from) {  // a line without its leading blanks and its line end
+        while (from < b.size() && ply_blank(b[from])) ++from;
+        return b.substr(from, std::min(b.find_first_of("\r\n", from), b.size()) - from);
+    };
+    auto starts_with_word = [](std::string_view words, std::string_view w) {
+        return words.substr(0, w.size()) == w && (words.size() == w.size() || std::isspace(static_cast<unsigned char>(words[w.size()])));
+    };
+    if (b.size() < 3 || std::tolower(static_cast<unsigned char>(b[0])) != 'p' ||
+        std::tolower(static_cast<unsigned char>(b[1])) != 'l' || std::tolower(static_cast<unsigned char>(b[2])) != 'y')
+        return;
+    const std::size_t second = line_end(0) + 1;
+    if (words_at(second).substr(0, 6) != "format") return;
+    struct Element {
+        std::size_t line, count_at;
+        std::string_view name, count_text;
+        std::uint64_t count;  ///< at most 10^18: more is as good as infinite here
+    };
+    std::vector<Element> elements;
+    for (std::size_t line = second; line < b.size(); line = line_end(line) + 1) {
+        const std::string_view words = words_at(line);
+        const std::size_t words_at_offset = static_cast<std::size_t>(words.data() - b.data());
+        if (starts_with_word(words, "end_header")) {
+            const std::uint64_t body = b.size() - std::min(line_end(line) + 1, b.size());
+            for (const Element& e : elements)
+                if (e.count > body)
+                    throw InputError(locate(b, e.count_at, in.name),
+                                     "PLY element '" + std::string(e.name) + "' announces " + std::string(e.count_text) +
+                                         " instances, more than the " + std::to_string(body) +
+                                         " bytes after the header can hold",
+                                     words_at(e.line));
+            return;
+        }
+        if (!starts_with_word(words, "element")) continue;
+        // element NAME COUNT
+        std::size_t q = 7;
+        while (q < words.size() && ply_blank(words[q])) ++q;
+        const std::size_t name_start = q;
+        while (q < words.size() && !ply_blank(words[q])) ++q;
+        const std::string_view name = words.substr(name_start, q - name_start);
+        while (q < words.size() && ply_blank(words[q])) ++q;
+        std::size_t d = q;
+        std::uint64_t count = 0;
+        for (; d < words.size() && std::isdigit(static_cast<unsigned char>(words[d])); ++d)
+            count = std::min<std::uint64_t>(count * 10 + static_cast<std::uint64_t>(words[d] - '0'), 1'000'000'000'000'000'000);
+        elements.push_back({line, words_at_offset + q, name, words.substr(q, d - q), count});
+    }
+    throw InputError(locate(b, b.size(), in.name), "PLY header does not end: no 'end_header' line before the end of the file");
+}
+
 MeshData read_with_assimp(const InputFile& in) {
     const FileLoc at{in.name, 1, 1};
+    check_ply_header(in);
     Assimp::Importer importer;
     const std::string name = assimp_name(in);
     importer.SetIOHandler(new InputIOSystem(in, name));  // the importer owns it
     const aiScene* scene = importer.ReadFile(name, 0);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
         throw NotAMesh(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
-    // A face with a coordinate that is not finite is an error, found before any of Assimp's
-    // processing (which would merge such a vertex into another).
+    // A face with a vertex the mesh does not have (Assimp's PLY reader does not check) or a
+    // coordinate that is not finite is an error, found before any of Assimp's processing
+    // (which would read past its vertices, or merge such a vertex into another).
     std::uint64_t face_number = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* am = scene->mMeshes[m];
         for (unsigned f = 0; f < am->mNumFaces; ++f, ++face_number)
             for (unsigned k = 0; k < am->mFaces[f].mNumIndices; ++k) {
-                const aiVector3D& p = am->mVertices[am->mFaces[f].mIndices[k]];
+                const unsigned v = am->mFaces[f].mIndices[k];
+                if (v >= am->mNumVertices)
+                    throw InputError(at, "face " + std::to_string(face_number + 1) + " names vertex " + std::to_string(v) +
+                                             ", but the mesh has " + std::to_string(am->mNumVertices) +
+                                             " vertices (numbered from 0)");
+                const aiVector3D& p = am->mVertices[v];
                 if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
                     throw InputError(at, "face " + std::to_string(face_number + 1) +
                                              " has a vertex coordinate that is not a finite number");
