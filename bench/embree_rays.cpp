@@ -1,4 +1,5 @@
-// embree_rays: raca's intersection core (sr::raca::Tracer) against Embree 3 on the same rays:
+// embree_rays: raca's intersection core (sr::raca::InstanceTracer, the default, or the
+// flattened scene's sr::raca::Tracer) against Embree 3 on the same rays:
 // the (w+1)×(h+1) pixel-corner rays raca casts, then the shadow rays raca would cast from
 // their hits toward each light. Prints `key: value` lines (rays/s of both, their ratio, how
 // often the two agree) and, with --table, appends a markdown row.
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include <embree3/rtcore.h>
 
 #include "bench_util.h"
+#include "sr/raca/instances.h"
 #include "sr/raca/tracer.h"
 #include "sr/util/parallel.h"
 #include "sr/app/load.h"
@@ -61,14 +64,16 @@ int main(int argc, char** argv) {
     std::string obj, user_path, label, table;
     std::vector<int> size;
     int threads = 2, runs = 5;
-    std::string accel_name = "bvh";
+    std::string accel_name = "instances";
     app.add_option("scene", obj, "Object file")->required();
     app.add_option("user", user_path, "User file")->required();
     app.add_option("--size", size, "Image size (default: the user file's)")->expected(2);
     app.add_option("--threads", threads, "Worker threads for both")->capture_default_str();
     app.add_option("--runs", runs, "Timed runs of each pass (median)")->capture_default_str();
-    app.add_option("--accel", accel_name, "Tracer culling: bvh or spheres")
-        ->check(CLI::IsMember({"bvh", "spheres"}))
+    app.add_option("--accel", accel_name,
+                   "Our tracer: instances (raca's: copies kept), bvh (one hierarchy over the flattened "
+                   "polygons) or spheres (the paper's tree)")
+        ->check(CLI::IsMember({"instances", "bvh", "spheres"}))
         ->capture_default_str();
     app.add_option("--label", label, "Scene label for --table");
     app.add_option("--table", table, "Append a markdown table row to this file");
@@ -80,13 +85,23 @@ int main(int argc, char** argv) {
     const sr::Scene scene = sr::flatten(in.scene);
     const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
     const sr::Camera cam(in.user, w, h);
-    const sr::Sphere& world = scene.nodes[0].sphere;
-    const double scene_size = world.radius + glm::length(world.center - in.user.eye);
+    // The scene's size as raca takes it: the sphere about the vertices' box.
+    const sr::Box box = sr::box_of(scene.positions);
+    const double scene_size = 0.5 * glm::length(box.hi - box.lo) + glm::length(0.5 * (box.lo + box.hi) - in.user.eye);
 
     // --- builds -----------------------------------------------------------------------
     double t0 = bench::now_seconds();
-    const sr::raca::Tracer tracer(scene, accel_name == "bvh" ? sr::raca::Accel::Bvh : sr::raca::Accel::Spheres);
+    std::optional<sr::raca::InstanceTracer> instances;
+    std::optional<sr::raca::Tracer> flat;
+    if (accel_name == "instances") instances.emplace(in.scene);
+    else flat.emplace(scene, accel_name == "bvh" ? sr::raca::Accel::Bvh : sr::raca::Accel::Spheres);
     const double our_build = bench::now_seconds() - t0;
+    auto nearest = [&](const sr::Ray& r, sr::raca::TraceCounts& c) {
+        return instances ? instances->nearest(r, 0.0, c) : flat->nearest(r, 0.0, c);
+    };
+    auto blocked = [&](const sr::Ray& r, double tmax, std::int64_t skip, sr::raca::TraceCounts& c) {
+        return instances ? instances->blocked(r, 0.0, tmax, skip, c) : flat->blocked(r, 0.0, tmax, skip, c);
+    };
 
     const std::vector<bench::FanTriangle> tris = bench::fan_triangles(scene);
     const std::string config = "threads=" + std::to_string(threads);
@@ -138,7 +153,7 @@ int main(int argc, char** argv) {
         sr::parallel_for(chunks, threads, [&](int c, int wk) {
             const std::size_t end = std::min(nprimary, static_cast<std::size_t>(c + 1) * kChunk);
             for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                ours[i] = tracer.nearest(rays[i], 0.0, counts[wk]);
+                ours[i] = nearest(rays[i], counts[wk]);
         });
     };
     auto embree_primary = [&] {
@@ -198,7 +213,7 @@ int main(int argc, char** argv) {
         sr::parallel_for(schunks, threads, [&](int c, int wk) {
             const std::size_t end = std::min(nshadow, static_cast<std::size_t>(c + 1) * kChunk);
             for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                our_blocked[i] = tracer.blocked(shadow[i].ray, 0.0, 1.0 - 1e-9, shadow[i].skip, counts[wk]);
+                our_blocked[i] = blocked(shadow[i].ray, 1.0 - 1e-9, shadow[i].skip, counts[wk]);
         });
     };
     // Embree cannot skip one primitive without a filter callback; it starts the segment a

@@ -29,6 +29,7 @@
 #include "sr/app/image_file.h"
 #include "sr/app/load.h"
 #include "sr/geometry/flatten.h"
+#include "sr/geometry/camera.h"
 #include "sr/geometry/shading.h"
 #include "sr/softgra/scanline.h"
 

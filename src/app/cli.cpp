@@ -73,7 +73,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
-    app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening")
+    app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening (or stored, where copies are kept as matrices)")
         ->check(cli::whole(0, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
@@ -186,7 +186,8 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         auto t0 = std::chrono::steady_clock::now();
         if (needs_image_module(opt.output)) preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
-        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits, renderer.polygon_limit);
+        job.input = load_scene(opt.scene_path, opt.user_path, opt.limits,
+                               renderer.polygon_limit ? renderer.polygon_limit() : PlacedScene::PolygonLimit::Placed);
         if (auto status = frame(app, opt, job)) return *status;
         job.options = opt;
         job.threads = resolve_threads(opt.threads);

@@ -3,6 +3,8 @@
 #include "sr/app/command_line.h"
 #include "sr/raca/raycast.h"
 
+#include <limits>
+
 namespace {
 enum class Normals { Plane, Interpolated };
 }
@@ -62,7 +64,18 @@ int main(int argc, char** argv) {
                                          "bvh")
         ->group(group);
 
+    app.add_option("--max-placed", common.limits.max_placed,
+                   "Largest polygon count placed (--accel bvh keeps copies as matrices, and --max-polygons "
+                   "counts the polygons stored)")
+        ->check(sr::cli::whole(0, std::numeric_limits<long long>::max()))
+        ->type_name("N")
+        ->capture_default_str()
+        ->group("Limits");
+
     sr::RendererProgram program;
+    program.polygon_limit = [&] {
+        return opt.accel == sr::raca::Accel::Bvh ? sr::PlacedScene::PolygonLimit::Stored : sr::PlacedScene::PolygonLimit::Placed;
+    };
     program.check = [&](const sr::RenderOptions&, std::string& why) {
         const char* aa_names[] = {"none", "corners", "adaptive", "grid"};
         const std::string mode = std::string("--aa ") + aa_names[static_cast<int>(opt.aa)];

@@ -19,7 +19,8 @@ sr::softgra::Options soft_opts(sr::softgra::Shading sh, int supersample, int thr
 
 sr::Image raca(const Mesh& m, const Params& s, int w, int h, sr::raca::Options o, sr::raca::Counts* counts, dvec3 t,
                double scale, std::vector<int>* depth_map) {
-    const sr::Scene scene = srtest::scene_from_text(m.text(t, scale));
+    // The placed scene, as the program renders it: --accel bvh keeps the copies, spheres flattens.
+    const sr::PlacedScene scene = srtest::placed_from_text(m.text(t, scale));
     const sr::UserSettings user = srtest::user_from_text(s.text(t, scale));
     return no_fp_exceptions([&] { return sr::raca::render(scene, user, w, h, o, counts, depth_map); });
 }

@@ -46,8 +46,8 @@ struct RendererProgram {
     std::function<Image(const RenderJob&, Stats&)> render;
     /// Its own options as a command line, for the image's metadata.
     std::function<std::string()> settings;
-    /// What --max-polygons counts for it (PlacedScene::PolygonLimit).
-    PlacedScene::PolygonLimit polygon_limit = PlacedScene::PolygonLimit::Placed;
+    /// What --max-polygons counts for it, once its options are read (none: the placed ones).
+    std::function<PlacedScene::PolygonLimit()> polygon_limit;
 };
 
 /// Adds the options both renderers take to `app`.

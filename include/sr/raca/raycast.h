@@ -45,7 +45,8 @@ struct Counts {
     TraceCounts trace;
     ShadeCounts shade;
     std::uint64_t degenerate_polygons = 0;  ///< zero-area polygons of the placed scene (never hit)
-    double flatten_seconds = 0;             ///< making the world-space copy of a placed scene
+    double flatten_seconds = 0;             ///< making the world-space copy of a placed scene (--accel spheres)
+    double build_seconds = 0;               ///< building the placed scene's hierarchies (--accel bvh)
 };
 
 /// Renders `scene` into a width×height image, or into the pixels of `opt.window` of it (the
@@ -54,8 +55,8 @@ struct Counts {
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 
-/// The same for a placed scene: its world-space copy is made first (flatten), and its
-/// zero-area polygons counted.
+/// The same for a placed scene, its copies kept as matrices (--accel bvh: InstanceTracer),
+/// or, for the paper's tree of spheres, flattened first.
 Image render(const PlacedScene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 

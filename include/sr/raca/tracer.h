@@ -9,6 +9,7 @@
 
 #include "sr/geometry/camera.h"
 #include "sr/geometry/scene.h"
+#include "sr/raca/bvh.h"
 
 namespace sr::raca {
 
@@ -19,19 +20,25 @@ struct TraceCounts {
     std::uint64_t object_sphere_tests = 0;   ///< ray–sphere tests of placed objects
     std::uint64_t polygon_sphere_tests = 0;  ///< ray–sphere tests of polygons
     std::uint64_t box_tests = 0;             ///< ray–box tests (BVH)
+    std::uint64_t instance_entries = 0;      ///< rays taken into a placed copy's own coordinates
     std::uint64_t polygon_tests = 0;         ///< exact plane + inside-polygon tests
     void add(const TraceCounts& o) {
         object_sphere_tests += o.object_sphere_tests;
         polygon_sphere_tests += o.polygon_sphere_tests;
         box_tests += o.box_tests;
+        instance_entries += o.instance_entries;
         polygon_tests += o.polygon_tests;
     }
 };
 
 struct Hit {
     double t = 0;                ///< ray parameter: point = origin + t · direction
-    std::int64_t polygon = -1;   ///< -1: nothing hit
+    std::int64_t polygon = -1;   ///< -1: nothing hit; else its index among all placed polygons
+    std::uint32_t placement = 0; ///< a placed scene's copy holding it
+    std::uint32_t local = 0;     ///< and its index in that copy's object
 };
+
+struct RaySpace;
 
 class Tracer {
 public:
@@ -46,25 +53,15 @@ public:
     const Scene& scene() const { return scene_; }
 
 private:
-    struct RaySpace;  // the ray's frame for the watertight inside test
     bool hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const;
     template <class Visit>
     void walk_spheres(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
     template <class Visit>
-    void walk_bvh(const RaySpace& rs, const double& tmax, Visit&& visit, TraceCounts& c) const;
-    void build_bvh();
-    std::uint32_t build_node(std::uint32_t begin, std::uint32_t end, int depth);
+    void walk(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
 
-    struct BvhNode {
-        glm::dvec3 lo, hi;
-        std::uint32_t first;  ///< leaf: first index in order_; inner: right child (left is next)
-        std::uint16_t count;  ///< leaf: polygon count; inner: 0
-    };
     const Scene& scene_;
     Accel accel_;
-    std::vector<BvhNode> bvh_;
-    std::vector<std::uint32_t> order_;  ///< polygon indices in BVH leaf order
-    std::vector<glm::dvec3> box_lo_, box_hi_;  ///< polygon boxes, during the build only
+    Bvh bvh_;  ///< over the non-degenerate polygons (Accel::Bvh)
 };
 
 }  // namespace sr::raca

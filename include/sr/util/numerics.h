@@ -43,6 +43,10 @@ constexpr double kShadowOffsetUlps = 1024;
 /// not shadowed by that surface.
 constexpr double kShadowSegmentEnd = 1e-9;
 
+/// raca's convexity tests: a vertex this fraction of the scene's radius in front of a
+/// plane still counts as behind it (the rounding of a plane through distant corners).
+constexpr double kConvexTolerance = 1e-9;
+
 /// A polygon whose Newell vector is no longer than this times its perimeter² has zero area.
 constexpr double kZeroArea = 1e-12;
 /// Bounding-sphere radii are rounded up by this fraction, so no corner falls outside.

@@ -1,0 +1,73 @@
+#pragma once
+/// raca's tracer for a placed scene, with its copies kept: one hierarchy per stored object
+/// in the object's own coordinates, and one over the placed copies' world boxes (the
+/// paper's two levels, objects then polygons, as Embree's instances and pbrt's transformed
+/// primitives keep them). A ray enters a copy through the copy's inverse matrix; the exact
+/// test then places the candidate's corners with flatten's arithmetic and decides in world
+/// space, so every hit is the one the flattened scene gives, to the bit, in memory for the
+/// stored polygons only.
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "sr/geometry/camera.h"
+#include "sr/geometry/placed_scene.h"
+#include "sr/geometry/polygon_shape.h"
+#include "sr/raca/bvh.h"
+#include "sr/raca/tracer.h"
+
+namespace sr::raca {
+
+/// Room for a placed polygon's world corners: on the stack for the usual few, else on the heap.
+class CornerBuffer {
+public:
+    glm::dvec3* reserve(std::uint32_t n) {
+        if (n <= kInline) return inline_;
+        heap_.resize(n);
+        return heap_.data();
+    }
+
+private:
+    static constexpr std::uint32_t kInline = 16;
+    glm::dvec3 inline_[kInline];
+    std::vector<glm::dvec3> heap_;
+};
+
+class InstanceTracer {
+public:
+    explicit InstanceTracer(const PlacedScene& scene);
+
+    /// As Tracer::nearest: the nearest hit with t in (tmin, ∞), ties to the lower index
+    /// among all placed polygons (flatten's order).
+    Hit nearest(const Ray& ray, double tmin, TraceCounts& c) const;
+    /// As Tracer::blocked: whether a placed polygon other than `skip` is hit in (tmin, tmax).
+    bool blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const;
+
+    /// The world corners of polygon `local` of copy `placement`, in drawing order (reversed
+    /// for a mirrored copy), as flatten makes them; returns their number.
+    std::uint32_t place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
+                                glm::dvec3*& corners) const;
+
+    const PlacedScene& scene() const { return scene_; }
+    /// The placed copies that hold polygons, with the box each was given.
+    std::size_t instance_count() const { return instances_.size(); }
+
+private:
+    struct Instance {
+        glm::dmat4 inverse;       ///< object = inverse · world
+        double pad_fixed, pad_per_origin;  ///< the object-space box padding: fixed + per |origin|
+        std::uint32_t placement;
+        bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
+    };
+    template <class Visit>
+    void walk(const Ray& ray, const double& tmax, Visit&& visit, TraceCounts& c) const;
+
+    const PlacedScene& scene_;
+    std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
+    std::vector<Instance> instances_;
+    Bvh top_;                   ///< over instances_, by their world boxes
+};
+
+}  // namespace sr::raca

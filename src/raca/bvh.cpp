@@ -1,0 +1,139 @@
+#include "sr/raca/bvh.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <glm/common.hpp>
+
+namespace sr::raca {
+
+namespace {
+
+constexpr double kBig = std::numeric_limits<double>::max();
+
+/// Builds top-down over the items' boxes (binned SAH, see node()).
+class Builder {
+public:
+    Builder(Bvh& out, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi) : out_(out), lo_(lo), hi_(hi) {}
+
+    std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
+        std::vector<BvhNode>& nodes = out_.nodes;
+        std::vector<std::uint32_t>& order = out_.order;
+        const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
+        nodes.push_back({});
+        glm::dvec3 blo(kBig), bhi(-kBig), clo(kBig), chi(-kBig);
+        for (std::uint32_t k = begin; k < end; ++k) {
+            const std::uint32_t i = order[k];
+            blo = glm::min(blo, lo_[i]);
+            bhi = glm::max(bhi, hi_[i]);
+            const glm::dvec3 c = lo_[i] + hi_[i];
+            clo = glm::min(clo, c);
+            chi = glm::max(chi, c);
+        }
+        nodes[index].lo = blo;
+        nodes[index].hi = bhi;
+        const std::uint32_t count = end - begin;
+        auto make_leaf = [&] {
+            nodes[index].first = begin;
+            nodes[index].count = static_cast<std::uint16_t>(count);
+            return index;
+        };
+        if (count <= 2) return make_leaf();
+
+        // Binned surface-area heuristic: 16 bins along each axis of the centres' box; the
+        // cheapest plane wins, or a leaf when splitting does not pay (leaves hold at most 8).
+        constexpr int kBins = 16;
+        auto area = [](const glm::dvec3& lo, const glm::dvec3& hi) {
+            const glm::dvec3 e = glm::max(hi - lo, glm::dvec3(0.0));
+            return e.x * e.y + e.y * e.z + e.z * e.x;
+        };
+        double best_cost = std::numeric_limits<double>::infinity();
+        int best_axis = -1, best_split = 0;
+        for (int axis = 0; axis < 3; ++axis) {
+            const double extent = chi[axis] - clo[axis];
+            if (!(extent > 0)) continue;
+            struct Bin {
+                glm::dvec3 lo{kBig}, hi{-kBig};
+                std::uint32_t n = 0;
+            } bins[kBins];
+            const double k = kBins / extent;
+            for (std::uint32_t j = begin; j < end; ++j) {
+                const std::uint32_t i = order[j];
+                const int b = std::min(kBins - 1, static_cast<int>((lo_[i][axis] + hi_[i][axis] - clo[axis]) * k));
+                bins[b].lo = glm::min(bins[b].lo, lo_[i]);
+                bins[b].hi = glm::max(bins[b].hi, hi_[i]);
+                ++bins[b].n;
+            }
+            double right_area[kBins];
+            std::uint32_t right_n[kBins];
+            glm::dvec3 rlo(kBig), rhi(-kBig);
+            std::uint32_t rn = 0;
+            for (int b = kBins - 1; b > 0; --b) {
+                rlo = glm::min(rlo, bins[b].lo);
+                rhi = glm::max(rhi, bins[b].hi);
+                rn += bins[b].n;
+                right_area[b] = rn ? area(rlo, rhi) : 0;
+                right_n[b] = rn;
+            }
+            glm::dvec3 llo(kBig), lhi(-kBig);
+            std::uint32_t ln = 0;
+            for (int b = 0; b < kBins - 1; ++b) {
+                llo = glm::min(llo, bins[b].lo);
+                lhi = glm::max(lhi, bins[b].hi);
+                ln += bins[b].n;
+                if (ln == 0 || right_n[b + 1] == 0) continue;
+                const double cost = ln * area(llo, lhi) + right_n[b + 1] * right_area[b + 1];
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = axis;
+                    best_split = b + 1;
+                }
+            }
+        }
+        // A leaf costs about one polygon test per item; a split one box test more. Past
+        // depth 48 (or when the centres coincide) split at the middle instead, which keeps
+        // the depth, and so the traversal stack, bounded.
+        const double leaf_cost = count * area(blo, bhi);
+        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(blo, bhi) >= leaf_cost)) return make_leaf();
+        std::uint32_t mid = begin + count / 2;
+        const int axis = best_axis < 0 ? 0 : best_axis;
+        if (best_axis >= 0 && depth < 48) {
+            const double k = kBins / (chi[axis] - clo[axis]);
+            auto left_side = [&](std::uint32_t i) {
+                return std::min(kBins - 1, static_cast<int>((lo_[i][axis] + hi_[i][axis] - clo[axis]) * k)) < best_split;
+            };
+            mid = static_cast<std::uint32_t>(std::stable_partition(order.data() + begin, order.data() + end, left_side) -
+                                             order.data());
+        } else if (best_axis >= 0) {
+            std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                             [&](std::uint32_t a, std::uint32_t b) {
+                                 const double ca = lo_[a][axis] + hi_[a][axis];
+                                 const double cb = lo_[b][axis] + hi_[b][axis];
+                                 return ca != cb ? ca < cb : a < b;
+                             });
+        }
+        node(begin, mid, depth + 1);  // the left child follows its parent directly
+        const std::uint32_t right = node(mid, end, depth + 1);
+        nodes[index].first = right;
+        nodes[index].count = 0;
+        return index;
+    }
+
+private:
+    Bvh& out_;
+    const std::vector<glm::dvec3>& lo_;
+    const std::vector<glm::dvec3>& hi_;
+};
+
+}  // namespace
+
+Bvh build_bvh(std::vector<std::uint32_t> items, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi) {
+    Bvh out;
+    out.order = std::move(items);
+    if (out.order.empty()) return out;
+    out.nodes.reserve(out.order.size());
+    Builder(out, lo, hi).node(0, static_cast<std::uint32_t>(out.order.size()), 0);
+    return out;
+}
+
+}  // namespace sr::raca

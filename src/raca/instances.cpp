@@ -1,0 +1,190 @@
+#include "sr/raca/instances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/common.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "sr/raca/exact_test.h"
+#include "sr/util/numerics.h"
+
+namespace sr::raca {
+
+namespace {
+
+/// The largest row sum of |a_ij| over the linear part of `m`: a bound on how much it
+/// stretches a vector, componentwise.
+double linear_norm(const glm::dmat4& m) {
+    double worst = 0;
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(m[0][r]) + std::abs(m[1][r]) + std::abs(m[2][r]));
+    return worst;
+}
+
+double translation_norm(const glm::dmat4& m) { return numerics::max_abs(glm::dvec3(m[3])); }
+
+double box_norm(const Box& b) { return std::max(numerics::max_abs(b.lo), numerics::max_abs(b.hi)); }
+
+/// The inverse of the affine map `m`, computed on its linear part scaled by a power of two
+/// (exactly), so that a copy scaled by 1e120 has no determinant overflow; false where the
+/// map is singular (a zero scale flattens the copy).
+bool affine_inverse(const glm::dmat4& m, glm::dmat4& out) {
+    double big = 0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) big = std::max(big, std::abs(m[c][r]));
+    if (!(big > 0) || !std::isfinite(big)) return false;
+    const int e = std::ilogb(big);
+    glm::dmat3 l;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) l[c][r] = std::ldexp(m[c][r], -e);
+    const double det = glm::determinant(l);
+    if (!(std::abs(det) > 1e-200) || !std::isfinite(det)) return false;
+    glm::dmat3 li = glm::inverse(l);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) li[c][r] = std::ldexp(li[c][r], -e);
+    out = glm::dmat4(li);
+    out[3] = glm::dvec4(-(li * glm::dvec3(m[3])), 1.0);
+    return true;
+}
+
+}  // namespace
+
+InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
+    // One hierarchy per stored object, over its own polygons' boxes in its own coordinates.
+    // A polygon of fewer than 3 corners has no area anywhere; whether a placed one has is
+    // decided by the exact test, in world space.
+    const std::vector<StoredObject>& objects = scene.objects();
+    objects_.resize(objects.size());
+    std::vector<std::uint32_t> items;
+    std::vector<glm::dvec3> lo, hi;
+    for (std::size_t oi = 0; oi < objects.size(); ++oi) {
+        const StoredObject& o = objects[oi];
+        items.clear();
+        lo.assign(o.polygon_count(), glm::dvec3(0.0));
+        hi.assign(o.polygon_count(), glm::dvec3(0.0));
+        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
+            if (o.starts[k + 1] - o.starts[k] < 3) continue;
+            items.push_back(k);
+            lo[k] = hi[k] = o.positions[o.corners[o.starts[k]]];
+            for (std::uint32_t c = o.starts[k] + 1; c < o.starts[k + 1]; ++c) {
+                lo[k] = glm::min(lo[k], o.positions[o.corners[c]]);
+                hi[k] = glm::max(hi[k], o.positions[o.corners[c]]);
+            }
+        }
+        objects_[oi] = build_bvh(items, lo, hi);
+    }
+    // The copies, by their objects' boxes placed. Rounding moves a placed corner by at most
+    // a few ulps of |matrix| · |corner|: the world box and the object-space ray allow for it
+    // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
+    constexpr double kUlps = 8 * numerics::kEpsilon;
+    const std::vector<Placement>& placements = scene.placements();
+    std::vector<std::uint32_t> tops;
+    lo.clear();
+    hi.clear();
+    for (std::uint32_t pi = 0; pi < placements.size(); ++pi) {
+        const Placement& pl = placements[pi];
+        const Bvh& bvh = objects_[pl.object];
+        if (bvh.nodes.empty()) continue;
+        const Box local{bvh.nodes[0].lo, bvh.nodes[0].hi};
+        Box world = place_box(pl.matrix, local);
+        const double placing = linear_norm(pl.matrix) * box_norm(local) + translation_norm(pl.matrix);
+        world.lo -= kUlps * placing;
+        world.hi += kUlps * placing;
+        Instance in;
+        // A zero scale flattens a copy: it has no inverse (and its polygons may still show).
+        in.inverse = glm::dmat4(0.0);
+        in.invertible = affine_inverse(pl.matrix, in.inverse);
+        in.placement = pi;
+        // The object-space ray o' + t d' = inverse · (o + t d) is off by at most a few ulps of
+        // |inverse| · (|o| + |o + t d|) + |its translation|, and the hit point, within the
+        // world box, by |o + t d| <= |o| + |box|; the placed corners, taken back, are off
+        // by |inverse| · placing.
+        const double inv = linear_norm(in.inverse);
+        in.pad_fixed = kUlps * (inv * box_norm(world) + translation_norm(in.inverse) + inv * placing);
+        in.pad_per_origin = kUlps * 2 * inv;
+        in.invertible = in.invertible && std::isfinite(in.pad_fixed) && std::isfinite(in.pad_per_origin);
+        instances_.push_back(in);
+        tops.push_back(static_cast<std::uint32_t>(tops.size()));
+        lo.push_back(world.lo);
+        hi.push_back(world.hi);
+    }
+    top_ = build_bvh(std::move(tops), lo, hi);
+}
+
+std::uint32_t InstanceTracer::place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
+                                            glm::dvec3*& corners) const {
+    const Placement& pl = scene_.placements()[placement];
+    const StoredObject& o = scene_.objects()[pl.object];
+    const std::uint32_t b = o.starts[local], e = o.starts[local + 1], n = e - b;
+    corners = buf.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+        corners[i] = place_point(pl.matrix, o.positions[o.corners[pl.mirrored ? e - 1 - i : b + i]]);
+    return n;
+}
+
+template <class Visit>
+void InstanceTracer::walk(const Ray& ray, const double& tmax, Visit&& visit, TraceCounts& c) const {
+    const RaySpace rs(ray);
+    const double origin_norm = numerics::max_abs(ray.origin);
+    CornerBuffer buf;
+    std::uint64_t boxes = 0, entries = 0, tests = 0;
+    walk_bvh(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) {
+        const Instance& in = instances_[i];
+        const Placement& pl = scene_.placements()[in.placement];
+        ++entries;
+        bool go_on = true;
+        auto test = [&](std::uint32_t k) {
+            // The exact test, on the corners placed as flatten places them: inside first
+            // (it needs no plane), then the plane of those corners.
+            ++tests;
+            glm::dvec3* pts;
+            const std::uint32_t n = place_corners(in.placement, k, buf, pts);
+            if (!passes_inside(rs, n, [&](std::uint32_t j) -> const glm::dvec3& { return pts[j]; })) return true;
+            const PolygonShape shape = polygon_shape(pts, n, false);
+            double t;
+            if (shape.degenerate() || !meets_plane(rs, shape.normal, shape.offset, 0.0, t)) return true;
+            go_on = visit(pl.first_polygon + k, in.placement, k, t);
+            return go_on;
+        };
+        const Bvh& bvh = objects_[pl.object];
+        if (!in.invertible) {  // a copy flattened by a zero scale: every polygon is a candidate
+            for (std::uint32_t k : bvh.order)
+                if (!test(k)) break;
+            return go_on;
+        }
+        const glm::dvec3 o = glm::dvec3(in.inverse * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 d = glm::dvec3(in.inverse * glm::dvec4(ray.direction, 0.0));
+        walk_bvh(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test);
+        return go_on;
+    });
+    c.box_tests += boxes;
+    c.instance_entries += entries;
+    c.polygon_tests += tests;
+}
+
+Hit InstanceTracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
+    Hit best;
+    double tmax = std::numeric_limits<double>::infinity();
+    walk(ray, tmax, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+        const std::int64_t i = static_cast<std::int64_t>(index);
+        if (t > tmin && nearer_hit(t, i, best.t, best.polygon)) {
+            best = {t, i, placement, local};
+            tmax = t * (1 + numerics::kTie);  // still admits ties within the tolerance
+        }
+        return true;
+    }, c);
+    return best;
+}
+
+bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const {
+    bool found = false;
+    walk(ray, tmax, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
+        found = static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
+        return !found;
+    }, c);
+    return found;
+}
+
+}  // namespace sr::raca

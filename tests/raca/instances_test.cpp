@@ -1,0 +1,216 @@
+// raca's placed-scene tracer (copies kept as matrices, --accel bvh) against the flattened
+// scene's tree of spheres (--accel spheres): the same image to the bit, whatever the
+// copies' transforms, and memory for the stored polygons only.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <initializer_list>
+#include <string>
+
+#include "sr/file/library.h"
+#include "sr/file/parser.h"
+#include "sr/geometry/flatten.h"
+#include "sr/raca/instances.h"
+#include "sr/raca/raycast.h"
+#include "sr/raca/tracer.h"
+#include "support/render.h"
+#include "support/test_support.h"
+
+namespace {
+
+using sr::raca::Accel;
+using sr::raca::Antialias;
+
+// A cube with shared vertices and a pyramid, placed by every kind of transform the format
+// has: translated, rotated about each axis, scaled unevenly, mirrored (which reverses the
+// corners), nested two deep, far from the origin and very small.
+const char* kScene = R"(
+define cube
+  V1 -1 -1 -1; V2 1 -1 -1; V3 1 1 -1; V4 -1 1 -1;
+  V5 -1 -1 1; V6 1 -1 1; V7 1 1 1; V8 -1 1 1;
+  P #C04040 V1 V4 V3 V2; P #40C040 V5 V6 V7 V8; P #4040C0 V1 V2 V6 V5;
+  P #C0C040 V4 V8 V7 V3; P #C040C0 V1 V5 V8 V4; P #40C0C0 V2 V3 V7 V6;
+defend;
+define pyramid
+  V1 -1 0 -1; V2 1 0 -1; V3 1 0 1; V4 -1 0 1; V5 0 1.5 0;
+  P #E0E0E0 V1 V2 V3 V4; P #D08030 V1 V5 V2; P #30D080 V2 V5 V3; P #8030D0 V3 V5 V4; P #D0D030 V4 V5 V1;
+defend;
+define pair
+  call cube scale 0.5 0.5 0.5 translate -1 0 0;
+  call pyramid rotate y 30 mirror x translate 1 -0.5 0;
+defend;
+define scene
+  call cube scale 6 0.2 6 translate 0 -1.8 0;
+  call pair rotate x 20 translate -2.5 0 0;
+  call pair rotate z -35 scale 1 1.7 0.6 translate 2.5 0.3 0;
+  call pyramid scale 0.7 0.7 0.7 rotate x -15 rotate y 70 translate 0 0.2 2;
+  call cube mirror y scale 0.3 0.3 0.3 translate 0 1.6 -1.5;
+  call cube scale 1e-6 1e-6 1e-6 translate 0.1 0.1 2.8;
+defend;
+)";
+
+// A cube of six colours, its vertices shared.
+const char* kCube = R"(
+define cube
+  V1 -1 -1 -1; V2 1 -1 -1; V3 1 1 -1; V4 -1 1 -1;
+  V5 -1 -1 1; V6 1 -1 1; V7 1 1 1; V8 -1 1 1;
+  P red V1 V4 V3 V2; P green V5 V6 V7 V8; P blue V1 V2 V6 V5;
+  P yellow V4 V8 V7 V3; P magenta V1 V5 V8 V4; P cyan V2 V3 V7 V6;
+defend;
+)";
+
+const char* kUser = R"(
+eye 1.5 4 9
+look 0 -0.4 -1
+fov 45
+size 64 48
+light -6 8 6 0.8
+light 5 3 4 0.5
+ambient 0.15
+kd 0.6
+ks 0.35
+gloss 12
+shadow 0.3
+)";
+
+sr::raca::Options options(Antialias aa, Accel accel, bool smooth, int threads) {
+    sr::raca::Options o = ref::raca_opts(aa, true, threads, accel);
+    o.smooth = smooth;
+    return o;
+}
+
+bool same_bits(const sr::Image& a, const sr::Image& b) {
+    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
+}
+
+TEST(RacaInstances, TheSameBitsAsTheFlattenedScene) {
+    const sr::PlacedScene scene = srtest::placed_from_text(kScene);
+    const sr::UserSettings user = srtest::user_from_text(kUser);
+    ASSERT_GT(scene.placements().size(), 8u);
+    for (Antialias aa : {Antialias::None, Antialias::Adaptive})
+        for (bool smooth : {false, true})
+            for (int threads : {1, 2}) {
+                sr::raca::Counts flat, kept;
+                const sr::Image a = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Spheres, smooth, 1), &flat);
+                const sr::Image b = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Bvh, smooth, threads), &kept);
+                EXPECT_TRUE(same_bits(a, b)) << "aa " << static_cast<int>(aa) << " smooth " << smooth << " threads " << threads;
+                EXPECT_EQ(flat.primary_rays, kept.primary_rays);
+                EXPECT_EQ(flat.shadow_rays_blocked, kept.shadow_rays_blocked);
+                EXPECT_GT(kept.trace.instance_entries, 0u) << "the copies were entered";
+                EXPECT_EQ(flat.trace.instance_entries, 0u);
+            }
+}
+
+TEST(RacaInstances, AFarAndTinyCopyIsHitWhereTheFlattenedOneIs) {
+    // Copies 1e6 away and 1e-4 in size: the object-space rays and boxes must still meet
+    // exactly the polygons the world-space test hits.
+    const std::string text = std::string(kCube) + R"(
+define scene
+  call cube scale 1e-4 2e-4 1e-4 rotate y 33 translate 1e6 2e6 -1e6;
+  call cube scale 3e-4 1e-4 1e-4 rotate x 21 translate 1000000.0003 2e6 -1e6;
+defend;
+)";
+    const sr::PlacedScene scene = srtest::placed_from_text(text);
+    sr::UserSettings user = srtest::user_from_text(
+        "eye 1000000.0002 2000000.001 -999999.999\ndir 0 -1 -1\nfov 30\nsize 48 36\nlight 1000001 2000003 -999998 1\n");
+    for (bool smooth : {false, true}) {
+        const sr::Image a = sr::raca::render(scene, user, 48, 36, options(Antialias::Corners, Accel::Spheres, smooth, 1));
+        const sr::Image b = sr::raca::render(scene, user, 48, 36, options(Antialias::Corners, Accel::Bvh, smooth, 1));
+        EXPECT_TRUE(same_bits(a, b)) << "smooth " << smooth;
+        int lit = 0;
+        for (const glm::vec3& p : b.pixels) lit += p != user.background;
+        EXPECT_GT(lit, 20) << "the copies are in view";
+    }
+}
+
+TEST(RacaInstances, RaysAtEdgesAndCornersFindWhatTheFlattenedSceneFinds) {
+    // Rays aimed at the corners and edges of far, rotated, scaled copies (in their own
+    // coordinates the faces are flat boxes, the hardest case for a box test): every ray
+    // must find the polygon, and the t, that the flattened scene's tracer finds.
+    const std::string text = std::string(kCube) + R"(
+define scene
+  call cube scale 3 0.001 2 rotate x 17 rotate y 41 translate 12345.678 -9876.5 4321;
+  call cube mirror z scale 0.01 0.02 0.03 rotate z 73 translate 12346.9 -9876.5 4321.2;
+  call cube scale 1e-5 1e-5 1e-5 rotate y 5 translate 12344 -9875 4322;
+defend;
+)";
+    const sr::PlacedScene placed = srtest::placed_from_text(text);
+    const sr::Scene flat = sr::flatten(placed);
+    const sr::raca::Tracer spheres(flat, Accel::Spheres);
+    const sr::raca::InstanceTracer instances(placed);
+    std::uint64_t seed = 12345;
+    auto next = [&] {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(seed >> 11) * 0x1p-53;
+    };
+    sr::raca::TraceCounts c;
+    int hits = 0, rays = 0;
+    for (const sr::Polygon& p : flat.polygons)
+        for (std::uint32_t k = 0; k < p.count; ++k) {
+            const glm::dvec3 a = flat.corner_position(p, k), b = flat.corner_position(p, (k + 1) % p.count);
+            for (int r = 0; r < 200; ++r) {
+                // A point on the edge (or at a corner), seen from a random place nearby.
+                const double u = r < 20 ? 0.0 : next();
+                const glm::dvec3 target = a + u * (b - a);
+                const glm::dvec3 from = target + 2.0 * glm::dvec3(next() - 0.5, next() - 0.5, next() - 0.5) +
+                                        glm::dvec3(0, 0, 0.5) * p.normal;
+                const sr::Ray ray{from, target - from};
+                const sr::raca::Hit want = spheres.nearest(ray, 0.0, c), got = instances.nearest(ray, 0.0, c);
+                ++rays;
+                hits += want.polygon >= 0;
+                ASSERT_EQ(want.polygon, got.polygon) << "ray " << rays;
+                if (want.polygon >= 0) {
+                    ASSERT_EQ(want.t, got.t) << "ray " << rays;
+                }
+                const bool wb = spheres.blocked(ray, 0.0, 1.0 + 1e-9, -1, c), gb = instances.blocked(ray, 0.0, 1.0 + 1e-9, -1, c);
+                ASSERT_EQ(wb, gb) << "shadow ray " << rays;
+            }
+        }
+    EXPECT_GT(hits, rays / 4);
+}
+
+TEST(RacaInstances, AHundredMillionPlacedPolygonsTakeTheMemoryOfTheStoredOnes) {
+    // 10^8 polygons placed from 1000 stored (a 10-by-100 sheet placed 10^5 times, five
+    // levels of ten; flattened, some 12 GB): the placed scene holds the copies' matrices
+    // and no placed polygon; with --accel bvh the polygon limit counts the stored polygons.
+    std::string text = "define sheet\n";
+    auto add = [&](std::initializer_list<std::string> parts) {
+        for (const std::string& p : parts) text += p;
+    };
+    for (int j = 0; j <= 10; ++j)
+        for (int i = 0; i <= 100; ++i)
+            add({"  V", std::to_string(j * 101 + i), " ", std::to_string(i * 0.01), " 0 ", std::to_string(j * 0.01), ";\n"});
+    for (int j = 0; j < 10; ++j)
+        for (int i = 0; i < 100; ++i) {
+            auto v = [&](int a, int b) { return std::string(" V") + std::to_string((j + b) * 101 + i + a); };
+            add({"  P #80C080", v(0, 0), v(0, 1), v(1, 1), v(1, 0), ";\n"});
+        }
+    text += "defend;\n";
+    std::string inner = "sheet";
+    for (int level = 1; level <= 5; ++level) {
+        const std::string name = "l" + std::to_string(level);
+        add({"define ", name, "\n"});
+        for (int k = 0; k < 10; ++k) add({"  call ", inner, " translate 0 ", std::to_string(-0.001 * k), " 0;\n"});
+        text += "defend;\n";
+        inner = name;
+    }
+    sr::Limits limits;
+    limits.max_polygons = 10'000;  // stored: 1000
+    sr::ObjectLibrary lib(limits);
+    sr::parse_object_text(text, "sheets.obj", lib);
+    const sr::PlacedScene scene(lib, sr::PlacedScene::PolygonLimit::Stored);
+    EXPECT_EQ(scene.placed_polygons(), 100'000'000u);
+    EXPECT_EQ(scene.stored_polygons(), 1000u);
+    const sr::UserSettings user = srtest::user_from_text("eye 0.5 0.2 0.05\ndir 0 -1 -0.001\nfov 20\nsize 16 12\nlight 0.5 3 0.5 1\n");
+    sr::raca::Counts counts;
+    const sr::Image img = sr::raca::render(scene, user, 16, 12, options(Antialias::None, Accel::Bvh, false, 1), &counts);
+    EXPECT_EQ(counts.primary_rays, 16u * 12u);
+    int sheet = 0;
+    for (const glm::vec3& p : img.pixels) sheet += p.g > p.r;
+    EXPECT_EQ(sheet, 16 * 12) << "the sheet fills the view";
+    // The same scene counted as placed polygons is over the limit.
+    EXPECT_THROW(sr::PlacedScene(lib, sr::PlacedScene::PolygonLimit::Placed), sr::InputError);
+}
+
+}  // namespace
