@@ -45,3 +45,5 @@ add_test(NAME Docs.CliMatchesHelp
 
 # The libraries are layers: no header or source includes one of a layer above its own.
 add_test(NAME Layers.NoLowerLayerIncludesAHigherOne COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+# Every tolerance is named in the numerics header, nowhere else.
+add_test(NAME Numerics.TolerancesOnlyInTheNumericsHeader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tolerances_test.sh ${PROJECT_SOURCE_DIR})

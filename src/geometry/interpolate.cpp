@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "sr/util/numerics.h"
+
 namespace sr {
 
 glm::dvec3 interpolated_normal(const Scene& s, const Polygon& p, const glm::dvec3& point) {
@@ -30,7 +32,7 @@ glm::dvec3 interpolated_normal(const glm::dvec3* corners, const glm::dvec3* norm
     for (std::uint32_t i = 0; i < n; ++i) {
         d[i] = corners[i] - point;
         len[i] = glm::length(d[i]);
-        if (len[i] <= 1e-12 * scale) return normals[i];  // at a vertex
+        if (len[i] <= numerics::kAtCorner * scale) return normals[i];  // at a vertex
     }
     for (std::uint32_t i = 0; i < n; ++i) {
         const std::uint32_t j = (i + 1) % n;
@@ -38,7 +40,7 @@ glm::dvec3 interpolated_normal(const glm::dvec3* corners, const glm::dvec3* norm
         // plane normal so that concave corners get negative weights; sin/(1 + cos) form.
         const double sin_a = glm::dot(glm::cross(d[i], d[j]), plane_normal) / (len[i] * len[j]);
         const double cos_a = glm::dot(d[i], d[j]) / (len[i] * len[j]);
-        if (std::abs(sin_a) <= 1e-12 && cos_a < 0) {
+        if (std::abs(sin_a) <= numerics::kAtCorner && cos_a < 0) {
             // On the edge from i to j: interpolate linearly along it.
             const double t = len[i] / (len[i] + len[j]);
             const glm::dvec3 m = (1 - t) * normals[i] + t * normals[j];

@@ -20,7 +20,7 @@ PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere)
     if (count > 0) {
         double extent = 0;
         for (std::size_t i = 0; i < count; ++i) extent = std::max(extent, numerics::max_abs(pts[i] - pts[0]));
-        if (extent > 1e60 || (extent > 0 && extent < 1e-60)) {
+        if (extent > numerics::kRescaleAbove || (extent > 0 && extent < numerics::kRescaleBelow)) {
             exponent = std::ilogb(extent);
             for (std::size_t i = 0; i < count; ++i)
                 pts[i] = glm::dvec3(std::ldexp(pts[i].x, -exponent), std::ldexp(pts[i].y, -exponent),
@@ -40,7 +40,7 @@ PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere)
         radius = std::ldexp(radius, exponent);
     }
     out.sphere.center = mean;
-    if (with_sphere) out.sphere.radius = radius * (1.0 + numerics::kSphereMargin) + 1e-300;
+    if (with_sphere) out.sphere.radius = radius * (1.0 + numerics::kSphereMargin) + numerics::kTinyLength;
     if (count >= 3) {
         const glm::dvec3 n = newell_normal(pts, count);
         const double len = glm::length(n);
@@ -73,7 +73,7 @@ Sphere enclose(const Sphere* s, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i)
         out.radius = std::max(out.radius, glm::length(s[i].center - out.center) + s[i].radius);
     // Round the radius up so that rounding in the distance never leaves a point outside.
-    out.radius = out.radius * (1.0 + 1e-12) + 1e-300;
+    out.radius = out.radius * (1.0 + numerics::kSphereMargin) + numerics::kTinyLength;
     return out;
 }
 

@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "sr/file/library.h"
+#include "sr/util/numerics.h"
 
 namespace sr::lint {
 
@@ -31,11 +32,11 @@ std::string format(const Diagnostic& d);
 
 /// The thresholds of the checks (the values docs/lint.md gives).
 struct Thresholds {
-    double planarity = 1e-6;              ///< max distance from the Newell plane / polygon size
-    double zero_area = 1e-12;             ///< |Newell vector| ≤ this × perimeter² (flatten's rule)
-    double sliver = 1e-3;                 ///< area / longest edge² below this
-    double reflex = 1e-9;                 ///< a corner turns the wrong way by more than this (sine)
-    double on_edge = 1e-6;                ///< T-junction: distance to the edge / edge length
+    double planarity = numerics::kLintPlanarity;  ///< max distance from the Newell plane / polygon size
+    double zero_area = numerics::kZeroArea;       ///< |Newell vector| ≤ this × perimeter² (flatten's rule)
+    double sliver = numerics::kLintSliver;        ///< area / longest edge² below this
+    double reflex = numerics::kLintReflex;        ///< a corner turns the wrong way by more than this (sine)
+    double on_edge = numerics::kLintOnEdge;       ///< T-junction: distance to the edge / edge length
     double float_detail = 16777216.0;     ///< 2^24: coordinate magnitude / shortest edge
     double gloss_max = 1e4;               ///< glossiness above this is a warning
     std::uint64_t t_junction_work = 50'000'000;  ///< T-junction tests (vertex against edge, grid cell) per object

@@ -91,7 +91,7 @@ void check_t_junctions(const Definition& d, const std::vector<char>& draws, cons
     for (double len : lengths) total += len;
     std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
     const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    const double h = std::max({lengths[lengths.size() / 2], extent * 1e-9, total / (16.0 * lengths.size())});
+    const double h = std::max({lengths[lengths.size() / 2], extent * numerics::kLintGridFloor, total / (16.0 * lengths.size())});
     if (!std::isfinite(h)) return;  // coordinates whose differences overflow a double
     VertexGrid grid(lo, h);
     for (std::uint32_t v = 0; v < d.positions.size(); ++v)

@@ -40,7 +40,7 @@ bool affine_inverse(const glm::dmat4& m, glm::dmat4& out) {
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) l[c][r] = std::ldexp(m[c][r], -e);
     const double det = glm::determinant(l);
-    if (!(std::abs(det) > 1e-200) || !std::isfinite(det)) return false;
+    if (!(std::abs(det) > numerics::kSingularDeterminant) || !std::isfinite(det)) return false;
     glm::dmat3 li = glm::inverse(l);
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) li[c][r] = std::ldexp(li[c][r], -e);
@@ -78,7 +78,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
     // The copies, by their objects' boxes placed. Rounding moves a placed corner by at most
     // a few ulps of |matrix| · |corner|: the world box and the object-space ray allow for it
     // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
-    constexpr double kUlps = 8 * numerics::kEpsilon;
+    constexpr double kUlps = numerics::kInstanceUlps * numerics::kEpsilon;
     const std::vector<Placement>& placements = scene.placements();
     std::vector<std::uint32_t> tops;
     lo.clear();

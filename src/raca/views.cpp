@@ -16,7 +16,7 @@ namespace {
 
 /// The sphere about a box's centre through its corners, rounded up.
 Sphere sphere_of(const Box& b) {
-    return {0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo) * (1 + numerics::kSphereMargin) + 1e-300};
+    return {0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo) * (1 + numerics::kSphereMargin) + numerics::kTinyLength};
 }
 
 /// The shadow analysis places the vertices again up to this many (some 0.05 s); past it,

@@ -90,7 +90,7 @@ public:
         // Near plane: a tiny fraction of the scene's extent seen from the eye, so it scales
         // with the scene and clips only what is practically at the eye.
         near_ = numerics::kNearPlane * (glm::length(f.user.eye - centre) + radius);
-        if (!(near_ > 0)) near_ = 1e-300;
+        if (!(near_ > 0)) near_ = numerics::kTinyLength;
         guard_ = numerics::kGuardBandSamples / (f.cam.scale() * g_.ss);
         // The view is the window (plus the wireframe's margin to its left and above), as
         // slopes x/z and y/z in camera space.

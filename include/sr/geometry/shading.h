@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "sr/file/user_file.h"
+#include "sr/util/numerics.h"
 
 namespace sr {
 
@@ -64,7 +65,7 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
         // without it a light lying in a plane lights speckles of full highlight on it.
         const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
                                      std::abs(light.position.y), std::abs(light.position.z)});
-        if (ln <= 64 * std::numeric_limits<double>::epsilon() * mag / dist) continue;
+        if (ln <= numerics::kLightInPlaneUlps * numerics::kEpsilon * mag / dist) continue;
         ++counts.diffuse;
         ++counts.shadow_queries;
         const double s = shadow(i, to_light);

@@ -9,6 +9,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "sr/util/numerics.h"
+
 namespace sr::raca {
 
 struct BvhNode {
@@ -52,7 +54,7 @@ inline double enter_box(const SlabRay& r, const BvhNode& n, double tmax, double 
         double lo = (n.lo[a] - pad - r.origin[a]) * r.inv[a], hi = (n.hi[a] + pad - r.origin[a]) * r.inv[a];
         if (lo > hi) std::swap(lo, hi);
         t0 = std::max(t0, lo);
-        t1 = std::min(t1, hi * (1 + 4 * std::numeric_limits<double>::epsilon()));
+        t1 = std::min(t1, hi * (1 + numerics::kBoxUlps * numerics::kEpsilon));
     }
     return t0 <= t1 ? t0 : kMissed;
 }

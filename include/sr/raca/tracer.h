@@ -44,7 +44,7 @@ class Tracer {
 public:
     Tracer(const Scene& scene, Accel accel);
 
-    /// The nearest hit with t in (tmin, ∞). Ties within a relative 1e-9 go to the lower
+    /// The nearest hit with t in (tmin, ∞). Ties within numerics::kTie go to the lower
     /// polygon index, the same rule softgra's depth test uses.
     Hit nearest(const Ray& ray, double tmin, TraceCounts& c) const;
     /// Whether any polygon other than `skip` is hit with t in (tmin, tmax).

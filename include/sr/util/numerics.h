@@ -56,6 +56,39 @@ constexpr double kVertexNormalCancel = 1e-9;
 /// An `up` within this sine of the viewing direction is parallel to it.
 constexpr double kUpParallel = 1e-9;
 
+/// A positive length below any the renderers meet: added to radii so that the sphere of a
+/// single point still encloses it, and the near plane's floor.
+constexpr double kTinyLength = 1e-300;
+/// polygon_shape measures a polygon whose extent is above kRescaleAbove or below
+/// kRescaleBelow on its points scaled by a power of two: its perimeter² and area stay finite
+/// and normal.
+constexpr double kRescaleAbove = 1e60;
+constexpr double kRescaleBelow = 1e-60;
+/// Smooth normals: a point within this fraction of a polygon's size of a corner is at the
+/// corner, and one whose angle to an edge has a sine below it is on the edge.
+constexpr double kAtCorner = 1e-12;
+/// A ray–box test widens the far slab bound by this many ulps, so that rounding never culls
+/// a hit on a box's face.
+constexpr double kBoxUlps = 4;
+/// raca's placed copies: the object-space ray and the placed corners are off by at most
+/// this many ulps of the magnitudes involved (a 4-term product loses 4), which pads the
+/// object-space boxes.
+constexpr double kInstanceUlps = 8;
+/// A placed copy's linear part, scaled to unit size, with a determinant below this is
+/// singular (a zero scale): it is tested without its hierarchy.
+constexpr double kSingularDeterminant = 1e-200;
+
+/// lint's default thresholds (docs/lint.md): a corner farther from the Newell plane than
+/// kLintPlanarity × the polygon's size; a sliver's area / longest edge² below kLintSliver;
+/// a corner turning the wrong way by a sine above kLintReflex; a T-junction's vertex within
+/// kLintOnEdge × the edge's length; the vertex grid's cell no smaller than kLintGridFloor ×
+/// the object's extent.
+constexpr double kLintPlanarity = 1e-6;
+constexpr double kLintSliver = 1e-3;
+constexpr double kLintReflex = 1e-9;
+constexpr double kLintOnEdge = 1e-6;
+constexpr double kLintGridFloor = 1e-9;
+
 /// The largest magnitude of a world coordinate (scene, eye, lights): the renderers square
 /// distances, and three squares of differences of such coordinates stay finite.
 constexpr double kMaxCoordinate = 1e150;
