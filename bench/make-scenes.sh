@@ -8,7 +8,8 @@
 # time, made only by the project's generators (check, donut, sphere) and awk.
 #
 # Polygon counts (floor + objects): 1k: 100 + 9 x 96 = 964; 10k: 400 + 25 x 384 = 10,000;
-# 100k: 1,600 + 100 x 984 = 100,000; 1m: 10,000 + 400 x 2,475 = 1,000,000.
+# 100k: 1,600 + 100 x 984 = 100,000; 1m: 10,000 + 400 x 2,475 = 1,000,000; giga (raca
+# only): 100 + 10^5 x 10^4 = 1,000,000,100 placed from 10,100 stored.
 set -euo pipefail
 if [ $# -ne 2 ]; then
   echo "usage: $0 BUILD_DIR OUT_DIR" >&2
@@ -83,4 +84,44 @@ level 1k   10  3 12  8  8 12
 level 10k  20  5 24 16 16 24
 level 100k 40 10 41 24 24 41
 level 1m  100 20 55 45 45 55
-echo "benchmark scenes in $out: 1k 10k 100k 1m"
+
+# giga: 10^9 polygons placed from 10,100 stored: a ball of 10^4 polygons placed 10^5 times
+# (rows of 10, tiles of 10 rows, fields of 10 x 10 tiles, 5 x 2 fields) over a floor.
+# Flattened it would take some 120 GB; raca keeps the copies as matrices.
+giga() {
+  local dir="$out/giga"
+  mkdir -p "$dir"
+  "$bin/sphere" 0.4 100 100 "#40A050" --name ball > "$dir/ball.obj"
+  "$bin/check" 10 10 100 "#E8E8E0" "#505868" --name floor > "$dir/floor.obj"
+  {
+    echo "// bench/make-scenes.sh: benchmark scene 'giga' (10^9 placed polygons)"
+    echo 'include "ball.obj";'
+    echo 'include "floor.obj";'
+    echo 'define row'; for i in 0 1 2 3 4 5 6 7 8 9; do echo "  call ball translate $i 0 0;"; done; echo 'defend;'
+    echo 'define tile'; for j in 0 1 2 3 4 5 6 7 8 9; do echo "  call row translate 0 0 $j;"; done; echo 'defend;'
+    echo 'define field'
+    for j in 0 1 2 3 4 5 6 7 8 9; do for i in 0 1 2 3 4 5 6 7 8 9; do echo "  call tile translate $((i * 10)) 0 $((j * 10));"; done; done
+    echo 'defend;'
+    echo 'define scene'
+    echo '  call floor translate 0 -0.5 0;'
+    for j in 0 1; do for i in 0 1 2 3 4; do echo "  call field translate $((i * 100 - 250)) 0 $((j * 100 - 100));"; done; done
+    echo 'defend;'
+  } > "$dir/scene.obj"
+  cat > "$dir/user.txt" <<USER
+// bench/make-scenes.sh: benchmark view of scene 'giga'
+eye 0 60 160
+look 0 0 -20
+fov 50
+size 1024 768
+light -140 240 160 0.7
+light 180 160 40 0.5 #FFE8C8
+ambient 0.1
+kd 0.7
+ks 0.3
+gloss 20
+shadow 0
+background #283040
+USER
+}
+giga
+echo "benchmark scenes in $out: 1k 10k 100k 1m giga"

@@ -5,12 +5,13 @@
 # Writes its tables into docs/performance.md (between the <!-- bench:NAME --> markers).
 #
 #   bench/run.sh [--build DIR] [--work DIR] [--runs N] [--sizes "1k 10k 100k 1m"]
-#                [--threads N] [--no-install] [--no-doc] [--report-only]
+#                [--threads N] [--busy] [--no-install] [--no-doc] [--report-only]
 #
 # --build: the build folder (default build-bench; configured and built here, Release, -j2);
 # --work: scenes, images and raw timings (default BUILD/bench-run; emptied first); --runs: timed runs of
 # each program (median; default 5), alternated with the peer's run by run; --threads:
-# for every program (default 2); --no-install: skip bench/install-bench-deps.sh;
+# for every program (default 2); --busy: keep one core busy with a spinning process
+# throughout (a shared machine, a CI runner); --no-install: skip bench/install-bench-deps.sh;
 # --no-doc: leave docs/performance.md alone (the tables stay in WORK/results);
 # --report-only: measure nothing, rebuild the tables (and the doc) from WORK's raw data.
 set -euo pipefail
@@ -23,6 +24,7 @@ threads=2
 install=1
 write_doc=1
 report_only=0
+busy=0
 doc=$root/docs/performance.md
 while [ $# -gt 0 ]; do
   case $1 in
@@ -32,9 +34,10 @@ while [ $# -gt 0 ]; do
     --sizes) sizes=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --no-install) install=0; shift ;;
+    --busy) busy=1; shift ;;
     --no-doc) write_doc=0; shift ;;
     --report-only) report_only=1; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "bench/run.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -114,6 +117,13 @@ declare -A cfg_name=([noaa_sh]="no AA, shadows" [noaa_ns]="no AA, no shadows"
 configs="noaa_sh noaa_ns aa_sh aa_ns"
 
 # --- raca against POV-Ray, softgra's whole process --------------------------------------
+if [ "$report_only" = 0 ] && [ "$busy" = 1 ]; then
+  # Another process keeps one core busy until the measurements end.
+  ( trap 'exit 0' TERM; while :; do :; done ) &
+  spinner=$!
+  trap 'kill $spinner 2>/dev/null || true' EXIT
+  echo "one core kept busy by a spinning process" > "$work/busy"
+fi
 if [ "$report_only" = 0 ]; then
   for s in $sizes; do
     d=$work/scenes/$s
@@ -133,6 +143,28 @@ if [ "$report_only" = 0 ]; then
       done
     done
   done
+
+  # --- 1 thread against 2: each renderer's phases ----------------------------------------
+  for s in 100k 1m; do
+    case " $sizes " in *" $s "*) ;; *) continue ;; esac
+    d=$work/scenes/$s
+    say "$s: --threads 1 against --threads 2, $runs alternating runs"
+    for ((r = 1; r <= runs; ++r)); do
+      for t in 1 2; do
+        timed "$work/data/$s/threads.softgra.$t" "$d" "$bin/softgra" scene.obj user.txt -o "threads-softgra.png" --threads "$t" --quiet --stats
+        timed "$work/data/$s/threads.raca.$t" "$d" "$bin/raca" scene.obj user.txt -o "threads-raca.png" --threads "$t" --quiet --stats
+      done
+    done
+  done
+
+  # --- 10^9 placed polygons (raca keeps the copies) --------------------------------------
+  if [ -d "$work/scenes/giga" ]; then
+    mkdir -p "$work/data/giga"
+    say "giga: raca, $runs runs (10^9 placed polygons, adaptive AA, shadows)"
+    for ((r = 1; r <= runs; ++r)); do
+      timed "$work/data/giga/raca" "$work/scenes/giga" "$bin/raca" scene.obj user.txt -o raca.png --threads "$threads" --quiet --stats
+    done
+  fi
 
   # --- raca's intersection against Embree ----------------------------------------------
   echo "| scene | polygons | BVH build ms ours / Embree | primary Mrays/s ours | Embree | ours / Embree | ids agree % | shadow Mrays/s ours | Embree | ours / Embree | agree % |" > "$res/embree.md"
@@ -181,7 +213,7 @@ fi
 } > "$res/raca_pov.md"
 
 {
-  echo "| scene | polygons | raca parse + flatten s | raca render s (AA, shadows) | raca write s | POV-Ray parse s | POV-Ray bounding s | POV-Ray trace s (AM2, shadows) |"
+  echo "| scene | polygons | raca parse + place s | raca render s (AA, shadows) | raca write s | POV-Ray parse s | POV-Ray bounding s | POV-Ray trace s (AM2, shadows) |"
   echo "|---|---:|---:|---:|---:|---:|---:|---:|"
   for s in $sizes; do
     data=$work/data/$s
@@ -246,7 +278,7 @@ fi
 
 # --- scaling (from embree_rays and raca's --stats) -------------------------------------
 {
-  echo "| scene | polygons | ours ns per primary ray (thread time) | Embree ns per primary ray | ours box tests per ray | ours polygon tests per ray | raca parse + flatten s |"
+  echo "| scene | polygons | ours ns per primary ray (thread time) | Embree ns per primary ray | ours box tests per ray | ours polygon tests per ray | raca parse + place s |"
   echo "|---|---:|---:|---:|---:|---:|---:|"
   for s in $sizes; do
     e=$work/data/$s/embree.txt
@@ -259,6 +291,26 @@ fi
       END { printf "| %s | %d | %.0f | %.0f | %.1f | %.2f | %s |\n", s, n, ns, 1e9 * es * th / rays, bt, pt, pf }' "$e"
   done
 } > "$res/scaling.md"
+
+# --- threads table ---------------------------------------------------------------------
+{
+  echo "| scene | program | phase | --threads 1 s | --threads 2 s | 2 / 1 |"
+  echo "|---|---|---|---:|---:|---:|"
+  for s in 100k 1m; do
+    for p in softgra raca; do
+      a=$work/data/$s/threads.$p.1
+      b=$work/data/$s/threads.$p.2
+      [ -f "$a" ] && [ -f "$b" ] || continue
+      t1=$(median "$a" 1); t2=$(median "$b" 1)
+      awk -v s="$s" -v p="$p" -v a="$t1" -v b="$t2" 'BEGIN { printf "| %s | %s | whole process | %.3f | %.3f | %.2f |\n", s, p, a / 1e9, b / 1e9, b / a }'
+      if [ "$p" = softgra ]; then phases="softgra.time.prepare softgra.time.sort softgra.time.scan"; else phases="time.render"; fi
+      for k in $phases; do
+        x=$(stat_median "$a.out" "$k"); y=$(stat_median "$b.out" "$k")
+        awk -v s="$s" -v p="$p" -v k="$k" -v a="$x" -v b="$y" 'BEGIN { if (a > 0) printf "| %s | %s | %s | %.3f | %.3f | %.2f |\n", s, p, k, a, b, b / a }'
+      done
+    done
+  done
+} > "$res/threads.md"
 
 # --- micro-benchmark table ---------------------------------------------------------
 if [ -s "$res/micro.txt" ]; then
@@ -275,11 +327,12 @@ fi
     data=$work/data/$s
     [ -f "$data/raca.aa_sh" ] || continue
     sp=$(ratio "$(median "$data/pov.aa_sh" 1)" "$(median "$data/raca.aa_sh" 1)")
-    awk -v s="$s" -v v="$sp" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ 4× | %s |\n", s, v, (v >= 4 ? "met" : sprintf("short by %.1f×", 4 / v)) }'
+    want=4; [ "$s" = 1m ] && want=8
+    awk -v s="$s" -v v="$sp" -v w="$want" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ %d× | %s |\n", s, v, w, (v >= w ? "met" : sprintf("short by %.1f×", w / v)) }'
     if [ -f "$data/embree.txt" ]; then
       for k in primary shadow; do
         v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/embree.txt")
-        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.5 | %s |\n", k, (k == "primary" ? "Intersect" : "Occluded"), s, v, (v >= 0.5 ? "met" : sprintf("short by %.1f×", 0.5 / v)) }'
+        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.8 | %s |\n", k, (k == "primary" ? "Intersect" : "Occluded"), s, v, (v >= 0.8 ? "met" : sprintf("short by %.1f×", 0.8 / v)) }'
       done
     fi
     if [ -f "$data/osmesa.txt" ]; then
@@ -297,6 +350,14 @@ fi
       m=$(median "$data/${p#*:}" 2)
       awk -v n="${p%%:*}" -v m="$m" -v p="$pr" 'BEGIN { printf "| peak memory, %s | 1m | %.0f MiB | < POV-Ray %.0f MiB | %s |\n", n, m / 1024, p / 1024, (m < p ? "met" : sprintf("short by %.1f×", m / p)) }'
     done
+    m=$(median "$data/raca.aa_sh" 2)
+    awk -v m="$m" 'BEGIN { printf "| peak memory, raca (instanced bench scene) | 1m | %.0f MiB | ≤ 108 MiB (a quarter of the flattened 433) | %s |\n", m / 1024, (m / 1024 <= 108 ? "met" : sprintf("short by %.1f×", m / 1024 / 108)) }'
+  fi
+  g=$work/data/giga/raca
+  if [ -f "$g" ]; then
+    gt=$(median "$g" 1); gm=$(median "$g" 2)
+    awk -v t="$gt" 'BEGIN { v = t / 1e9; printf "| raca 10^9 placed polygons, 1024×768, adaptive AA + shadows, whole process | giga | %.2f s | < 10 s | %s |\n", v, (v < 10 ? "met" : sprintf("short by %.1f×", v / 10)) }'
+    awk -v m="$gm" 'BEGIN { v = m / 1024; printf "| peak memory, raca 10^9 placed polygons | giga | %.0f MiB | < 1024 MiB | %s |\n", v, (v < 1024 ? "met" : "short") }'
   fi
 } > "$res/targets.md"
 
@@ -321,12 +382,22 @@ load_end=$(cat "$work/load-end" 2>/dev/null || echo -)
 } > "$res/environment.md"
 
 # --- into docs/performance.md --------------------------------------------------------
+# With --busy only the table of threads on a busy machine is written (threads_busy); the
+# rest of the page keeps its idle-machine numbers.
+only=""
+if [ "$busy" = 1 ] || [ -f "$work/busy" ]; then
+  cp "$res/threads.md" "$res/threads_busy.md"
+  only=threads_busy
+fi
 if [ "$write_doc" = 1 ] && [ -f "$doc" ]; then
   tmp=$(mktemp "$doc.XXXXXX")
-  awk -v dir="$res" '
+  awk -v dir="$res" -v only="$only" '
     match($0, /^<!-- bench:[a-z_]+ -->$/) {
       name = substr($0, 12, length($0) - 15); print
+      if (only != "" && name != only) next
       file = dir "/" name ".md"
+      if ((getline line < file) <= 0) next  # not measured in this run: the old table stays
+      print line
       while ((getline line < file) > 0) print line
       close(file); skip = 1; next
     }

@@ -103,7 +103,11 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
             throw InputError(start, "input is larger than the limit of " + limit);
         const std::size_t old = in.bytes.size();
         if (old >= length) break;  // as long as its format says
-        const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, length - old));
+        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, length - old));
+        // A regular file: as much as it holds and one byte more to find its end (the
+        // buffer is zero-filled before the read: a small file costs a small fill).
+        if (in.regular && old <= static_cast<std::uint64_t>(st.st_size))
+            want = std::min(want, static_cast<std::size_t>(static_cast<std::uint64_t>(st.st_size) - old + 1));
         in.bytes.resize(old + want);
         ssize_t got;
         do got = ::read(d.fd, in.bytes.data() + old, want);
