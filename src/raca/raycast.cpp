@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <glm/common.hpp>
@@ -209,10 +210,20 @@ private:
     std::vector<std::uint8_t> unoccludable_;
 };
 
+/// The library's boundary: options a command line would have refused.
+void check_options(int width, int height, const Options& opt) {
+    if (opt.threads < 1) throw std::invalid_argument("raca::render: threads must be at least 1");
+    if (width < 1 || height < 1) throw std::invalid_argument("raca::render: the image must have pixels");
+    if (opt.depth < 1 || opt.depth > 8) throw std::invalid_argument("raca::render: depth must be 1..8");
+    if (opt.samples < 1 || opt.samples > 64) throw std::invalid_argument("raca::render: samples must be 1..64");
+    if (!(opt.threshold >= 0 && opt.threshold <= 1)) throw std::invalid_argument("raca::render: threshold must be in [0, 1]");
+}
+
 }  // namespace
 
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts, std::vector<int>* depth_map) {
+    check_options(width, height, opt);
     const FlatView view(scene, opt.accel);
     Caster<FlatView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);
@@ -222,6 +233,7 @@ Image render(const Scene& scene, const UserSettings& user, int width, int height
 
 Image render(const PlacedScene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts, std::vector<int>* depth_map) {
+    check_options(width, height, opt);
     if (opt.accel == Accel::Spheres) {
         // The paper's tree of spheres is over the world-space copy of the scene.
         const auto t0 = std::chrono::steady_clock::now();

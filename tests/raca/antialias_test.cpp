@@ -2,10 +2,14 @@
 // corner rays, adaptive = subdivided where the corners differ by more than the threshold.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <stdexcept>
 
 #include "support/image_checks.h"
 #include "support/render.h"
+#include "support/scenes.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -220,3 +224,23 @@ TEST(RacaAntialias, UniformImageIsNeverSubdivided) {
 }
 
 }  // namespace
+
+TEST(RacaOptions, TheLibraryRefusesWhatTheCommandLineWould) {
+    // A library caller gets the checks the command line makes, not an index past the
+    // per-worker state (threads 0) or a subdivision that never ends.
+    const sr::PlacedScene scene = srtest::placed_from_text(cube_on_checker().text(dvec3(0), 1));
+    const sr::UserSettings user = srtest::user_from_text(cube_on_checker_view().text(dvec3(0), 1));
+    auto with = [](auto change) {
+        sr::raca::Options o;
+        change(o);
+        return o;
+    };
+    for (const sr::raca::Options& o : {with([](sr::raca::Options& o) { o.threads = 0; }),
+                                       with([](sr::raca::Options& o) { o.depth = 0; }),
+                                       with([](sr::raca::Options& o) { o.depth = 9; }),
+                                       with([](sr::raca::Options& o) { o.samples = 0; }),
+                                       with([](sr::raca::Options& o) { o.threshold = std::nan(""); })})
+        EXPECT_THROW(sr::raca::render(scene, user, 8, 6, o), std::invalid_argument);
+    EXPECT_THROW(sr::raca::render(scene, user, 0, 6, sr::raca::Options{}), std::invalid_argument);
+    EXPECT_NO_THROW(sr::raca::render(scene, user, 8, 6, sr::raca::Options{}));
+}
