@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -39,6 +40,22 @@ std::string_view line_around(std::string_view text, std::size_t offset) {
     std::size_t end = text.find_first_of("\r\n", offset);
     if (end == std::string_view::npos) end = text.size();
     return text.substr(start, end - start);
+}
+
+/// The first facet from `from` on with a vertex coordinate that is not finite, among the
+/// complete facets of binary STL `bytes` (npos: none); `from` becomes the first facet not
+/// yet complete.
+std::uint64_t find_nonfinite_facet(std::string_view bytes, std::uint64_t& from) {
+    constexpr std::size_t kHeader = 84, kFacet = 50;
+    for (; kHeader + (from + 1) * kFacet <= bytes.size(); ++from) {
+        const char* f = bytes.data() + kHeader + from * kFacet + 12;  // after the facet's normal
+        for (int k = 0; k < 9; ++k) {
+            float v;
+            std::memcpy(&v, f + 4 * k, 4);
+            if (!std::isfinite(v)) return from;
+        }
+    }
+    return std::string_view::npos;
 }
 
 }  // namespace
@@ -95,7 +112,8 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
     // Room for the whole file and the read that finds its end: no copy on the way.
     if (in.regular) in.bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
 
-    bool decided = false, text = false;
+    bool decided = false, text = false, stl = false;
+    std::uint64_t facets_checked = 0;
     std::uint64_t length = max_bytes + 1;  // read at most this much
     std::size_t checked = 0;               // bytes checked so far
     for (;;) {
@@ -122,9 +140,16 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         if (!decided && (in.bytes.size() >= kHead || end)) {
             const Reading r = decide(in.bytes, in.regular);
             text = r.content == Content::Text;
+            stl = r.content == Content::BinaryStl;
             length = std::min(length, r.length);
             decided = true;
             if (in.bytes.size() > length) in.bytes.resize(static_cast<std::size_t>(length));
+        }
+        if (decided && stl) {
+            const std::uint64_t bad = find_nonfinite_facet(in.bytes, facets_checked);
+            if (bad != std::string_view::npos)
+                throw InputError(start, "facet " + std::to_string(bad + 1) +
+                                            " has a vertex coordinate that is not a finite number (binary STL)");
         }
         if (decided && text) {
             const std::size_t bad = find_control_byte(in.bytes, checked);

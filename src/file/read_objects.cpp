@@ -26,7 +26,7 @@ Reading object_reading(std::string_view head, bool regular, std::uint64_t max_by
         std::uint32_t count = 0;
         std::memcpy(&count, head.data() + 80, 4);  // little-endian, as x86 and STL are
         const std::uint64_t length = 84 + 50 * std::uint64_t(count);
-        if (count > 0 && length <= max_bytes) return {Content::Binary, length};
+        if (count > 0 && length <= max_bytes) return {Content::BinaryStl, length};
     }
     return {};
 }

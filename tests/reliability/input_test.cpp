@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -97,6 +99,34 @@ TEST(EndlessInput, DevUrandomIsRefusedAtOnce) {
     EXPECT_EQ(first_line(r.err).rfind("/dev/urandom:", 0), 0u) << r.err;
     EXPECT_NE(first_line(r.err).find(": error: "), std::string::npos) << r.err;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5);
+}
+
+TEST(EndlessInput, ABinaryStlStreamStopsAtItsFirstNonFiniteFacet) {
+    // A stream that looks like binary STL announces its length (here 500 MB): it is read
+    // no further than its first facet with a coordinate that is not a number, so random
+    // bytes that happen to look like STL end within their first facets (a NaN or infinity
+    // is one float in 256 of them) instead of being read to the announced length.
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    std::string stl(80, 'x');
+    const std::uint32_t facets = 10'000'000;
+    stl.append(reinterpret_cast<const char*>(&facets), 4);
+    auto facet = [&](float x) {
+        const float f[12] = {0, 0, 1, x, 0, 0, 1, 0, 0, 0, 1, 0};
+        stl.append(reinterpret_cast<const char*>(f), sizeof f);
+        stl.append(2, '\0');
+    };
+    facet(0);
+    facet(0);
+    facet(std::nanf(""));
+    const std::string file = dir.write("nan.stl", stl);
+    const auto t0 = std::chrono::steady_clock::now();
+    const srtest::RunResult r =
+        run_bounded("sh -c 'cat " + file + " /dev/zero | " + srtest::program_path("raca") + " - " + user + " -o " + dir.file("x.png") + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r.err), "<stdin>:1:1: error: facet 3 has a vertex coordinate that is not a finite number (binary STL)");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5);
+    EXPECT_FALSE(srtest::file_exists(dir.file("x.png")));
 }
 
 TEST(EndlessInput, MaxFileBytes) {

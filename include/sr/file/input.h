@@ -23,6 +23,10 @@ struct FileId {
 enum class Content {
     Text,    ///< a control byte other than tab, LF, CR, FF and VT is an error at its position
     Binary,  ///< any byte
+    /// Binary STL: an 84-byte header, then 50-byte facets; a facet with a vertex coordinate
+    /// that is not a finite number is an error, found as its bytes arrive (so a stream of
+    /// random bytes that happens to look like STL ends within its first facets).
+    BinaryStl,
 };
 
 /// How to read the rest of an input, decided from its first bytes.
