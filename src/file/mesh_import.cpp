@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <new>
 #include <tuple>
 
 #ifdef SR_HAVE_ASSIMP
@@ -17,6 +18,8 @@
 #include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include "sr/util/memory.h"
 #endif
 
 namespace sr {
@@ -151,10 +154,26 @@ void check_ply_header(const InputFile& in) {
 MeshData read_with_assimp(const InputFile& in) {
     const FileLoc at{in.name, 1, 1};
     check_ply_header(in);
+    // Assimp holds about 8 bytes for each byte of a binary mesh it reads (vertices as floats
+    // per face corner, faces, its own copies): a mesh that would not fit in half of what this
+    // process may use is refused here, located, rather than ending in std::bad_alloc.
+    constexpr std::uint64_t kAssimpBytesPerByte = 8;
+    const std::uint64_t need = kAssimpBytesPerByte * in.bytes.size(), allowed = memory_budget() / 2;
+    if (need > allowed)
+        throw InputError(at, "a mesh of " + std::to_string(in.bytes.size() >> 20) + " MiB needs about " +
+                                 std::to_string(need >> 20) + " MiB to import, more than the " +
+                                 std::to_string(allowed >> 20) +
+                                 " MiB allowed (half of what this process may use: physical memory, ulimit -v, "
+                                 "its control group)");
     Assimp::Importer importer;
     const std::string name = assimp_name(in);
     importer.SetIOHandler(new InputIOSystem(in, name));  // the importer owns it
-    const aiScene* scene = importer.ReadFile(name, 0);
+    const aiScene* scene = nullptr;
+    try {
+        scene = importer.ReadFile(name, 0);
+    } catch (const std::bad_alloc&) {
+        throw InputError(at, "out of memory while importing this mesh");
+    }
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
         throw NotAMesh(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
     // A face with a vertex the mesh does not have (Assimp's PLY reader does not check) or a

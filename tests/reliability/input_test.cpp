@@ -129,6 +129,46 @@ TEST(EndlessInput, ABinaryStlStreamStopsAtItsFirstNonFiniteFacet) {
     EXPECT_FALSE(srtest::file_exists(dir.file("x.png")));
 }
 
+TEST(EndlessInput, AMeshTooLargeToImportIsALocatedLimit) {
+    // Assimp holds some 8 bytes per byte of a binary mesh: a 40 MiB STL under a 600 MB
+    // address-space limit is refused before Assimp allocates (it ended in std::bad_alloc,
+    // reported as "not a mesh").
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves more address space than an address-space limit allows";
+#else
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    const std::uint32_t facets = 800'000;
+    std::string stl(80, 'x');
+    stl.append(reinterpret_cast<const char*>(&facets), 4);
+    const float f[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::string one(reinterpret_cast<const char*>(f), sizeof f);
+    one.append(2, '\0');
+    for (std::uint32_t i = 0; i < facets; ++i) stl += one;
+    const std::string mesh = dir.write("big.stl", stl);
+    const srtest::RunResult r = srtest::run_command("ulimit -v 600000; exec " + srtest::program_path("raca") + " " + mesh +
+                                                    " " + user + " -o " + dir.file("x.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r.err).rfind(mesh + ":1:1: error: a mesh of 38 MiB needs about 305 MiB to import, more than the ", 0), 0u)
+        << r.err;
+    EXPECT_FALSE(srtest::file_exists(dir.file("x.png")));
+#endif
+}
+
+TEST(EndlessInput, AnErrorOnAVeryLongLineEchoesAWindowOfIt) {
+    // A 2 MB line with its error at the end: the echo is a window around the column, not
+    // the line (a 200 MB line used to print 419 MB of stderr).
+    srtest::TempDir dir;
+    const std::string user = dir.write("user.txt", kUser);
+    const std::string line = "define a V1 0 0 0; V2 1 0 0; V3 0 1 0; P red V1 V2 V3;" + std::string(2'000'000, ' ') + "P red V1 V2 V9; defend;\n";
+    const std::string scene = dir.write("long.obj", line);
+    const srtest::RunResult r = srtest::run_program("raca", scene + " " + user + " -o " + dir.file("x.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r.err).rfind(scene + ":1:", 0), 0u) << first_line(r.err);
+    EXPECT_NE(first_line(r.err).find("V9"), std::string::npos) << first_line(r.err);
+    EXPECT_LT(r.err.size(), 1200u) << "the echo is bounded";
+}
+
 TEST(EndlessInput, MaxFileBytes) {
     srtest::TempDir dir;
     const std::string scene = dir.write("scene.obj", kScene), user = dir.write("user.txt", kUser);
