@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace sr {
@@ -15,19 +16,15 @@ std::uint64_t physical_memory() {
                                  : (std::uint64_t(1) << 34);
 }
 
-namespace {
-
-/// The limit of this process's control group, or 0 if it has none. The group is named in
-/// /proc/self/cgroup ("0::/PATH" under cgroup v2, "N:memory:/PATH" under v1).
-std::uint64_t cgroup_limit() {
-    std::ifstream groups("/proc/self/cgroup");
+std::uint64_t cgroup_memory_limit(const std::string& self_cgroup, const std::string& root) {
+    std::istringstream groups(self_cgroup);
     std::string line;
     while (std::getline(groups, line)) {
         const std::size_t a = line.find(':'), b = line.find(':', a + 1);
         if (a == std::string::npos || b == std::string::npos) continue;
         const std::string controllers = line.substr(a + 1, b - a - 1), path = line.substr(b + 1);
-        const std::string file = controllers.empty() ? "/sys/fs/cgroup" + path + "/memory.max"
-                                 : controllers == "memory" ? "/sys/fs/cgroup/memory" + path + "/memory.limit_in_bytes"
+        const std::string file = controllers.empty() ? root + path + "/memory.max"
+                                 : controllers == "memory" ? root + "/memory" + path + "/memory.limit_in_bytes"
                                                            : "";
         if (file.empty()) continue;
         std::ifstream f(file);
@@ -42,14 +39,16 @@ std::uint64_t cgroup_limit() {
     return 0;
 }
 
-}  // namespace
-
 std::uint64_t memory_budget() {
     std::uint64_t budget = physical_memory();
     struct rlimit as {};
     if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
         budget = std::min<std::uint64_t>(budget, as.rlim_cur);
-    if (const std::uint64_t group = cgroup_limit(); group > 0) budget = std::min(budget, group);
+    std::ifstream self("/proc/self/cgroup");
+    std::ostringstream text;
+    text << self.rdbuf();
+    if (const std::uint64_t group = cgroup_memory_limit(text.str(), "/sys/fs/cgroup"); group > 0)
+        budget = std::min(budget, group);
     return budget;
 }
 

@@ -2,6 +2,7 @@
 /// How much memory this process may use: the scale of the limits that refuse inputs and
 /// images too large to hold, checked before the memory is spent.
 #include <cstdint>
+#include <string>
 
 namespace sr {
 
@@ -12,5 +13,11 @@ std::uint64_t physical_memory();
 /// address-space limit (`ulimit -v`, RLIMIT_AS) and its control group's limit
 /// (/sys/fs/cgroup/memory.max, or memory.limit_in_bytes under cgroup v1).
 std::uint64_t memory_budget();
+
+/// The memory limit of the control group that `self_cgroup` (the text of /proc/self/cgroup)
+/// names, under the cgroup file system at `root`: "0::/PATH" reads ROOT/PATH/memory.max
+/// (cgroup v2), "N:memory:/PATH" ROOT/memory/PATH/memory.limit_in_bytes (v1); 0 for none
+/// or "max".
+std::uint64_t cgroup_memory_limit(const std::string& self_cgroup, const std::string& root);
 
 }  // namespace sr
