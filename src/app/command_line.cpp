@@ -1,5 +1,6 @@
 #include "sr/app/command_line.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,24 @@ std::string unexpected(const CLI::App& app, const std::vector<std::string>& left
     return left.empty() ? std::string("unexpected argument") : "unexpected argument '" + left.front() + "'";
 }
 
+/// The first argument that looks like an option `app` does not have (not a negative
+/// number, nothing after "--"), or "".
+std::string unknown_option(const CLI::App& app, int argc, char** argv) {
+    std::vector<std::string> known = option_names(app);
+    for (const CLI::Option* o : app.get_options())
+        for (const std::string& n : o->get_snames()) known.push_back("-" + n);
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--") break;
+        if (arg.size() < 2 || arg[0] != '-') continue;
+        double number = 0;
+        if (parse_decimal(arg, number)) continue;  // a value such as -5
+        const std::string name = arg.substr(0, arg.find('='));
+        if (std::find(known.begin(), known.end(), name) == known.end()) return name;
+    }
+    return "";
+}
+
 }  // namespace
 
 std::optional<int> parse(CLI::App& app, int argc, char** argv) {
@@ -55,6 +74,11 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ExtrasError&) {
         what = unexpected(app, app.remaining());
+    } catch (const CLI::RequiredError& e) {
+        // A misspelled option is the mistake to name before what it left missing
+        // (softgra --shadding alone says so, not "SCENE is required").
+        const std::string name = unknown_option(app, argc, argv);
+        what = name.empty() ? e.what() : "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
     } catch (const CLI::ParseError& e) {
         what = e.what();
     }

@@ -78,6 +78,27 @@ TEST(EveryProgram, MisspelledOptionsAreNamed) {
     EXPECT_EQ(first_line(b.err), "raca: error: unknown option '--no-shadow' (did you mean '--no-shadows'?) (see raca --help)");
     const srtest::RunResult c = srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " extra");
     EXPECT_EQ(first_line(c.err), "softgra: error: unexpected argument 'extra' (see softgra --help)");
+    // Without the files as well: the misspelling is named first, not what it left missing.
+    for (const char* p : {"softgra", "sphere"}) {
+        const srtest::RunResult alone = srtest::run_program(p, std::string(p) == "softgra" ? "--shadding phong" : "--nmae ball");
+        EXPECT_EQ(alone.status, 2) << p;
+        EXPECT_EQ(first_line(alone.err), std::string(p) == "softgra"
+                                             ? "softgra: error: unknown option '--shadding' (did you mean '--shading'?) (see softgra --help)"
+                                             : "sphere: error: unknown option '--nmae' (did you mean '--name'?) (see sphere --help)");
+    }
+    // A negative number is a value, not an option.
+    const srtest::RunResult negative = srtest::run_program("softgra", f.both() + " --size -5 10");
+    EXPECT_EQ(first_line(negative.err), "softgra: error: --size: expected a whole number in [1, 1048576], found '-5' (see softgra --help)");
+}
+
+TEST(EveryProgram, CompareRenderersTakesTheRenderersOwnOptions) {
+    // The renderers' names and defaults, run, not only listed in --help.
+    Files f;
+    const srtest::RunResult r = srtest::run_program(
+        "compare-renderers", f.both() + " --size 32 24 --normals interpolated --no-shadows --softgra-aa 3x3 --raca-aa grid --quiet");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("psnr_db:"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "") << "--quiet";
 }
 
 // Enumerations take their names only, and say which they are.
