@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "sr/file/mesh_import.h"
@@ -104,3 +105,20 @@ TEST(PlyImport, FaceIndexBeyondTheVerticesIsAnError) {
 }
 
 }  // namespace
+
+TEST(PlyImport, NonFiniteCoordinatesAreErrorsAtTheirFace) {
+    // A PLY vertex of nan or inf (ascii) or a NaN float (binary) is an error naming the face
+    // that uses it, not a polygon dropped in silence.
+    REQUIRE_ASSIMP();
+    for (const char* bad : {"nan", "inf", "-inf"})
+        expect_error("nonfinite.ply", head() + "end_header\n0 0 0\n1 " + bad + " 0\n0 1 0\n3 0 1 2\n",
+                     ":1:1: error: face 1 has a vertex coordinate that is not a finite number");
+    std::string binary = head("1", "binary_little_endian") + "end_header\n";
+    const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0};
+    binary.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    const std::uint8_t n = 3;
+    const std::int32_t indices[3] = {0, 1, 2};
+    binary.append(reinterpret_cast<const char*>(&n), 1);
+    binary.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    expect_error("nonfinite_binary.ply", binary, ":1:1: error: face 1 has a vertex coordinate that is not a finite number");
+}
