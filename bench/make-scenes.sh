@@ -24,6 +24,26 @@ done
 torus_colors=("#D04030" "#E0A020" "#3070C0" "#A040B0")
 sphere_colors=("#40A050" "#20A0B0" "#C05080" "#B0B030")
 
+# view FILE NAME EYE LOOK LIGHT1 LIGHT2: the benchmark user file (1024x768, two lights,
+# hard shadows: shadow factor 0, which is what POV-Ray draws).
+view() {
+  cat > "$1" <<USER
+// bench/make-scenes.sh: benchmark view of scene '$2'
+eye $3
+look $4
+fov 50
+size 1024 768
+light $5 0.7
+light $6 0.5 #FFE8C8
+ambient 0.1
+kd 0.7
+ks 0.3
+gloss 20
+shadow 0
+background #283040
+USER
+}
+
 # level NAME FLOOR_N GRID TORUS_NU TORUS_NV SPHERE_NLAT SPHERE_NLON
 level() {
   local name=$1 nf=$2 g=$3 nu=$4 nv=$5 nlat=$6 nlon=$7
@@ -63,21 +83,7 @@ level() {
     }'
     echo "defend;"
   } > "$dir/scene.obj"
-  cat > "$dir/user.txt" <<USER
-// bench/make-scenes.sh: benchmark view of scene '$name'
-eye 0 12 21
-look 0 0.5 -0.5
-fov 50
-size 1024 768
-light -14 24 16 0.7
-light 18 16 4 0.5 #FFE8C8
-ambient 0.1
-kd 0.7
-ks 0.3
-gloss 20
-shadow 0
-background #283040
-USER
+  view "$dir/user.txt" "$name" "0 12 21" "0 0.5 -0.5" "-14 24 16" "18 16 4"
 }
 
 level 1k   10  3 12  8  8 12
@@ -107,21 +113,7 @@ giga() {
     for j in 0 1; do for i in 0 1 2 3 4; do echo "  call field translate $((i * 100 - 250)) 0 $((j * 100 - 100));"; done; done
     echo 'defend;'
   } > "$dir/scene.obj"
-  cat > "$dir/user.txt" <<USER
-// bench/make-scenes.sh: benchmark view of scene 'giga'
-eye 0 60 160
-look 0 0 -20
-fov 50
-size 1024 768
-light -140 240 160 0.7
-light 180 160 40 0.5 #FFE8C8
-ambient 0.1
-kd 0.7
-ks 0.3
-gloss 20
-shadow 0
-background #283040
-USER
+  view "$dir/user.txt" giga "0 60 160" "0 0 -20" "-140 240 160" "180 160 40"
 }
 giga
 echo "benchmark scenes in $out: 1k 10k 100k 1m giga"
