@@ -223,16 +223,12 @@ Sphere PlacedView::own_sphere(std::size_t k) const {
     // (the order of the corners does not matter to either). A scene too large to place its
     // corners once more takes the sphere about the copy's placed box.
     if (scene_.placed_vertices() > kPlaceAgainLimit) return sphere_of(scene_.world_box(k));
-    const std::vector<std::uint32_t>& used = adjacency_[pl.object].used;
-    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (std::uint32_t v : used) {
-        const glm::dvec3 p = place_point(pl.matrix, o.positions[v]);
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
+    std::vector<glm::dvec3> placed;
+    for (std::uint32_t v : adjacency_[pl.object].used) placed.push_back(place_point(pl.matrix, o.positions[v]));
+    const Box b = box_of(placed);
     Sphere s;
-    s.center = 0.5 * (lo + hi);
-    for (std::uint32_t v : used) s.radius = std::max(s.radius, glm::length(place_point(pl.matrix, o.positions[v]) - s.center));
+    s.center = 0.5 * (b.lo + b.hi);
+    for (const glm::dvec3& p : placed) s.radius = std::max(s.radius, glm::length(p - s.center));
     s.radius *= 1 + numerics::kSphereMargin;  // the rounding of the lengths
     return s;
 }
