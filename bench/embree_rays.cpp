@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
         only_theirs += ours[i].polygon < 0 && theirs[i] >= 0;
     }
     sr::raca::TraceCounts primary_counts;
-    for (const auto& c : counts) primary_counts.add(c);
+    for (const auto& c : counts) primary_counts += c;
 
     // --- shadow rays from our hits ------------------------------------------------------
     std::vector<ShadowRay> shadow;
@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
         shadow_blocked += our_blocked[i] != 0;
     }
     sr::raca::TraceCounts shadow_counts;
-    for (const auto& c : counts) shadow_counts.add(c);
+    for (const auto& c : counts) shadow_counts += c;
     rtcReleaseScene(escene);
     rtcReleaseDevice(device);
 
@@ -278,9 +278,9 @@ int main(int argc, char** argv) {
                 only_ours, only_theirs);
     std::printf("primary.ours_ns_per_ray: %.1f\n", 1e9 * our_p * threads / nprimary);
     std::printf("primary.ours_box_tests_per_ray: %.2f\nprimary.ours_polygon_tests_per_ray: %.2f\n",
-                static_cast<double>(primary_counts.box_tests + primary_counts.object_sphere_tests +
-                                    primary_counts.polygon_sphere_tests) / (runs * nprimary),
-                static_cast<double>(primary_counts.polygon_tests) / (runs * nprimary));
+                static_cast<double>(primary_counts[sr::raca::TraceCount::BoxTests] + primary_counts[sr::raca::TraceCount::ObjectSphereTests] +
+                                    primary_counts[sr::raca::TraceCount::PolygonSphereTests]) / (runs * nprimary),
+                static_cast<double>(primary_counts[sr::raca::TraceCount::PolygonTests]) / (runs * nprimary));
     std::printf("shadow.rays: %zu\nshadow.blocked: %zu\nshadow.ours_s: %.6f\nshadow.embree_s: %.6f\n", nshadow,
                 shadow_blocked, our_s, emb_s);
     std::printf("shadow.ours_mrays_s: %.3f\nshadow.embree_mrays_s: %.3f\nshadow.ratio_ours_embree: %.3f\n",

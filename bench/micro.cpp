@@ -176,9 +176,9 @@ void BM_SoftgraRender(benchmark::State& st) {
     opt.threads = 1;
     sr::softgra::Counts counts;
     for (auto _ : st) benchmark::DoNotOptimize(sr::softgra::render(scene, u, 320, 240, opt, &counts));
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(counts.samples_tested));
-    st.counters["spans"] = static_cast<double>(counts.spans);
-    st.counters["samples"] = static_cast<double>(counts.samples_tested);
+    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(counts.work[sr::softgra::Count::SamplesTested]));
+    st.counters["spans"] = static_cast<double>(counts.work[sr::softgra::Count::Spans]);
+    st.counters["samples"] = static_cast<double>(counts.work[sr::softgra::Count::SamplesTested]);
 }
 BENCHMARK(BM_SoftgraRender)->ArgsProduct({{0, 1, 2}, {1, 3}})->ArgNames({"shading", "ss"})->Unit(benchmark::kMillisecond);
 
@@ -192,7 +192,7 @@ void BM_RacaRender(benchmark::State& st) {
     opt.threads = 1;
     sr::raca::Counts counts;
     for (auto _ : st) benchmark::DoNotOptimize(sr::raca::render(scene, u, 320, 240, opt, &counts));
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(counts.primary_rays + counts.shadow_rays));
+    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(counts.work[sr::raca::Count::PrimaryRays] + counts.work[sr::raca::Count::ShadowRays]));
 }
 BENCHMARK(BM_RacaRender)
     ->Args({1, 0})

@@ -126,14 +126,14 @@ int main(int argc, char** argv) {
                   << "mean_abs_error: " << d.mean_abs << "\n"
                   << "pixels_over_8_255: " << d.over << " (" << 100.0 * d.over / d.pixels << " %)\n"
                   << "softgra.seconds: " << ta << "\n"
-                  << "softgra.spans: " << sgc.spans << "\n"
-                  << "softgra.samples_depth_tested: " << sgc.samples_tested << "\n"
-                  << "softgra.shade_evaluations: " << sgc.shade.evaluations << "\n"
+                  << "softgra.spans: " << sgc.work[sr::softgra::Count::Spans] << "\n"
+                  << "softgra.samples_depth_tested: " << sgc.work[sr::softgra::Count::SamplesTested] << "\n"
+                  << "softgra.shade_evaluations: " << sgc.shade[sr::ShadeCount::Evaluations] << "\n"
                   << "raca.seconds: " << tb << "\n"
-                  << "raca.rays_primary: " << rcc.primary_rays << "\n"
-                  << "raca.rays_shadow: " << rcc.shadow_rays << "\n"
-                  << "raca.polygon_tests: " << rcc.trace.polygon_tests << "\n"
-                  << "raca.shade_evaluations: " << rcc.shade.evaluations << "\n";
+                  << "raca.rays_primary: " << rcc.work[sr::raca::Count::PrimaryRays] << "\n"
+                  << "raca.rays_shadow: " << rcc.work[sr::raca::Count::ShadowRays] << "\n"
+                  << "raca.polygon_tests: " << rcc.trace[sr::raca::TraceCount::PolygonTests] << "\n"
+                  << "raca.shade_evaluations: " << rcc.shade[sr::ShadeCount::Evaluations] << "\n";
         if (!heatmap.empty()) sr::write_image(heatmap, sr::difference_heatmap(a, b), {});
         if (!out_softgra.empty()) sr::write_image(out_softgra, a, {});
         if (!out_raca.empty()) sr::write_image(out_raca, b, {});

@@ -159,9 +159,9 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, Visit&& visit, Tra
         walk_bvh(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test);
         return go_on;
     });
-    c.box_tests += boxes;
-    c.instance_entries += entries;
-    c.polygon_tests += tests;
+    c[TraceCount::BoxTests] += boxes;
+    c[TraceCount::InstanceEntries] += entries;
+    c[TraceCount::PolygonTests] += tests;
 }
 
 Hit InstanceTracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {

@@ -47,7 +47,7 @@ public:
     /// The colour seen along the ray through image point (x, y).
     glm::vec3 sample(double x, double y, Worker& wr) const {
         Counts& c = wr.counts;
-        ++c.primary_rays;
+        ++c.work[Count::PrimaryRays];
         const Ray ray = cam_.ray(x, y);
         const Hit hit = view_.nearest(ray, c.trace);
         if (hit.polygon < 0) return user_.background;
@@ -70,15 +70,15 @@ public:
         auto shadow = [&](std::size_t i, const glm::dvec3&) {
             const Light& light = lighting_.lights[i];
             if (side > 0 && !unoccludable_.empty() && unoccludable_[i * view_.groups() + p.group]) {
-                ++c.shadow_rays_unoccludable;
+                ++c.work[Count::ShadowRaysUnoccludable];
                 return 1.0;
             }
-            ++c.shadow_rays;
+            ++c.work[Count::ShadowRays];
             // The segment to the light, stopping just short of it (a light on a surface
             // is not shadowed by that surface).
             const Ray sray{origin, light.position - origin};
             if (view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, c.trace)) {
-                ++c.shadow_rays_blocked;
+                ++c.work[Count::ShadowRaysBlocked];
                 return user_.shadow;
             }
             return 1.0;
@@ -130,7 +130,7 @@ public:
                         img.at(i, j) = (c00 + c10 + c01 + c11) * 0.25f;
                     } else {
                         img.at(i, j) = refine(x0 + i, y0 + j, 1u << opt_.depth, 0, c00, c10, c01, c11, 0, reached, wr);
-                        if (reached > 0) ++wr.counts.pixels_subdivided;
+                        if (reached > 0) ++wr.counts.work[Count::PixelsSubdivided];
                     }
                     if (depth_map) (*depth_map)[static_cast<std::size_t>(j) * w + i] = reached;
                 }
@@ -139,16 +139,8 @@ public:
         }
         if (out) {
             *out = {};
-            for (const Worker& wr : workers) {
-                out->primary_rays += wr.counts.primary_rays;
-                out->shadow_rays += wr.counts.shadow_rays;
-                out->shadow_rays_blocked += wr.counts.shadow_rays_blocked;
-                out->shadow_rays_unoccludable += wr.counts.shadow_rays_unoccludable;
-                out->pixels_subdivided += wr.counts.pixels_subdivided;
-                out->trace.add(wr.counts.trace);
-                out->shade.add(wr.counts.shade);
-            }
-            out->shadow_rays_skipped = out->shade.evaluations * lighting_.lights.size() - out->shadow_rays;
+            for (const Worker& wr : workers) *out += wr.counts;
+            out->shadow_rays_skipped = out->shade[ShadeCount::Evaluations] * lighting_.lights.size() - out->work[Count::ShadowRays];
             if (!opt_.shadows) out->shadow_rays_skipped = 0;
             out->convex_scene = convex_;
             out->unoccludable_pairs = static_cast<std::uint64_t>(std::count(unoccludable_.begin(), unoccludable_.end(), 1));
@@ -259,26 +251,16 @@ void report(const Counts& c, std::uint64_t polygons, Stats& s) {
     s.set("polygons.degenerate", c.degenerate_polygons);
     if (c.flatten_seconds > 0) s.set_seconds("raca.time.flatten", c.flatten_seconds);
     if (c.build_seconds > 0) s.set_seconds("raca.time.build", c.build_seconds);
-    s.set("raca.rays.primary", c.primary_rays);
-    s.set("raca.rays.shadow", c.shadow_rays);
-    s.set("raca.rays.shadow_blocked", c.shadow_rays_blocked);
+    c.work.report(kCountKeys, s);
     s.set("raca.rays.shadow_skipped", c.shadow_rays_skipped);
-    s.set("raca.rays.shadow_unoccludable", c.shadow_rays_unoccludable);
     s.set("raca.lights.unoccludable_objects", c.unoccludable_pairs);
-    s.set("raca.pixels.subdivided", c.pixels_subdivided);
     s.set("raca.scene.convex", c.convex_scene ? 1 : 0);
-    s.set("raca.tests.object_sphere", c.trace.object_sphere_tests);
-    s.set("raca.tests.polygon_sphere", c.trace.polygon_sphere_tests);
-    s.set("raca.tests.box", c.trace.box_tests);
-    s.set("raca.tests.instance", c.trace.instance_entries);
-    s.set("raca.tests.polygon", c.trace.polygon_tests);
+    c.trace.report(kTraceKeys, s);
     // What culling saved against testing every polygon with every ray.
-    const std::uint64_t rays = c.primary_rays + c.shadow_rays;
-    const std::uint64_t brute = rays * polygons;
-    s.set("raca.tests.polygon_saved", brute > c.trace.polygon_tests ? brute - c.trace.polygon_tests : 0);
-    s.set("shade.evaluations", c.shade.evaluations);
-    s.set("shade.diffuse_terms", c.shade.diffuse);
-    s.set("shade.specular_terms", c.shade.specular);
+    const std::uint64_t rays = c.work[Count::PrimaryRays] + c.work[Count::ShadowRays];
+    const std::uint64_t brute = rays * polygons, tests = c.trace[TraceCount::PolygonTests];
+    s.set("raca.tests.polygon_saved", brute > tests ? brute - tests : 0);
+    c.shade.report(kShadeKeys, s);
 }
 
 }  // namespace sr::raca

@@ -74,10 +74,10 @@ void Tracer::walk_spheres(const RaySpace& rs, double tmin, const double& tmax, V
             ni = stack[--top];
         }
         const Node& n = scene_.nodes[ni];
-        ++c.object_sphere_tests;
+        ++c[TraceCount::ObjectSphereTests];
         if (!hits_sphere(rs.ray, n.sphere, tmin, tmax)) continue;
         for (std::uint32_t i = n.first_polygon; i < n.first_polygon + n.polygon_count; ++i) {
-            ++c.polygon_sphere_tests;
+            ++c[TraceCount::PolygonSphereTests];
             if (hits_sphere(rs.ray, scene_.polygons[i].sphere, tmin, tmax))
                 if (!visit(i)) return;
         }
@@ -95,7 +95,7 @@ void Tracer::walk(const RaySpace& rs, double tmin, const double& tmax, Visit&& v
     // costs a store per box.
     std::uint64_t boxes = 0;
     walk_bvh(bvh_, rs.slab, tmax, 0.0, boxes, visit);
-    c.box_tests += boxes;
+    c[TraceCount::BoxTests] += boxes;
 }
 
 Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
@@ -112,7 +112,7 @@ Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
         }
         return true;
     }, c);
-    c.polygon_tests += tests;
+    c[TraceCount::PolygonTests] += tests;
     return best;
 }
 
@@ -125,7 +125,7 @@ bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip
         if (static_cast<std::int64_t>(i) != skip && hit_polygon(rs, i, tmin, t, tests) && t < tmax) found = true;
         return !found;
     }, c);
-    c.polygon_tests += tests;
+    c[TraceCount::PolygonTests] += tests;
     return found;
 }
 

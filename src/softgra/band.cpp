@@ -96,7 +96,7 @@ void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32
         const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), double(g.cbase), double(g.sx1)));
         const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), double(g.cbase), double(g.sx1)));
         if (c0 >= c1) continue;
-        ++sc.counts.spans;
+        ++sc.counts.work[Count::Spans];
         const double inv = 1.0 / (r.x - l.x);
         const double diz = (r.iz - l.iz) * inv;
         [[maybe_unused]] const glm::vec3 da = (r.a - l.a) * static_cast<float>(inv);
@@ -113,7 +113,7 @@ void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32
                 if constexpr (kInterpolates<M>) sc.attr[k2] = l.a + static_cast<float>(t) * da;
             }
         }
-        sc.counts.samples_tested += static_cast<std::uint64_t>(c1 - c0);
+        sc.counts.work[Count::SamplesTested] += static_cast<std::uint64_t>(c1 - c0);
     }
 }
 
@@ -140,7 +140,7 @@ void resolve(const Frame& f, int row, BandScratch& sc) {
                 const double len = glm::length(a);
                 glm::dvec3 n = len > 0 ? a / len : f.plane(sp).normal;
                 color = f.shade_point(pos, n, sp.flat, sc.counts.shade);
-                ++sc.counts.samples_shaded;
+                ++sc.counts.work[Count::SamplesShaded];
             }
         }
         sc.sum[static_cast<std::size_t>((c - g.sx0) / g.ss)] += color;
@@ -187,7 +187,7 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
     const std::size_t size = f.band_start[band + 1] - f.band_start[band];
     std::size_t next = 0;
     for (int row = row_begin - pre; row < row_end; ++row) {
-        ++sc.counts.sub_lines;
+        ++sc.counts.work[Count::SubLines];
         // Active polygon list: enter at the top row (its edges are made then), leave
         // after the bottom row.
         while (next < size && f.screen[list[next]].top <= row) {

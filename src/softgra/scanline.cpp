@@ -29,13 +29,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     });
     const auto t2 = std::chrono::steady_clock::now();
     if (counts) {
-        for (const BandScratch& sc : scratch) {
-            c.sub_lines += sc.counts.sub_lines;
-            c.spans += sc.counts.spans;
-            c.samples_tested += sc.counts.samples_tested;
-            c.samples_shaded += sc.counts.samples_shaded;
-            c.shade.add(sc.counts.shade);
-        }
+        for (const BandScratch& sc : scratch) c += sc.counts;
         c.prepare_seconds = std::chrono::duration<double>(t1 - t0).count() - c.sort_seconds;
         c.scan_seconds = std::chrono::duration<double>(t2 - t1).count();
         *counts = c;
@@ -44,23 +38,11 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
 }
 
 void report(const Counts& c, Stats& s) {
-    s.set("softgra.polygons.in", c.polygons_in);
-    s.set("softgra.copies.culled", c.copies_culled);
-    s.set("polygons.degenerate", c.culled_degenerate);  // of the copies in view
-    s.set("softgra.polygons.behind_eye", c.culled_behind);
-    s.set("softgra.polygons.outside_view", c.culled_outside);
-    s.set("softgra.polygons.clipped", c.clipped);
-    s.set("softgra.polygons.drawn", c.drawn);
-    s.set("softgra.sub_lines", c.sub_lines);
-    s.set("softgra.spans", c.spans);
-    s.set("softgra.samples.depth_tested", c.samples_tested);
-    s.set("softgra.samples.shaded", c.samples_shaded);
+    c.work.report(kCountKeys, s);
     s.set_seconds("softgra.time.prepare", c.prepare_seconds);
     s.set_seconds("softgra.time.sort", c.sort_seconds);
     s.set_seconds("softgra.time.scan", c.scan_seconds);
-    s.set("shade.evaluations", c.shade.evaluations);
-    s.set("shade.diffuse_terms", c.shade.diffuse);
-    s.set("shade.specular_terms", c.shade.specular);
+    c.shade.report(kShadeKeys, s);
 }
 
 }  // namespace sr::softgra

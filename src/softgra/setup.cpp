@@ -107,7 +107,7 @@ public:
     void run(Counts& c) {
         using clock = std::chrono::steady_clock;
         const int threads = f_.opt.threads;
-        c.polygons_in = s_.placed_polygons();
+        c.work[Count::PolygonsIn] = s_.placed_polygons();
         visible_copies(c);
         // Each copy's vertices placed once and projected (those behind the near plane are
         // never read), into arrays over the copies in view.
@@ -182,8 +182,8 @@ private:
                 vertex_count_ += o.positions.size();
                 plane_count_ += o.polygon_count();
             } else if (keep[i] > 1) {
-                ++c.copies_culled;
-                (keep[i] == 2 ? c.culled_behind : c.culled_outside) += o.polygon_count();
+                ++c.work[Count::CopiesCulled];
+                c.work[keep[i] == 2 ? Count::CulledBehind : Count::CulledOutside] += o.polygon_count();
             }
         }
     }
@@ -270,7 +270,7 @@ private:
                 f_.vertex_facing[vb + v] = static_cast<std::int8_t>(facing);
             }
         });
-        for (const ShadeCounts& s : shaded) c.shade.add(s);
+        for (const ShadeCounts& s : shaded) c.shade += s;
     }
 
     /// Which side of a polygon the eye sees: +1 the front, -1 the back.
@@ -314,7 +314,7 @@ private:
                 centre = shape.sphere.center;
             }
             if (plane.normal == glm::dvec3(0.0) || n < 3) {
-                ++c.culled_degenerate;
+                ++c.work[Count::CulledDegenerate];
                 continue;
             }
             in.clear();
@@ -331,11 +331,11 @@ private:
                 in.push_back({q, glm::dvec3(0.0)});
             }
             if (!any_front) {
-                ++c.culled_behind;
+                ++c.work[Count::CulledBehind];
                 continue;
             }
             if (out_l || out_r || out_t || out_b) {
-                ++c.culled_outside;
+                ++c.work[Count::CulledOutside];
                 continue;
             }
             // Two-sided lighting: the side the eye sees decides which way normals turn.
@@ -370,10 +370,10 @@ private:
                 if (std::any_of(clipped.begin(), clipped.end(), [&](const CamVertex& v) { return beyond_guard(v.cam, guard_); }))
                     clip_guard(clipped, guard_, in);
                 if (clipped.size() < 3) {  // nothing of it within the guard band
-                    ++c.culled_outside;
+                    ++c.work[Count::CulledOutside];
                     continue;
                 }
-                ++c.clipped;
+                ++c.work[Count::Clipped];
                 sp.extra = static_cast<std::uint32_t>(out.extra.size());
                 sp.extra_count = static_cast<std::uint32_t>(clipped.size());
                 for (const CamVertex& v : clipped) {
@@ -397,7 +397,7 @@ private:
             sp.bottom = g_.row_of(y_hi);
             if (sp.top < sp.bottom) {
                 f_.screen[out.drawn.begin + out.drawn.count++] = sp;
-                ++c.drawn;
+                ++c.work[Count::Drawn];
             } else {
                 out.extra.resize(extra_size);
                 if (sp.corner_base != kNone) out.corner_values.resize(sp.corner_base);
@@ -412,12 +412,7 @@ private:
         std::vector<std::uint64_t> extra_at(np + 1, 0), values_at(np + 1, 0);
         for (std::size_t k = 0; k < np; ++k) {
             const Counts& pc = parts[k].counts;
-            c.culled_degenerate += pc.culled_degenerate;
-            c.culled_behind += pc.culled_behind;
-            c.culled_outside += pc.culled_outside;
-            c.clipped += pc.clipped;
-            c.drawn += pc.drawn;
-            c.shade.add(pc.shade);
+            c += pc;
             extra_at[k + 1] = extra_at[k] + parts[k].extra.size();
             values_at[k + 1] = values_at[k] + parts[k].corner_values.size();
         }

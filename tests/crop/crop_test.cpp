@@ -96,7 +96,7 @@ TEST_P(RacaCrop, WindowEqualsFullRender) {
     sr::raca::Counts counts;
     const sr::Image full = sr::raca::render(scene(), user(), kW, kH, o, &counts, &full_depths);
     if (GetParam().aa == Antialias::Adaptive) {
-        ASSERT_GT(counts.pixels_subdivided, 50u);  // the borders do subdivide
+        ASSERT_GT(counts.work[sr::raca::Count::PixelsSubdivided], 50u);  // the borders do subdivide
     }
     for (const PixelWindow& w : kWindows) {
         for (int threads : {1, 2}) {
@@ -129,8 +129,8 @@ TEST(SoftgraCrop, EmptyWindowCullsEverything) {
     o.window = {0, 0, 2, 2};  // the top-left corner: sky
     sr::softgra::Counts c;
     const sr::Image img = sr::softgra::render(scene(), user(), kW, kH, o, &c);
-    EXPECT_EQ(c.drawn, 0u);
-    EXPECT_EQ(c.culled_outside, scene().placed_polygons());
+    EXPECT_EQ(c.work[sr::softgra::Count::Drawn], 0u);
+    EXPECT_EQ(c.work[sr::softgra::Count::CulledOutside], scene().placed_polygons());
     for (const glm::vec3& p : img.pixels) EXPECT_EQ(p, user().background);
 }
 

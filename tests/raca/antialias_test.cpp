@@ -82,7 +82,7 @@ TEST(RacaAntialias, CornersIsTheMeanOfTheFourCornerRays) {
     const View v(s, w, h);
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::Corners), &c);
-    EXPECT_EQ(c.primary_rays, std::uint64_t(w + 1) * (h + 1));  // each corner traced once
+    EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], std::uint64_t(w + 1) * (h + 1));  // each corner traced once
     int n = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -106,8 +106,8 @@ TEST(RacaAntialias, NoneIsThePixelCentre) {
     const int w = 40, h = 30;
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None), &c);
-    EXPECT_EQ(c.primary_rays, std::uint64_t(w) * h);
-    EXPECT_EQ(c.pixels_subdivided, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], std::uint64_t(w) * h);
+    EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], 0u);
     EXPECT_GT(compare_centres(img, m, s, true, 1e-5).checked, w * h * 9 / 10);
 }
 
@@ -142,7 +142,7 @@ TEST(RacaAntialias, AdaptiveMatchesTheReferenceSubdivisionAtDepthOneAndTwo) {
         EXPECT_GT(n, w * h * 9 / 10);
         EXPECT_EQ(deepest_seen, depth);
         if (all_ok) {
-            EXPECT_EQ(c.pixels_subdivided, static_cast<std::uint64_t>(subdivided));
+            EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], static_cast<std::uint64_t>(subdivided));
         }
         EXPECT_GT(subdivided, 20);
         EXPECT_LT(subdivided, w * h / 3);  // only along edges
@@ -177,7 +177,7 @@ TEST(RacaAntialias, AdaptiveEdgePixelIsTheMeanOfEightValues) {
         EXPECT_LE(max_channel_diff(px(img, 9, y), bg), 1e-6);
         EXPECT_LE(max_channel_diff(px(img, 11, y), C), 1e-6);
     }
-    EXPECT_EQ(c.pixels_subdivided, std::uint64_t(h));
+    EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], std::uint64_t(h));
     // Corners only: (bg + C) / 2.
     const sr::Image corners = raca(m, s, w, h, raca_opts(Antialias::Corners));
     EXPECT_LE(max_channel_diff(px(corners, 10, 5), (bg + C) / 2.0), 1e-6);
@@ -211,8 +211,8 @@ TEST(RacaAntialias, UniformImageIsNeverSubdivided) {
         o.depth = depth;
         sr::raca::Counts c;
         const sr::Image img = raca(m, s, 33, 21, o, &c);
-        EXPECT_EQ(c.pixels_subdivided, 0u);
-        EXPECT_EQ(c.primary_rays, 34u * 22u);
+        EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], 0u);
+        EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], 34u * 22u);
         for (const glm::vec3& p : img.pixels) ASSERT_EQ(p, glm::vec3(0.7 * m.polys[0].color.value));
     }
     // A lit square: corners differ, but by less than the threshold.
@@ -220,7 +220,7 @@ TEST(RacaAntialias, UniformImageIsNeverSubdivided) {
     s.kd = 0.5;
     sr::raca::Counts c;
     raca(m, s, 33, 21, raca_opts(Antialias::Adaptive), &c);
-    EXPECT_EQ(c.pixels_subdivided, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], 0u);
 }
 
 }  // namespace

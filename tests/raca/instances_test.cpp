@@ -95,10 +95,10 @@ TEST(RacaInstances, TheSameBitsAsTheFlattenedScene) {
                 const sr::Image a = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Spheres, smooth, 1), &flat);
                 const sr::Image b = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Bvh, smooth, threads), &kept);
                 EXPECT_TRUE(same_bits(a, b)) << "aa " << static_cast<int>(aa) << " smooth " << smooth << " threads " << threads;
-                EXPECT_EQ(flat.primary_rays, kept.primary_rays);
-                EXPECT_EQ(flat.shadow_rays_blocked, kept.shadow_rays_blocked);
-                EXPECT_GT(kept.trace.instance_entries, 0u) << "the copies were entered";
-                EXPECT_EQ(flat.trace.instance_entries, 0u);
+                EXPECT_EQ(flat.work[sr::raca::Count::PrimaryRays], kept.work[sr::raca::Count::PrimaryRays]);
+                EXPECT_EQ(flat.work[sr::raca::Count::ShadowRaysBlocked], kept.work[sr::raca::Count::ShadowRaysBlocked]);
+                EXPECT_GT(kept.trace[sr::raca::TraceCount::InstanceEntries], 0u) << "the copies were entered";
+                EXPECT_EQ(flat.trace[sr::raca::TraceCount::InstanceEntries], 0u);
             }
 }
 
@@ -205,7 +205,7 @@ TEST(RacaInstances, AHundredMillionPlacedPolygonsTakeTheMemoryOfTheStoredOnes) {
     const sr::UserSettings user = srtest::user_from_text("eye 0.5 0.2 0.05\ndir 0 -1 -0.001\nfov 20\nsize 16 12\nlight 0.5 3 0.5 1\n");
     sr::raca::Counts counts;
     const sr::Image img = sr::raca::render(scene, user, 16, 12, options(Antialias::None, Accel::Bvh, false, 1), &counts);
-    EXPECT_EQ(counts.primary_rays, 16u * 12u);
+    EXPECT_EQ(counts.work[sr::raca::Count::PrimaryRays], 16u * 12u);
     int sheet = 0;
     for (const glm::vec3& p : img.pixels) sheet += p.g > p.r;
     EXPECT_EQ(sheet, 16 * 12) << "the sheet fills the view";

@@ -62,8 +62,8 @@ TEST(RacaNumerics, NoShadowAcneUnderAGrazingLight) {
     sr::raca::Counts c;
     const sr::Image img = raca(bare, s, w, h, raca_opts(Antialias::None), &c);
     EXPECT_FALSE(c.convex_scene);
-    EXPECT_GT(c.shadow_rays, 2000u);
-    EXPECT_EQ(c.shadow_rays_blocked, 0u) << "speckles: shadow rays blocked by the floor itself";
+    EXPECT_GT(c.work[sr::raca::Count::ShadowRays], 2000u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u) << "speckles: shadow rays blocked by the floor itself";
     EXPECT_GT(compare_centres(img, bare, s, true, 1e-5).checked, 2000);
     // With a box: exactly the geometric shadows.
     const Mesh boxed = acne_floor(true);
@@ -88,7 +88,7 @@ TEST(RacaNumerics, NoShadowAcneUnderAGrazingLight) {
                         std::pair{dvec3(-2e5, 3e5, 1e5), 1e-4}}) {
         sr::raca::Counts cm;
         const sr::Image moved = raca(bare, s, w, h, raca_opts(Antialias::None), &cm, t, k);
-        EXPECT_EQ(cm.shadow_rays_blocked, 0u) << "moved by " << t.x << " scaled " << k;
+        EXPECT_EQ(cm.work[sr::raca::Count::ShadowRaysBlocked], 0u) << "moved by " << t.x << " scaled " << k;
         EXPECT_LE(image_diff(moved, img), 1e-4) << "moved by " << t.x << " scaled " << k;
         const sr::Image moved2 = raca(boxed, s, w, h, raca_opts(Antialias::None), nullptr, t, k);
         int wrong = 0;
@@ -127,8 +127,8 @@ TEST(RacaNumerics, NoShadowAcneOnCoplanarDecals) {
         sr::raca::Counts c;
         const sr::Image img = raca(m, s, w, h, raca_opts(Antialias::None), &c, t, k);
         EXPECT_FALSE(c.convex_scene);
-        EXPECT_GT(c.shadow_rays, 3000u);
-        EXPECT_EQ(c.shadow_rays_blocked, 0u) << "moved by " << t.x << " scaled " << k;
+        EXPECT_GT(c.work[sr::raca::Count::ShadowRays], 3000u);
+        EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u) << "moved by " << t.x << " scaled " << k;
         compare_centres(img, m, s, true, 1e-4);
         if (t.x == 0 && k == 1) dump("raca_decals", img);
     }
@@ -292,12 +292,12 @@ TEST(RacaNumerics, AccelerationStructuresGiveTheSameImage) {
             const sr::Image a = raca(m, s, 48, 36, raca_opts(aa, true, 1, Accel::Spheres), &cs);
             const sr::Image b = raca(m, s, 48, 36, raca_opts(aa, true, 1, Accel::Bvh), &cb);
             EXPECT_TRUE(identical(a, b)) << "scene " << k << " max diff " << image_diff(a, b);
-            EXPECT_EQ(cs.primary_rays, cb.primary_rays);
-            EXPECT_EQ(cs.shadow_rays, cb.shadow_rays);
-            EXPECT_EQ(cs.shadow_rays_blocked, cb.shadow_rays_blocked);
-            EXPECT_EQ(cs.trace.box_tests, 0u);
-            EXPECT_GT(cb.trace.box_tests, 0u);
-            EXPECT_GT(cs.trace.object_sphere_tests, 0u);
+            EXPECT_EQ(cs.work[sr::raca::Count::PrimaryRays], cb.work[sr::raca::Count::PrimaryRays]);
+            EXPECT_EQ(cs.work[sr::raca::Count::ShadowRays], cb.work[sr::raca::Count::ShadowRays]);
+            EXPECT_EQ(cs.work[sr::raca::Count::ShadowRaysBlocked], cb.work[sr::raca::Count::ShadowRaysBlocked]);
+            EXPECT_EQ(cs.trace[sr::raca::TraceCount::BoxTests], 0u);
+            EXPECT_GT(cb.trace[sr::raca::TraceCount::BoxTests], 0u);
+            EXPECT_GT(cs.trace[sr::raca::TraceCount::ObjectSphereTests], 0u);
         }
         if (k == 2) dump("raca_soup", raca(m, s, 96, 72, raca_opts(Antialias::Adaptive)));
         ++k;

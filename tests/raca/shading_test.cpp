@@ -73,8 +73,8 @@ TEST(RacaShading, NoShadowsLightsEveryPointFully) {
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None, false), &c);
     EXPECT_GT(compare_centres(img, m, s, false, kTol).checked, 2000);
-    EXPECT_EQ(c.shadow_rays, 0u);
-    EXPECT_EQ(c.shadow_rays_blocked, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u);
 }
 
 TEST(RacaShading, ShadowFactorZeroLeavesOnlyTheOtherLight) {
@@ -103,7 +103,7 @@ TEST(RacaShading, EyeInsideAClosedCube) {
         const sr::Image img = raca(m, s, 64, 48, raca_opts(Antialias::None, true, 1, accel), &c);
         for (const glm::vec3& p : img.pixels) ASSERT_NE(p, glm::vec3(s.background.value));
         EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 64 * 48 * 9 / 10);
-        EXPECT_EQ(c.shadow_rays_blocked, 0u);
+        EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u);
         if (accel == sr::raca::Accel::Bvh) dump("raca_inside_cube", img);
     }
 }
@@ -124,22 +124,22 @@ TEST(RacaStats, ShadowRaysOnlyWhereTheLightCanContribute) {
     std::uint64_t hits = 0;
     for (const glm::vec3& p : img.pixels) hits += p != glm::vec3(0.0f);
     ASSERT_GT(hits, 100u);
-    EXPECT_EQ(c.primary_rays, std::uint64_t(w) * h);
-    EXPECT_EQ(c.shade.evaluations, hits);
-    EXPECT_EQ(c.shadow_rays, hits);
+    EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], std::uint64_t(w) * h);
+    EXPECT_EQ(c.shade[sr::ShadeCount::Evaluations], hits);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], hits);
     EXPECT_EQ(c.shadow_rays_skipped, hits);
-    EXPECT_EQ(c.shadow_rays_blocked, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u);
     // With only the light behind: no shadow ray at all.
     s.lights = {{{0, 0, -3}, 0.5}};
     sr::raca::Counts back;
     raca(m, s, w, h, raca_opts(Antialias::None), &back);
-    EXPECT_EQ(back.shadow_rays, 0u);
+    EXPECT_EQ(back.work[sr::raca::Count::ShadowRays], 0u);
     // --no-shadows: none either.
     s.lights = {{{0.5, 0.5, 3}, 0.5}};
     sr::raca::Counts off;
     raca(m, s, w, h, raca_opts(Antialias::Adaptive, false), &off);
-    EXPECT_EQ(off.shadow_rays, 0u);
-    EXPECT_GT(off.primary_rays, std::uint64_t(w + 1) * (h + 1) - 1);
+    EXPECT_EQ(off.work[sr::raca::Count::ShadowRays], 0u);
+    EXPECT_GT(off.work[sr::raca::Count::PrimaryRays], std::uint64_t(w + 1) * (h + 1) - 1);
 }
 
 TEST(RacaStats, ConvexSceneSeenFromOutsideNeedsNoShadowRays) {
@@ -152,15 +152,15 @@ TEST(RacaStats, ConvexSceneSeenFromOutsideNeedsNoShadowRays) {
     sr::raca::Counts c;
     const sr::Image img = raca(m, s, 40, 30, raca_opts(Antialias::None), &c);
     EXPECT_TRUE(c.convex_scene);
-    EXPECT_EQ(c.shadow_rays, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], 0u);
     EXPECT_GT(compare_centres(img, m, s, true, kTol).checked, 300);
     s.eye = {0.2, 0.1, 0.3};
     s.look = {0.5, 0.2, -1};
     s.lights = {{{-0.3, 0.5, 0.2}, 0.8}};
     sr::raca::Counts inside;
     const sr::Image in = raca(m, s, 40, 30, raca_opts(Antialias::None), &inside);
-    EXPECT_GT(inside.shadow_rays, 1000u);
-    EXPECT_EQ(inside.shadow_rays_blocked, 0u);
+    EXPECT_GT(inside.work[sr::raca::Count::ShadowRays], 1000u);
+    EXPECT_EQ(inside.work[sr::raca::Count::ShadowRaysBlocked], 0u);
     EXPECT_GT(compare_centres(in, m, s, true, kTol).checked, 1000);
 }
 

@@ -196,8 +196,8 @@ TEST(SoftgraNumerics, PolygonsCrossingTheEyePlaneAreClippedWithoutStreaks) {
     const int w = 64, h = 48;
     sr::softgra::Counts c;
     const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong), &c);
-    EXPECT_EQ(c.clipped, 2u);
-    EXPECT_EQ(c.drawn, 2u);
+    EXPECT_EQ(c.work[sr::softgra::Count::Clipped], 2u);
+    EXPECT_EQ(c.work[sr::softgra::Count::Drawn], 2u);
     EXPECT_EQ(bad_pixels(img), 0);
     EXPECT_GT(compare_centres(img, m, s, false, 1e-4).checked, w * h * 9 / 10);
     dump("softgra_eye_plane", img);
@@ -207,8 +207,8 @@ TEST(SoftgraNumerics, PolygonsCrossingTheEyePlaneAreClippedWithoutStreaks) {
     back.rect_z(kWhite, -1, -1, 1, 1, 5);
     sr::softgra::Counts cb;
     const sr::Image none = softgra(back, s, w, h, soft_opts(Shading::Gouraud, 3), &cb);
-    EXPECT_EQ(cb.culled_behind, 1u);
-    EXPECT_EQ(cb.drawn, 0u);
+    EXPECT_EQ(cb.work[sr::softgra::Count::CulledBehind], 1u);
+    EXPECT_EQ(cb.work[sr::softgra::Count::Drawn], 0u);
     for (const glm::vec3& p : none.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
 }
 
@@ -469,7 +469,7 @@ TEST(SoftgraNumerics, EyeInsideAClosedCube) {
     const int w = 64, h = 48;
     sr::softgra::Counts c;
     const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong), &c);
-    EXPECT_GE(c.clipped, 4u);
+    EXPECT_GE(c.work[sr::softgra::Count::Clipped], 4u);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) EXPECT_NE(img.at(x, y), glm::vec3(s.background.value)) << x << "," << y;
     EXPECT_GT(compare_centres(img, m, s, false, 1e-4).checked, w * h * 9 / 10);

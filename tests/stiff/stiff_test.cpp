@@ -166,7 +166,7 @@ TEST(Stiff, LightExactlyOnASurface) {
     sr::raca::Counts c;
     const sr::Image lit = raca(m, s, w, h, raca_opts(Antialias::None), &c);
     EXPECT_EQ(bad_pixels(lit), 0);
-    EXPECT_EQ(c.shadow_rays_blocked, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRaysBlocked], 0u);
     const Renders r = render_all(m, s, w, h);
     int square_px = 0;
     for_each_stable_centre(m, s, w, h, true, [&](int x, int y, const Hit& hit) {
@@ -378,7 +378,7 @@ TEST(Stiff, MillionPolygons) {
             no_fp_exceptions([&] { return sr::softgra::render(scene, user, w, h, soft_opts(sh, 1, 2), &c); });
         EXPECT_EQ(bad_pixels(img), 0);
         EXPECT_EQ(big::off_model(img, s, tol), 0) << "softgra shading " << static_cast<int>(sh);
-        EXPECT_GT(c.culled_outside, 500000u);  // most of the floor is outside this view
+        EXPECT_GT(c.work[sr::softgra::Count::CulledOutside], 500000u);  // most of the floor is outside this view
     }
     for (Antialias aa : {Antialias::None, Antialias::Corners}) {
         sr::raca::Counts c;
@@ -386,7 +386,7 @@ TEST(Stiff, MillionPolygons) {
         EXPECT_EQ(bad_pixels(img), 0);
         // Corners: the mean of 4 corner values, within tol of the centre's on this smooth floor.
         EXPECT_EQ(big::off_model(img, s, tol), 0) << "raca aa " << static_cast<int>(aa);
-        EXPECT_EQ(c.shadow_rays, 0u);  // a flat floor alone cannot shadow itself
+        EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], 0u);  // a flat floor alone cannot shadow itself
     }
 }
 
@@ -409,5 +409,5 @@ TEST(Stiff, Image8000By8000) {
     check(softgra(m, s, n, n, soft_opts(Shading::Phong, 1, 2)), "softgra phong");
     sr::raca::Counts c;
     check(raca(m, s, n, n, raca_opts(Antialias::Corners, true, 2), &c), "raca corners");
-    EXPECT_EQ(c.primary_rays, static_cast<std::uint64_t>(n + 1) * (n + 1));
+    EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], static_cast<std::uint64_t>(n + 1) * (n + 1));
 }

@@ -25,13 +25,13 @@ TEST(SkippedWork, NoSpecularTermWhenKsIsZero) {
     const sr::Scene s = srtest::scene_from_text(kSquare);
     const sr::UserSettings glossy = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\n");
     const sr::UserSettings matte = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 4 1\nks 0\n");
-    EXPECT_GT(raca_counts(s, glossy).shade.specular, 0u);
-    EXPECT_EQ(raca_counts(s, matte).shade.specular, 0u);
+    EXPECT_GT(raca_counts(s, glossy).shade[sr::ShadeCount::Specular], 0u);
+    EXPECT_EQ(raca_counts(s, matte).shade[sr::ShadeCount::Specular], 0u);
     sr::softgra::Options phong;
     phong.shading = sr::softgra::Shading::Phong;
-    EXPECT_GT(softgra_counts(kSquare, glossy, phong).shade.specular, 0u);
-    EXPECT_EQ(softgra_counts(kSquare, matte, phong).shade.specular, 0u);
-    EXPECT_GT(softgra_counts(kSquare, matte, phong).shade.diffuse, 0u);
+    EXPECT_GT(softgra_counts(kSquare, glossy, phong).shade[sr::ShadeCount::Specular], 0u);
+    EXPECT_EQ(softgra_counts(kSquare, matte, phong).shade[sr::ShadeCount::Specular], 0u);
+    EXPECT_GT(softgra_counts(kSquare, matte, phong).shade[sr::ShadeCount::Diffuse], 0u);
 }
 
 TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
@@ -40,7 +40,7 @@ TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 5\nlook 0 0 0\nlight 3 3 3 1\nlight -3 1 2 0.5\n");
     const sr::raca::Counts alone = raca_counts(srtest::scene_from_text(ball.out), u);
     EXPECT_TRUE(alone.convex_scene);
-    EXPECT_EQ(alone.shadow_rays, 0u);
+    EXPECT_EQ(alone.work[sr::raca::Count::ShadowRays], 0u);
     EXPECT_GT(alone.shadow_rays_skipped, 0u);
     // The same ball over a floor can shadow the floor: now rays are cast.
     const std::string with_floor = ball.out +
@@ -48,7 +48,7 @@ TEST(SkippedWork, NoShadowRaysForAConvexObjectAlone) {
                                    "define scene call sphere; call floor; defend;\n";
     const sr::raca::Counts floor = raca_counts(srtest::scene_from_text(with_floor), u);
     EXPECT_FALSE(floor.convex_scene);
-    EXPECT_GT(floor.shadow_rays, 0u);
+    EXPECT_GT(floor.work[sr::raca::Count::ShadowRays], 0u);
 }
 
 // Two balls side by side, the light straight above one: neither ball can shadow the
@@ -68,9 +68,9 @@ TEST(SkippedWork, NoShadowRaysFromObjectsNothingCanOcclude) {
     const sr::Image img = sr::raca::render(scene, u, 48, 32, lit, &c);
     EXPECT_FALSE(c.convex_scene);
     EXPECT_EQ(c.unoccludable_pairs, 2u);
-    EXPECT_EQ(c.shadow_rays, 0u);
-    EXPECT_GT(c.shadow_rays_unoccludable, 100u);
-    EXPECT_LE(c.shadow_rays_unoccludable, c.shadow_rays_skipped);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], 0u);
+    EXPECT_GT(c.work[sr::raca::Count::ShadowRaysUnoccludable], 100u);
+    EXPECT_LE(c.work[sr::raca::Count::ShadowRaysUnoccludable], c.shadow_rays_skipped);
     const sr::Image plain = sr::raca::render(scene, u, 48, 32, unlit);
     EXPECT_EQ(img.pixels, plain.pixels);  // nothing was in shadow to begin with
 
@@ -79,8 +79,8 @@ TEST(SkippedWork, NoShadowRaysFromObjectsNothingCanOcclude) {
     const sr::Scene blocked_scene = srtest::scene_from_text(three);
     const sr::Image shadowed = sr::raca::render(blocked_scene, u, 48, 32, lit, &c);
     EXPECT_EQ(c.unoccludable_pairs, 2u);  // the right ball, and the small ball itself
-    EXPECT_GT(c.shadow_rays, 0u);
-    EXPECT_GT(c.shadow_rays_blocked, 0u);  // the left ball's top is in the small ball's shadow
+    EXPECT_GT(c.work[sr::raca::Count::ShadowRays], 0u);
+    EXPECT_GT(c.work[sr::raca::Count::ShadowRaysBlocked], 0u);  // the left ball's top is in the small ball's shadow
     const sr::Image unshadowed = sr::raca::render(blocked_scene, u, 48, 32, unlit);
     int darker = 0;
     for (std::size_t i = 0; i < shadowed.pixels.size(); ++i) darker += shadowed.pixels[i].g < unshadowed.pixels[i].g;
@@ -94,7 +94,7 @@ TEST(SkippedWork, TheInsideOfAConvexObjectIsStillShadowed) {
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 0.5\nlook 0 0 -1\nlight 0 0 3 1\nshadow 0\nambient 0\n");
     sr::raca::Counts c;
     const sr::Image img = sr::raca::render(srtest::scene_from_text(ball.out), u, 16, 12, {}, &c);
-    EXPECT_GT(c.shadow_rays, 0u);
+    EXPECT_GT(c.work[sr::raca::Count::ShadowRays], 0u);
     for (const glm::vec3& p : img.pixels) EXPECT_EQ(p, glm::vec3(0.0f));
 }
 
@@ -103,15 +103,15 @@ TEST(SkippedWork, NoShadowRaysWhenOffOrWhenTheLightIsBehind) {
         std::string(kSquare) + "define wall V1 -3 -3 -1; V2 3 -3 -1; V3 3 3 -1; V4 -3 3 -1; P grey V1 V2 V3 V4; defend;"
                                "define scene call sq; call wall; defend;");
     const sr::UserSettings front = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 1 1 3 1\n");
-    EXPECT_GT(raca_counts(s, front).shadow_rays, 0u);
+    EXPECT_GT(raca_counts(s, front).work[sr::raca::Count::ShadowRays], 0u);
     sr::raca::Options off;
     off.shadows = false;
-    EXPECT_EQ(raca_counts(s, front, off).shadow_rays, 0u);
+    EXPECT_EQ(raca_counts(s, front, off).work[sr::raca::Count::ShadowRays], 0u);
     // The light behind both planes: no point faces it, so no shadow ray is needed.
     const sr::UserSettings behind = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 -5 1\n");
     const sr::raca::Counts c = raca_counts(s, behind);
-    EXPECT_EQ(c.shadow_rays, 0u);
-    EXPECT_EQ(c.shade.diffuse, 0u);
+    EXPECT_EQ(c.work[sr::raca::Count::ShadowRays], 0u);
+    EXPECT_EQ(c.shade[sr::ShadeCount::Diffuse], 0u);
 }
 
 TEST(SkippedWork, NoSubdivisionWhereCornersAgree) {
@@ -120,11 +120,11 @@ TEST(SkippedWork, NoSubdivisionWhereCornersAgree) {
     const sr::Scene s = srtest::scene_from_text(
         "define wall V1 -50 -50 0; V2 50 -50 0; V3 50 50 0; V4 -50 50 0; P white V1 V2 V3 V4; defend;");
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\nlight 0 0 1000 0.5\nks 0\n");
-    EXPECT_EQ(raca_counts(s, u).pixels_subdivided, 0u);
+    EXPECT_EQ(raca_counts(s, u).work[sr::raca::Count::PixelsSubdivided], 0u);
     // A square's silhouette on the background is subdivided.
     const sr::raca::Counts edge = raca_counts(srtest::scene_from_text(kSquare), u);
-    EXPECT_GT(edge.pixels_subdivided, 0u);
-    EXPECT_LT(edge.pixels_subdivided, 32u * 24u / 2);
+    EXPECT_GT(edge.work[sr::raca::Count::PixelsSubdivided], 0u);
+    EXPECT_LT(edge.work[sr::raca::Count::PixelsSubdivided], 32u * 24u / 2);
 }
 
 TEST(SkippedWork, SoftgraCullsBeforeSortingAndClipsOnlyWhatCrossesTheNearPlane) {
@@ -136,11 +136,11 @@ TEST(SkippedWork, SoftgraCullsBeforeSortingAndClipsOnlyWhatCrossesTheNearPlane) 
         "define scene call sq; call behind; call aside; call across; defend;";
     const sr::UserSettings u = srtest::user_from_text("eye 0 0 4\nlook 0 0 0\n");
     const sr::softgra::Counts c = softgra_counts(s, u);
-    EXPECT_EQ(c.polygons_in, 4u);
-    EXPECT_EQ(c.culled_behind, 1u);
-    EXPECT_EQ(c.culled_outside, 1u);
-    EXPECT_EQ(c.clipped, 1u);
-    EXPECT_EQ(c.drawn, 2u);
+    EXPECT_EQ(c.work[sr::softgra::Count::PolygonsIn], 4u);
+    EXPECT_EQ(c.work[sr::softgra::Count::CulledBehind], 1u);
+    EXPECT_EQ(c.work[sr::softgra::Count::CulledOutside], 1u);
+    EXPECT_EQ(c.work[sr::softgra::Count::Clipped], 1u);
+    EXPECT_EQ(c.work[sr::softgra::Count::Drawn], 2u);
 }
 
 TEST(SkippedWork, NoPerSampleShadingInFlatOrGouraud) {
@@ -149,14 +149,14 @@ TEST(SkippedWork, NoPerSampleShadingInFlatOrGouraud) {
     sr::softgra::Options o;
     o.shading = sr::softgra::Shading::Flat;
     const sr::softgra::Counts flat = softgra_counts(s, u, o);
-    EXPECT_EQ(flat.samples_shaded, 0u);
-    EXPECT_EQ(flat.shade.evaluations, 1u);  // once for the polygon
+    EXPECT_EQ(flat.work[sr::softgra::Count::SamplesShaded], 0u);
+    EXPECT_EQ(flat.shade[sr::ShadeCount::Evaluations], 1u);  // once for the polygon
     o.shading = sr::softgra::Shading::Gouraud;
     const sr::softgra::Counts gouraud = softgra_counts(s, u, o);
-    EXPECT_EQ(gouraud.samples_shaded, 0u);
-    EXPECT_EQ(gouraud.shade.evaluations, 4u);  // once per vertex
+    EXPECT_EQ(gouraud.work[sr::softgra::Count::SamplesShaded], 0u);
+    EXPECT_EQ(gouraud.shade[sr::ShadeCount::Evaluations], 4u);  // once per vertex
     o.shading = sr::softgra::Shading::Phong;
-    EXPECT_EQ(softgra_counts(s, u, o).samples_shaded, softgra_counts(s, u, o).shade.evaluations);
+    EXPECT_EQ(softgra_counts(s, u, o).work[sr::softgra::Count::SamplesShaded], softgra_counts(s, u, o).shade[sr::ShadeCount::Evaluations]);
 }
 
 }  // namespace

@@ -11,23 +11,20 @@
 #include <glm/vec3.hpp>
 
 #include "sr/file/user_file.h"
+#include "sr/util/counters.h"
 #include "sr/util/numerics.h"
 
 namespace sr {
 
 /// Work counters of the illumination function (for --stats; per thread, then summed).
-struct ShadeCounts {
-    std::uint64_t evaluations = 0;  ///< calls of illuminate()
-    std::uint64_t diffuse = 0;      ///< light terms with L·N > 0
-    std::uint64_t specular = 0;     ///< specular powers evaluated
-    std::uint64_t shadow_queries = 0;  ///< times the shadow callback was asked
-    void add(const ShadeCounts& o) {
-        evaluations += o.evaluations;
-        diffuse += o.diffuse;
-        specular += o.specular;
-        shadow_queries += o.shadow_queries;
-    }
+enum class ShadeCount {
+    Evaluations,  ///< calls of illuminate()
+    Diffuse,      ///< light terms with L·N > 0 (each asks the shadow callback once)
+    Specular,     ///< specular powers evaluated
+    count
 };
+using ShadeCounts = Counters<ShadeCount>;
+inline constexpr ShadeCounts::Keys kShadeKeys = {"shade.evaluations", "shade.diffuse_terms", "shade.specular_terms"};
 
 /// Lights and material of a user file, ready for shading.
 struct Lighting {
@@ -48,7 +45,7 @@ struct NoShadows {
 template <class ShadowFn>
 glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v,
                      const glm::vec3& c, ShadowFn&& shadow, ShadeCounts& counts) {
-    ++counts.evaluations;
+    ++counts[ShadeCount::Evaluations];
     const glm::dvec3 color(c);
     glm::dvec3 out = lt.ambient * color;
     for (std::size_t i = 0; i < lt.lights.size(); ++i) {
@@ -66,8 +63,7 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
         const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
                                      std::abs(light.position.y), std::abs(light.position.z)});
         if (ln <= numerics::kLightInPlaneUlps * numerics::kEpsilon * mag / dist) continue;
-        ++counts.diffuse;
-        ++counts.shadow_queries;
+        ++counts[ShadeCount::Diffuse];
         const double s = shadow(i, to_light);
         if (s == 0) continue;
         glm::dvec3 term = lt.kd * ln * color;
@@ -75,7 +71,7 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
             const glm::dvec3 r = 2.0 * ln * n - l;  // L reflected about N
             const double rv = glm::dot(r, v);
             if (rv > 0) {
-                ++counts.specular;
+                ++counts[ShadeCount::Specular];
                 // rv ≤ 1 up to rounding: clamp so huge exponents cannot overflow.
                 term += glm::dvec3(lt.ks * std::pow(std::min(rv, 1.0), lt.gloss));
             }

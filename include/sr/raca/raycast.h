@@ -6,6 +6,7 @@
 
 #include "sr/geometry/placed_scene.h"
 #include "sr/raca/tracer.h"
+#include "sr/util/counters.h"
 #include "sr/util/stats.h"
 #include "sr/util/image.h"
 #include "sr/geometry/shading.h"
@@ -33,20 +34,37 @@ struct Options {
     bool progress = false;
 };
 
+/// Work counters of the caster (per thread, then summed).
+enum class Count {
+    PrimaryRays,
+    ShadowRays,              ///< cast
+    ShadowRaysBlocked,       ///< of those, that found an occluder
+    ShadowRaysUnoccludable,  ///< not cast: a convex object nothing else can shadow from that light
+    PixelsSubdivided,
+    count
+};
+inline constexpr Counters<Count>::Keys kCountKeys = {"raca.rays.primary", "raca.rays.shadow", "raca.rays.shadow_blocked",
+                                                     "raca.rays.shadow_unoccludable", "raca.pixels.subdivided"};
+
+/// What a render did (for --stats and tests).
 struct Counts {
-    std::uint64_t primary_rays = 0;
-    std::uint64_t shadow_rays = 0;          ///< cast
-    std::uint64_t shadow_rays_blocked = 0;  ///< of those, that found an occluder
-    std::uint64_t shadow_rays_skipped = 0;  ///< not needed: light behind the surface, a convex scene, or:
-    std::uint64_t shadow_rays_unoccludable = 0;  ///< of those, a convex object nothing else can shadow from that light
-    bool convex_scene = false;              ///< the scene is one convex solid: nothing can shadow it
-    std::uint64_t unoccludable_pairs = 0;   ///< (light, placed object) pairs with no possible occluder
-    std::uint64_t pixels_subdivided = 0;
+    Counters<Count> work;
     TraceCounts trace;
     ShadeCounts shade;
+    /// Shadow rays not needed: light behind the surface, a convex scene, or an unoccludable pair.
+    std::uint64_t shadow_rays_skipped = 0;
+    bool convex_scene = false;              ///< the scene is one convex solid: nothing can shadow it
+    std::uint64_t unoccludable_pairs = 0;   ///< (light, placed object) pairs with no possible occluder
     std::uint64_t degenerate_polygons = 0;  ///< zero-area polygons of the placed scene (never hit)
     double flatten_seconds = 0;             ///< making the world-space copy of a placed scene (--accel spheres)
     double build_seconds = 0;               ///< building the placed scene's hierarchies (--accel bvh)
+
+    Counts& operator+=(const Counts& o) {  // the per-thread counters; the rest is set once
+        work += o.work;
+        trace += o.trace;
+        shade += o.shade;
+        return *this;
+    }
 };
 
 /// Renders `scene` into a width×height image, or into the pixels of `opt.window` of it (the

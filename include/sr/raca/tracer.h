@@ -10,26 +10,24 @@
 #include "sr/geometry/camera.h"
 #include "sr/geometry/scene.h"
 #include "sr/raca/bvh.h"
+#include "sr/util/counters.h"
 
 namespace sr::raca {
 
 enum class Accel { Spheres, Bvh };
 
-/// Work counters (per thread, then summed).
-struct TraceCounts {
-    std::uint64_t object_sphere_tests = 0;   ///< ray–sphere tests of placed objects
-    std::uint64_t polygon_sphere_tests = 0;  ///< ray–sphere tests of polygons
-    std::uint64_t box_tests = 0;             ///< ray–box tests (BVH)
-    std::uint64_t instance_entries = 0;      ///< rays taken into a placed copy's own coordinates
-    std::uint64_t polygon_tests = 0;         ///< exact plane + inside-polygon tests
-    void add(const TraceCounts& o) {
-        object_sphere_tests += o.object_sphere_tests;
-        polygon_sphere_tests += o.polygon_sphere_tests;
-        box_tests += o.box_tests;
-        instance_entries += o.instance_entries;
-        polygon_tests += o.polygon_tests;
-    }
+/// Work counters of the tracers (per thread, then summed).
+enum class TraceCount {
+    ObjectSphereTests,   ///< ray–sphere tests of placed objects
+    PolygonSphereTests,  ///< ray–sphere tests of polygons
+    BoxTests,            ///< ray–box tests (BVH)
+    InstanceEntries,     ///< rays taken into a placed copy's own coordinates
+    PolygonTests,        ///< exact plane + inside-polygon tests
+    count
 };
+using TraceCounts = Counters<TraceCount>;
+inline constexpr TraceCounts::Keys kTraceKeys = {"raca.tests.object_sphere", "raca.tests.polygon_sphere", "raca.tests.box",
+                                                 "raca.tests.instance", "raca.tests.polygon"};
 
 struct Hit {
     double t = 0;                ///< ray parameter: point = origin + t · direction

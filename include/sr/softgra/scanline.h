@@ -7,6 +7,7 @@
 #include "sr/file/user_file.h"
 #include "sr/geometry/placed_scene.h"
 #include "sr/geometry/shading.h"
+#include "sr/util/counters.h"
 #include "sr/util/image.h"
 #include "sr/util/stats.h"
 
@@ -23,23 +24,40 @@ struct Options {
     bool progress = false;
 };
 
+/// Work counters of a render (per thread, then summed).
+enum class Count {
+    PolygonsIn,        ///< polygons of the scene (placed)
+    CopiesCulled,      ///< placed copies wholly behind the eye or outside the view
+    CulledDegenerate,  ///< zero-area polygons, never drawn
+    CulledBehind,      ///< wholly behind the near plane (with the copies culled whole)
+    CulledOutside,     ///< wholly outside one side of the view (with the copies culled whole)
+    Clipped,           ///< crossed the near plane (or the guard band) and were clipped
+    Drawn,             ///< entered the sorted polygon list
+    SubLines,          ///< sample rows scanned
+    Spans,             ///< spans filled
+    SamplesTested,     ///< depth comparisons
+    SamplesShaded,     ///< per-sample illumination (Phong only)
+    count
+};
+inline constexpr Counters<Count>::Keys kCountKeys = {
+    "softgra.polygons.in", "softgra.copies.culled", "polygons.degenerate",  // of the copies in view
+    "softgra.polygons.behind_eye", "softgra.polygons.outside_view", "softgra.polygons.clipped",
+    "softgra.polygons.drawn", "softgra.sub_lines", "softgra.spans", "softgra.samples.depth_tested",
+    "softgra.samples.shaded"};
+
 /// What a render did (for --stats and tests).
 struct Counts {
-    std::uint64_t polygons_in = 0;        ///< polygons of the scene (placed)
-    std::uint64_t copies_culled = 0;      ///< placed copies wholly behind the eye or outside the view
-    std::uint64_t culled_degenerate = 0;  ///< zero-area polygons, never drawn
-    std::uint64_t culled_behind = 0;      ///< wholly behind the near plane (with the copies culled whole)
-    std::uint64_t culled_outside = 0;     ///< wholly outside one side of the view (with the copies culled whole)
-    std::uint64_t clipped = 0;            ///< crossed the near plane (or the guard band) and were clipped
-    std::uint64_t drawn = 0;              ///< entered the sorted polygon list
-    std::uint64_t sub_lines = 0;          ///< sample rows scanned
-    std::uint64_t spans = 0;              ///< spans filled
-    std::uint64_t samples_tested = 0;     ///< depth comparisons
-    std::uint64_t samples_shaded = 0;     ///< per-sample illumination (Phong only)
-    ShadeCounts shade;                    ///< all evaluations of the illumination model
-    double prepare_seconds = 0;           ///< placing, projection, culling, clipping, vertex shading
-    double sort_seconds = 0;              ///< sorting by top row, and the bands' lists
-    double scan_seconds = 0;              ///< the scan lines
+    Counters<Count> work;
+    ShadeCounts shade;            ///< all evaluations of the illumination model
+    double prepare_seconds = 0;   ///< placing, projection, culling, clipping, vertex shading
+    double sort_seconds = 0;      ///< sorting by top row, and the bands' lists
+    double scan_seconds = 0;      ///< the scan lines
+
+    Counts& operator+=(const Counts& o) {  // the per-thread counters; the times are set once
+        work += o.work;
+        shade += o.shade;
+        return *this;
+    }
 };
 
 /// Renders `scene` as seen with `user`'s camera and lights into a width×height image, or
