@@ -6,6 +6,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <string>
+#include <type_traits>
 
 #include "sr/file/library.h"
 #include "sr/file/parser.h"
@@ -82,6 +83,16 @@ sr::raca::Options options(Antialias aa, Accel accel, bool smooth, int threads) {
 bool same_bits(const sr::Image& a, const sr::Image& b) {
     return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
            std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
+}
+
+// The tracers keep a reference to their scene: one made from a temporary would dangle, so
+// that does not compile (checked here at compile time).
+TEST(RacaTracers, KeepTheirSceneSoATemporaryCannotBeGiven) {
+    static_assert(std::is_constructible_v<sr::raca::Tracer, const sr::Scene&, sr::raca::Accel>);
+    static_assert(!std::is_constructible_v<sr::raca::Tracer, sr::Scene&&, sr::raca::Accel>);
+    static_assert(std::is_constructible_v<sr::raca::InstanceTracer, const sr::PlacedScene&>);
+    static_assert(!std::is_constructible_v<sr::raca::InstanceTracer, sr::PlacedScene&&>);
+    SUCCEED();
 }
 
 TEST(RacaInstances, TheSameBitsAsTheFlattenedScene) {

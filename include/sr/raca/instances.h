@@ -37,7 +37,9 @@ private:
 
 class InstanceTracer {
 public:
+    /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind).
     explicit InstanceTracer(const PlacedScene& scene);
+    explicit InstanceTracer(const PlacedScene&&) = delete;
 
     /// As Tracer::nearest: the nearest hit with t in (tmin, ∞), ties to the lower index
     /// among all placed polygons (flatten's order).

@@ -40,7 +40,9 @@ struct RaySpace;
 
 class Tracer {
 public:
+    /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind).
     Tracer(const Scene& scene, Accel accel);
+    Tracer(const Scene&&, Accel) = delete;
 
     /// The nearest hit with t in (tmin, ∞). Ties within numerics::kTie go to the lower
     /// polygon index, the same rule softgra's depth test uses.
