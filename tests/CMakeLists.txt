@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
 
 # The tests' support code, included as "support/NAME.h" by every suite: temporary files,
 # running the programs, scenes and errors from strings (test_support.h, input_errors.h); the
@@ -17,12 +16,23 @@ target_link_libraries(srtestsupport PUBLIC srsoftgra srraca srapp GTest::gtest)
 target_compile_definitions(srtestsupport PUBLIC SR_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 SR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# sr_test(NAME source...): one GoogleTest executable, each TEST registered with CTest.
+# sr_test(NAME source...): one GoogleTest executable; each of its suites is one CTest test,
+# run in one process (cmake/add_suites.cmake writes the list after every build).
+# SR_FP_TRAP=1: a NaN or infinity made anywhere in a render stops the test (fp_flags.h).
 function(sr_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE srtestsupport GTest::gtest_main)
-  # SR_FP_TRAP=1: a NaN or infinity made anywhere in a render stops the test (fp_flags.h).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT SR_FP_TRAP=1)
+  set(suites ${CMAKE_CURRENT_BINARY_DIR}/${name}_suites.cmake)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${name}> -D OUT=${suites} -D TIMEOUT=1200
+            -P ${PROJECT_SOURCE_DIR}/tests/cmake/add_suites.cmake
+    VERBATIM)
+  # Read by CTest: the suites once the executable is built, else one test that says so.
+  set(include ${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake)
+  file(WRITE ${include}
+    "if(EXISTS [=[${suites}]=])\n  include([=[${suites}]=])\n"
+    "else()\n  add_test([=[${name}_NOT_BUILT]=] [=[${name}_NOT_BUILT]=])\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include})
 endfunction()
 
 foreach(part util scene softgra raca tools stiff mesh lint cli work crop reliability reference)

@@ -26,7 +26,7 @@ std::string with_file(std::string expected, const std::string& file) {
 #define A3 "define a\n  V1 0 0 0; V2 1 0 0; V3 0 1 0;\n"
 
 #define OBJECT_ERROR(Name, text, where_what)                                               \
-    TEST(Parser, Name) {                                                                     \
+    TEST(ParserErrors, Name) {                                                               \
         EXPECT_EQ(object_error(text), with_file(std::string("test.obj:") + (where_what), "test.obj")); \
     }                                                                                        \
     TEST(ProgramObjectErrors, Name) {                                                        \
@@ -36,7 +36,7 @@ std::string with_file(std::string expected, const std::string& file) {
 // The same for a file whose first word is neither `define` nor `include`: the programs
 // then also try it as a mesh, and may add why it is not one after the parser's message.
 #define OBJECT_ERROR_FIRST_WORD(Name, text, where_what)                                        \
-    TEST(Parser, Name) {                                                                     \
+    TEST(ParserErrors, Name) {                                                               \
         EXPECT_EQ(object_error(text), with_file(std::string("test.obj:") + (where_what), "test.obj")); \
     }                                                                                        \
     TEST(ProgramObjectErrors, Name) {                                                        \
@@ -171,7 +171,7 @@ OBJECT_ERROR(ByteOrderMarkFilePositions, "\xEF\xBB\xBF" "define a V1 0 0 0 ;;\n"
 #undef OBJECT_ERROR
 #undef OBJECT_ERROR_FIRST_WORD
 
-TEST(Parser, ErrorReportShowsTheSourceLineAndCaret) {
+TEST(ParserErrors, ErrorReportShowsTheSourceLineAndCaret) {
     try {
         sr::ObjectLibrary lib;
         sr::parse_object_text("define a\n\tV1 0 0 0; V2 1 0 0;\n\tP red V1 V2 V9;\r\ndefend;\n", "t.obj", lib);
