@@ -26,12 +26,25 @@ int main(int argc, char** argv) {
         ->type_name("none|3x3|NxN")
         ->capture_default_str()
         ->group(group);
+    auto* interpolation = sr::cli::add_choice<sr::softgra::Interpolation>(
+                              app, "--interpolation", opt.interpolation,
+                              {{"screen", sr::softgra::Interpolation::Screen},
+                               {"perspective", sr::softgra::Interpolation::Perspective}},
+                              "How gouraud intensities and phong normals vary across a polygon: screen (linearly "
+                              "on the image, the paper's way) or perspective (linearly on the polygon in space)",
+                              "screen")
+                              ->group(group);
     app.add_flag("--wireframe", opt.wireframe, "Draw the visible polygon edges, in each polygon's colour")->group(group);
+    sr::cli::add_crease(app, common.crease, "gouraud, phong")->group(group);
 
     sr::RendererProgram program;
     program.check = [&](const sr::RenderOptions&, std::string&) {
         if (opt.wireframe && shading->count() > 0)
             sr::cli::warn(app, "--shading does nothing with --wireframe (edges take their polygon's colour)");
+        if (interpolation->count() > 0 && (opt.wireframe || opt.shading == sr::softgra::Shading::Flat))
+            sr::cli::warn(app, "--interpolation does nothing with flat shading or --wireframe (nothing is interpolated)");
+        if (common.crease && (opt.wireframe || opt.shading == sr::softgra::Shading::Flat))
+            sr::cli::warn(app, "--crease does nothing with flat shading or --wireframe (no vertex normals are used)");
         return 0;
     };
     program.render = [&](const sr::RenderJob& job, sr::Stats& stats) {
@@ -47,6 +60,7 @@ int main(int argc, char** argv) {
     program.settings = [&] {
         const char* names[] = {"flat", "gouraud", "phong"};
         return std::string("--shading ") + names[static_cast<int>(opt.shading)] + " --aa " + aa +
+               (opt.interpolation == sr::softgra::Interpolation::Perspective ? " --interpolation perspective" : "") +
                (opt.wireframe ? " --wireframe" : "");
     };
     return sr::run_renderer(argc, argv, app, common, program);

@@ -19,8 +19,10 @@ enum class Mode { Flat, Gouraud, Phong, Wire };
 template <Mode M>
 constexpr bool kInterpolates = M == Mode::Gouraud || M == Mode::Phong;
 
-/// Appends polygon `sp`'s edges to `sc.edges`; returns how many.
-template <Mode M>
+/// Appends polygon `sp`'s edges to `sc.edges`; returns how many. Perspective-correct
+/// interpolation (P) steps attribute × 1/depth, which is linear on the screen, and divides
+/// by the 1/depth of each sample (fill_spans).
+template <Mode M, bool P>
 std::uint32_t make_edges(const Frame& f, const ScreenPolygon& sp, BandScratch& sc) {
     std::vector<SVtx>& sv = sc.sv;
     sv.clear();
@@ -44,6 +46,8 @@ std::uint32_t make_edges(const Frame& f, const ScreenPolygon& sp, BandScratch& s
             sv.push_back({q.x, q.y, q.iz, a});
         }
     }
+    if constexpr (P)
+        for (SVtx& v : sv) v.a *= v.iz;
     const Grid& g = f.grid;
     const std::size_t first_edge = sc.edges.size();
     for (std::size_t i = 0; i < sv.size(); ++i) {
@@ -67,7 +71,7 @@ std::uint32_t make_edges(const Frame& f, const ScreenPolygon& sp, BandScratch& s
 
 /// The active edges of one polygon on this row, paired left to right into spans
 /// (even–odd, so concave polygons and notches are right), each span's samples depth-tested.
-template <Mode M>
+template <Mode M, bool P>
 void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32_t count, int row, BandScratch& sc) {
     const Grid& g = f.grid;
     const double yc = row + 0.5;
@@ -110,7 +114,8 @@ void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32
             if (iz > cur + tol || (iz >= cur - tol && sc.id[k2] >= 0 && before(self, f.screen[sc.id[k2]]))) {
                 sc.iz[k2] = iz;
                 sc.id[k2] = pid;
-                if constexpr (kInterpolates<M>) sc.attr[k2] = l.a + static_cast<float>(t) * da;
+                if constexpr (P) sc.attr[k2] = (l.a + static_cast<float>(t) * da) * static_cast<float>(1.0 / iz);
+                else if constexpr (kInterpolates<M>) sc.attr[k2] = l.a + static_cast<float>(t) * da;
             }
         }
         sc.counts.work[Count::SamplesTested] += static_cast<std::uint64_t>(c1 - c0);
@@ -168,7 +173,7 @@ void resolve_wireframe(const Frame& f, int row, BandScratch& sc) {
 
 // Rows and columns are those of the full image's sample grid; the scratch rows hold
 // columns [cbase, sx1), the image the window's pixels.
-template <Mode M>
+template <Mode M, bool P = false>
 void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
     const Grid& g = f.grid;
     const int row_begin = g.sy0 + band * kBandRows * g.ss;
@@ -193,7 +198,7 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
         while (next < size && f.screen[list[next]].top <= row) {
             const std::uint32_t i = list[next++];
             const std::uint32_t first = static_cast<std::uint32_t>(sc.edges.size());
-            sc.active.push_back({i, first, make_edges<M>(f, f.screen[i], sc), f.screen[i].bottom});
+            sc.active.push_back({i, first, make_edges<M, P>(f, f.screen[i], sc), f.screen[i].bottom});
         }
         std::fill(sc.iz.begin(), sc.iz.end(), 0.0);  // 1/depth 0: infinitely far
         std::fill(sc.id.begin(), sc.id.end(), -1);
@@ -203,7 +208,7 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
         for (std::size_t a = 0; a < sc.active.size(); ++a) {
             const BandScratch::Active act = sc.active[a];
             if (act.bottom <= row) continue;
-            fill_spans<M>(f, act.polygon, sc.edges.data() + act.first_edge, act.count, row, sc);
+            fill_spans<M, P>(f, act.polygon, sc.edges.data() + act.first_edge, act.count, row, sc);
             sc.active[kept++] = act;
         }
         sc.active.resize(kept);
@@ -226,10 +231,13 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
 
 void scan_band(const Frame& f, int band, BandScratch& sc, Image& img) {
     if (f.opt.wireframe) return scan<Mode::Wire>(f, band, sc, img);
+    const bool perspective = f.opt.interpolation == Interpolation::Perspective;
     switch (f.opt.shading) {
         case Shading::Flat: return scan<Mode::Flat>(f, band, sc, img);
-        case Shading::Gouraud: return scan<Mode::Gouraud>(f, band, sc, img);
-        case Shading::Phong: return scan<Mode::Phong>(f, band, sc, img);
+        case Shading::Gouraud:
+            return perspective ? scan<Mode::Gouraud, true>(f, band, sc, img) : scan<Mode::Gouraud>(f, band, sc, img);
+        case Shading::Phong:
+            return perspective ? scan<Mode::Phong, true>(f, band, sc, img) : scan<Mode::Phong>(f, band, sc, img);
     }
 }
 

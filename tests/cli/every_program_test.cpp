@@ -1,6 +1,7 @@
 // One command-line convention for every program (docs/cli.md), and hints that say how to
 // fix a mistake. Each table row runs one program; the rows are grouped per concern so that
 // the suite starts few test processes.
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,9 @@ TEST(EveryProgram, VersionHelpAndUnknownOptions) {
         const srtest::RunResult help = srtest::run_program(p, "--help");
         EXPECT_EQ(help.status, 0);
         EXPECT_NE(help.out.find("Example"), std::string::npos) << help.out;
-        EXPECT_EQ(help.out.find("spec"), std::string::npos) << "help cites a document that does not ship";
+        // The word, not the letters ("perspective" is fine).
+        EXPECT_FALSE(std::regex_search(help.out, std::regex(R"(\bspec\b|formats\.md)", std::regex::icase)))
+            << "help cites a document that does not ship";
         // One line, whatever is wrong first (here a missing argument, or the unknown option).
         const srtest::RunResult bogus = srtest::run_program(p, "--bogus");
         EXPECT_EQ(bogus.status, 2);  // scene2pov used to exit 109
@@ -101,6 +104,65 @@ TEST(EveryProgram, CompareRenderersTakesTheRenderersOwnOptions) {
     EXPECT_EQ(r.err, "") << "--quiet";
 }
 
+// raca --aa refine subdivides deeper than the paper's one level unless told (--help says
+// 3), and takes --aa-depth and --aa-map without a warning; compare-renderers does the same.
+TEST(EveryProgram, RefineHasItsOwnDefaultDepth) {
+    Files f;
+    auto render = [&](const std::string& args) {
+        const std::string out = f.dir.file("r.ppm");
+        const srtest::RunResult r = srtest::run_program("raca", f.both() + " --quiet -o " + out + " " + args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "") << args;
+        return srtest::read_text(out);
+    };
+    const std::string plain = render("--aa refine"), three = render("--aa refine --aa-depth 3");
+    EXPECT_EQ(plain, three);
+    EXPECT_NE(plain, render("--aa refine --aa-depth 1"));
+    render("--aa refine --aa-depth 2 --aa-map " + f.dir.file("m.png"));
+    EXPECT_TRUE(srtest::file_exists(f.dir.file("m.png")));
+    auto primary = [&](const std::string& args) {
+        const srtest::RunResult r = srtest::run_program("compare-renderers", f.both() + " --quiet --raca-aa refine " + args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        const std::size_t at = r.out.find("raca.rays_primary: ");
+        EXPECT_NE(at, std::string::npos) << r.out;
+        return r.out.substr(at, r.out.find('\n', at) - at);
+    };
+    EXPECT_EQ(primary(""), primary("--aa-depth 3"));
+    EXPECT_NE(primary(""), primary("--aa-depth 1"));
+}
+
+// --crease DEG overrides the user file's crease, in both renderers and in compare-renderers.
+TEST(EveryProgram, CreaseOverridesTheUserFile) {
+    srtest::TempDir dir;
+    const std::string scene = dir.write("cube.obj",
+                                        "define cube V1 0 0 0; V2 1 0 0; V3 1 1 0; V4 0 1 0; V5 0 0 1; V6 1 0 1; V7 1 1 1;"
+                                        " V8 0 1 1; P red V5 V6 V7 V8; P red V2 V1 V4 V3; P green V6 V2 V3 V7;"
+                                        " P green V1 V5 V8 V4; P blue V8 V7 V3 V4; P blue V1 V2 V6 V5; defend;\n"
+                                        "define scene call cube translate -0.5 -0.5 -0.5 rotate y 35 rotate x 25; defend;\n");
+    const std::string view = "eye 0 0.6 3.2\nlook 0 0 0\nsize 40 30\nlight 3 4 5 0.8\nks 0.4\n";
+    const std::string plain = dir.write("plain.txt", view), sharp = dir.write("sharp.txt", view + "crease 30\n");
+    auto image = [&](const std::string& program, const std::string& user, const std::string& args) {
+        const std::string out = dir.file("out.ppm");
+        const srtest::RunResult r = srtest::run_program(program, scene + " " + user + " -o " + out + " --quiet " + args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return srtest::read_text(out);
+    };
+    for (const std::string program : {"softgra", "raca"}) {
+        SCOPED_TRACE(program);
+        const std::string smooth = program == "raca" ? "--normals interpolated" : "--shading phong";
+        const std::string rounded = image(program, plain, smooth), edged = image(program, sharp, smooth);
+        EXPECT_NE(rounded, edged);
+        EXPECT_EQ(image(program, plain, smooth + " --crease 30"), edged);
+        EXPECT_EQ(image(program, sharp, smooth + " --crease 180"), rounded);
+    }
+    const srtest::RunResult r = srtest::run_program(
+        "compare-renderers", scene + " " + plain + " --quiet --runs 1 --normals interpolated --crease 30 --softgra-out " +
+                                 dir.file("s.ppm") + " --raca-out " + dir.file("r.ppm"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(srtest::read_text(dir.file("s.ppm")), image("softgra", sharp, ""));
+    EXPECT_EQ(srtest::read_text(dir.file("r.ppm")), image("raca", sharp, "--normals interpolated"));
+}
+
 // Enumerations take their names only, and say which they are.
 TEST(EveryProgram, EnumeratedOptions) {
     Files f;
@@ -137,7 +199,11 @@ TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
             {"compare-renderers", "--size -5 10",
              "--size: expected a whole number in [1, 65536], found '-5'"},
             {"compare-renderers", "--threads -1",
-             "--threads: expected a whole number in [0, 1024], found '-1'"}});
+             "--threads: expected a whole number in [0, 1024], found '-1'"},
+            {"softgra", "--crease 200", "--crease: expected a number in [0, 180], found 200"},
+            {"softgra", "--crease -1", "--crease: expected a number in [0, 180], found -1"},
+            {"raca", "--crease nan", "--crease: expected a decimal number, found 'nan'"},
+            {"compare-renderers", "--crease 180.5", "--crease: expected a number in [0, 180], found 180.5"}});
     EXPECT_FALSE(srtest::file_exists(f.dir.file("x.png")));
 }
 
@@ -175,12 +241,16 @@ TEST(EveryProgram, OptionsThatDoNothingWarn) {
         std::string args, warning;
     };
     for (const Case& c : {Case{"raca", "--aa none --aa-map " + f.dir.file("m.png"),
-                               "--aa-map does nothing with --aa none (only adaptive subdivides)"},
+                               "--aa-map does nothing with --aa none (only adaptive and refine subdivide)"},
                           Case{"raca", "--aa corners --aa-depth 2",
-                               "--aa-depth does nothing with --aa corners (only adaptive subdivides)"},
+                               "--aa-depth does nothing with --aa corners (only adaptive and refine subdivide)"},
                           Case{"raca", "--aa-samples 4", "--aa-samples does nothing with --aa adaptive (only grid takes it)"},
                           Case{"softgra", "--wireframe --shading phong",
-                               "--shading does nothing with --wireframe (edges take their polygon's colour)"}}) {
+                               "--shading does nothing with --wireframe (edges take their polygon's colour)"},
+                          Case{"softgra", "--shading flat --crease 30",
+                               "--crease does nothing with flat shading or --wireframe (no vertex normals are used)"},
+                          Case{"raca", "--crease 30",
+                               "--crease does nothing with --normals plane (only interpolated normals use vertex normals)"}}) {
         SCOPED_TRACE(c.args);
         const srtest::RunResult r = srtest::run_program(c.program, f.both() + out + " " + c.args);
         EXPECT_EQ(r.status, 0) << r.err;

@@ -2,6 +2,10 @@
 // on simple polygons, pixel by pixel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
 #include "support/image_checks.h"
 #include "support/render.h"
 #include "support/scenes.h"
@@ -32,6 +36,23 @@ dvec3 interpolate_on_image(const dvec2 q[3], const dvec3 I[3], const dvec2& p) {
     const double b1 = ((p.x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (p.y - q[0].y)) / area;
     const double b2 = ((q[1].x - q[0].x) * (p.y - q[0].y) - (p.x - q[0].x) * (q[1].y - q[0].y)) / area;
     return (1 - b1 - b2) * I[0] + b1 * I[1] + b2 * I[2];
+}
+
+/// A triangle's (polygon 0 of `m`) vertex intensities by the model at its plane normal, and
+/// its corners projected on a w×h image.
+struct TriangleCorners {
+    dvec3 I[3];
+    dvec2 q[3];
+};
+TriangleCorners corners_of(const Mesh& m, const Params& s, int w, int h) {
+    const View v(s, w, h);
+    const Mesh::Poly& p = m.polys[0];
+    TriangleCorners r;
+    for (int k = 0; k < 3; ++k) {
+        r.I[k] = shade(s, p.pts[k], p.normal, p.color.value);
+        r.q[k] = v.project(p.pts[k]);
+    }
+    return r;
 }
 
 /// Checks every pixel whose centre is clearly inside or outside the scene's polygons against
@@ -101,19 +122,53 @@ TEST(SoftgraShading, GouraudIsLinearInScreenSpaceOnATiltedTriangle) {
     m.poly(rgb(255, 230, 200), t);
     Params s = facing_view();
     s.lights = {{{2, 2, 3}, 0.8}, {{-3, 0, 2}, 0.5, rgb(120, 160, 255)}};
-    const View v(s, 50, 40);
-    const dvec3 c = m.polys[0].color.value;
-    dvec3 I[3];
-    dvec2 q[3];
-    for (int k = 0; k < 3; ++k) {
-        I[k] = shade(s, t[k], m.polys[0].normal, c);
-        q[k] = v.project(t[k]);
-    }
+    const TriangleCorners k = corners_of(m, s, 50, 40);
     const sr::Image img = softgra(m, s, 50, 40, soft_opts(Shading::Gouraud));
     const int n = check_pixels(img, m, s, [&](int x, int y, const Hit&) {
-        return interpolate_on_image(q, I, dvec2(x + 0.5, y + 0.5));
+        return interpolate_on_image(k.q, k.I, dvec2(x + 0.5, y + 0.5));
     });
     EXPECT_GT(n, 300);
+}
+
+/// The barycentric coordinates of point `p` (in the triangle's plane) in triangle t, in space.
+dvec3 barycentric_in_space(const std::vector<dvec3>& t, const dvec3& p) {
+    const dvec3 e0 = t[1] - t[0], e1 = t[2] - t[0], d = p - t[0];
+    const double d00 = glm::dot(e0, e0), d01 = glm::dot(e0, e1), d11 = glm::dot(e1, e1);
+    const double d20 = glm::dot(d, e0), d21 = glm::dot(d, e1), den = d00 * d11 - d01 * d01;
+    const double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
+    return {1 - b1 - b2, b1, b2};
+}
+
+TEST(SoftgraShading, PerspectiveInterpolationIsLinearOnTheTriangleInSpace) {
+    // With --interpolation perspective, Gouraud's value at a sample is the blend of the vertex
+    // intensities by the barycentric coordinates of the point seen there, on the triangle in
+    // space. A triangle reaching far in depth makes the two interpolations differ widely.
+    Mesh m;
+    const std::vector<dvec3> t = {{-1.5, -1.0, 2.0}, {1.5, -1.0, 2.0}, {0.0, -1.0, -30.0}};
+    m.poly(rgb(255, 230, 200), t);
+    Params s = facing_view();
+    s.eye = {0, 0.2, 5};
+    s.look = {0, -0.6, 0};
+    s.lights = {{{0, 0, 2.5}, 0.9}, {{-3, 2, -20}, 0.5, rgb(120, 160, 255)}};
+    const int w = 60, h = 50;
+    const TriangleCorners k = corners_of(m, s, w, h);
+    const dvec3* I = k.I;
+    sr::softgra::Options o = soft_opts(Shading::Gouraud);
+    o.interpolation = sr::softgra::Interpolation::Perspective;
+    const sr::Image img = softgra(m, s, w, h, o);
+    double apart = 0;  // how far the screen-space blend is from the expected value
+    const int n = check_pixels(
+        img, m, s,
+        [&](int x, int y, const Hit& hit) {
+            const dvec3 b = barycentric_in_space(t, hit.point);
+            const dvec3 in_space = b.x * I[0] + b.y * I[1] + b.z * I[2];
+            const dvec3 on_image = interpolate_on_image(k.q, I, dvec2(x + 0.5, y + 0.5));
+            apart = std::max(apart, glm::length(on_image - in_space));
+            return in_space;
+        },
+        4e-5);  // float attributes, multiplied and divided by 1/depth
+    EXPECT_GT(n, 300);
+    EXPECT_GT(apart, 0.05) << "the scene does not tell the two interpolations apart";
 }
 
 TEST(SoftgraShading, GouraudOfEqualVertexIntensitiesIsThatConstant) {

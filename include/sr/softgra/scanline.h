@@ -15,9 +15,16 @@ namespace sr::softgra {
 
 enum class Shading { Flat, Gouraud, Phong };
 
+/// How Gouraud intensities and Phong normals vary across a polygon's image.
+enum class Interpolation {
+    Screen,      ///< linearly on the screen, as the paper does
+    Perspective  ///< linearly on the polygon in space (attribute/depth and 1/depth stepped on the screen)
+};
+
 struct Options {
     Shading shading = Shading::Gouraud;
     int supersample = 3;     ///< samples per pixel along each axis: 3 (the paper's 3×3), 1..16
+    Interpolation interpolation = Interpolation::Screen;  ///< Gouraud and Phong
     bool wireframe = false;  ///< visible edges only, in each polygon's colour
     PixelWindow window;      ///< render only these pixels of the full image (empty: all)
     int threads = 1;         ///< worker threads (at least 1)
