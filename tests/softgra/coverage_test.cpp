@@ -1,0 +1,229 @@
+// softgra's scan conversion where it is easy to get wrong: which samples a polygon covers —
+// edge-on and sliver polygons, vertices and edges on sample centres, shared edges, fan
+// vertices, and the covered fraction under super sampling.
+#include <gtest/gtest.h>
+
+#include "support/image_checks.h"
+#include "support/render.h"
+#include "support/scenes.h"
+
+namespace {
+
+using namespace ref;
+using sr::softgra::Shading;
+
+/// The world point in the plane z = 0 that projects to image point (x, y), eye on +z axis.
+dvec3 at_pixel(const Params& s, int w, int h, double x, double y) {
+    const View v(s, w, h);
+    const dvec3 d = v.dir(x, y);
+    return s.eye + (-s.eye.z / d.z) * d;
+}
+
+TEST(SoftgraNumerics, EdgeOnPolygonsDrawNothing) {
+    // Squares in the planes x = 0 and y = 0, which contain the eye: seen exactly edge-on.
+    Mesh edge_on;
+    edge_on.poly(kRed, {{0, -1, 1}, {0, -1, -1}, {0, 1, -1}, {0, 1, 1}});
+    edge_on.poly(kGreen, {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}});
+    Mesh behind;
+    behind.rect_z(kBlue, -2, -2, 2, 2, -3);
+    Mesh both = edge_on;
+    both.append(behind);
+    Params s = unlit();
+    s.lights = {{{1, 2, 3}, 0.5}};
+    s.kd = 0.5;
+    s.ambient = 0.2;
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (int ss : {1, 3}) {
+            sr::softgra::Counts c;
+            const sr::Image alone = softgra(edge_on, s, 40, 30, soft_opts(sh, ss), &c);
+            EXPECT_EQ(bad_pixels(alone), 0);
+            for (const glm::vec3& p : alone.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+            // In front of another polygon they hide none of it.
+            const sr::Image with = softgra(both, s, 40, 30, soft_opts(sh, ss));
+            const sr::Image without = softgra(behind, s, 40, 30, soft_opts(sh, ss));
+            EXPECT_TRUE(identical(with, without)) << "shading " << int(sh) << " ss " << ss;
+        }
+}
+
+TEST(SoftgraNumerics, SliversNarrowerThanASample) {
+    const int w = 32, h = 24;
+    Params s = unlit();
+    auto sliver = [&](double x0, double x1, double y0, double y1) {
+        Mesh m;
+        const dvec3 a = at_pixel(s, w, h, x0, y1), b = at_pixel(s, w, h, x1, y0);
+        m.rect_z(kWhite, a.x, a.y, b.x, b.y, 0);
+        return m;
+    };
+    // Between two sample centres: no sample, nothing drawn.
+    {
+        const sr::Image img = softgra(sliver(10.6, 10.7, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat));
+        for (const glm::vec3& p : img.pixels) ASSERT_EQ(p, glm::vec3(0.0f));
+    }
+    // Around the centres of column 10: exactly that column, rows 4..19 (centres 4.5 .. 19.5).
+    {
+        const sr::Image img = softgra(sliver(10.45, 10.55, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                EXPECT_EQ(img.at(x, y), glm::vec3(x == 10 && y >= 4 && y <= 19 ? 1.0f : 0.0f)) << x << "," << y;
+    }
+    // With 3×3 only the middle sample column of each pixel of column 10 is inside: 1/3;
+    // rows 4 and 20 are partly covered (sample rows 4 + 1/2, 4 + 5/6 and 20 + 1/6).
+    {
+        const sr::Image img = softgra(sliver(10.45, 10.55, 4.3, 20.3), s, w, h, soft_opts(Shading::Flat, 3));
+        for (int y = 5; y <= 19; ++y) EXPECT_NEAR(img.at(10, y).r, 1.0 / 3, 1e-6) << y;
+        EXPECT_NEAR(img.at(10, 4).r, 2.0 / 9, 1e-6);
+        EXPECT_NEAR(img.at(10, 20).r, 1.0 / 9, 1e-6);
+        EXPECT_EQ(img.at(9, 10), glm::vec3(0.0f));
+        EXPECT_EQ(img.at(11, 10), glm::vec3(0.0f));
+    }
+    // A needle a millionth of a pixel wide, on a diagonal: at most a few samples, no crash.
+    {
+        Mesh m;
+        const dvec3 a = at_pixel(s, w, h, 2.3, 3.1), b = at_pixel(s, w, h, 29.7, 21.9);
+        m.poly(kWhite, {a, b, b + dvec3(1e-8, 0, 0)});
+        for (int ss : {1, 3}) {
+            const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Phong, ss));
+            EXPECT_EQ(bad_pixels(img), 0);
+            double sum = 0;
+            for (const glm::vec3& p : img.pixels) sum += p.r;
+            EXPECT_LE(sum, 2.0);
+        }
+    }
+}
+
+TEST(SoftgraNumerics, VerticesAndEdgesExactlyOnSampleCentres) {
+    // With an odd width and height the optical axis passes exactly through the centre of the
+    // middle pixel, and the planes x = 0 and y = 0 project exactly onto the middle column and
+    // row of sample centres. Four squares meet there. The top-left rule gives each such
+    // sample to exactly one square: the one to its right, and the one below it in the image.
+    const int w = 31, h = 25, mx = 15, my = 12;
+    Params s = unlit();
+    Mesh m;
+    m.rect_z(kRed, -1, 0, 0, 1, 0);    // top left
+    m.rect_z(kGreen, 0, 0, 1, 1, 0);   // top right
+    m.rect_z(kBlue, -1, -1, 0, 0, 0);  // bottom left
+    m.rect_z(kWhite, 0, -1, 1, 0, 0);  // bottom right
+    const View v(s, w, h);
+    const dvec2 lo = v.project({-1, 1, 0}), hi = v.project({1, -1, 0});
+    for (int aa : {1, 3}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, aa));
+        EXPECT_EQ(bad_pixels(img), 0);
+        if (aa == 3) {
+            // The middle pixel's 9 samples: the middle one goes to the bottom-right square.
+            const glm::vec3 want = (glm::vec3(1, 0, 0) * 1.0f + glm::vec3(0, 1, 0) * 2.0f + glm::vec3(0, 0, 1) * 2.0f +
+                                    glm::vec3(1, 1, 1) * 4.0f) / 9.0f;
+            EXPECT_NEAR(img.at(mx, my).r, want.r, 1e-6);
+            EXPECT_NEAR(img.at(mx, my).g, want.g, 1e-6);
+            EXPECT_NEAR(img.at(mx, my).b, want.b, 1e-6);
+            continue;
+        }
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double xc = x + 0.5, yc = y + 0.5;
+                glm::vec3 want(0.0f);
+                if (xc >= lo.x && xc < hi.x && yc >= lo.y && yc < hi.y) {
+                    const bool right = x >= mx, below = y >= my;
+                    want = right ? (below ? glm::vec3(1) : glm::vec3(0, 1, 0)) : (below ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0));
+                }
+                EXPECT_EQ(img.at(x, y), want) << x << "," << y;
+            }
+    }
+}
+
+TEST(SoftgraNumerics, SharedEdgesLeaveNoCracks) {
+    // A fan of 11 triangles at irregular angles around a point, tilted in depth, plus a quad
+    // split along its diagonal. With ambient 1 each sample is exactly one primary colour,
+    // so inside the union r + g + b = 1 and, with 3×3, 9r, 9g and 9b are whole numbers:
+    // a crack would show background, a double cover would break the count.
+    Mesh m;
+    const Color cols[3] = {kRed, kGreen, kBlue};
+    const dvec3 centre(0.13, -0.07, 0.2);
+    const int n = 11;
+    std::vector<double> weight;
+    Lcg rng(7);
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += weight.emplace_back(0.6 + 0.8 * rng.next());
+    std::vector<dvec3> rim;
+    double a = 0;
+    for (int i = 0; i < n; ++i) {
+        rim.push_back({1.3 * std::cos(a), 1.1 * std::sin(a), 0.4 * std::cos(a + 1)});
+        a += 2 * M_PI * weight[i] / total;
+    }
+    for (int i = 0; i < n; ++i) m.poly(cols[i % 3], {centre, rim[i], rim[(i + 1) % n]});
+    Params s = unlit({0.3, 0.4, 5});
+    const int w = 64, h = 48;
+    const View v(s, w, h);
+    for (int ss : {1, 3}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, ss));
+        int inside_pixels = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                bool all_in = true;
+                for (double dy : {0.0, 1.0})
+                    for (double dx : {0.0, 1.0}) {
+                        // All of the pixel inside the fan (its corners and centre).
+                        long k;
+                        ray_sample(m, s, v, x + dx, y + dy, false, &k);
+                        all_in = all_in && k >= 0;
+                    }
+                long k;
+                ray_sample(m, s, v, x + 0.5, y + 0.5, false, &k);
+                if (!all_in || k < 0) continue;
+                ++inside_pixels;
+                const glm::vec3 p = img.at(x, y);
+                EXPECT_NEAR(p.r + p.g + p.b, 1.0, 1e-5) << x << "," << y;
+                for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c] * ss * ss, std::round(p[c] * ss * ss), 1e-4) << x << "," << y;
+            }
+        EXPECT_GT(inside_pixels, 500);
+    }
+}
+
+TEST(SoftgraNumerics, SuperSamplingGivesTheCoveredFraction) {
+    // A white square whose left edge is at x = 10.4 and top edge at y = 6.7 (pixel units):
+    // of the sample columns at 10 + 1/6, 1/2, 5/6 it covers two, of the sample rows at
+    // 6 + 1/6, 1/2, 5/6 one. So column 10 is 2/3 white, row 6 is 1/3 white, and their corner
+    // pixel 2/9.
+    const int w = 32, h = 24;
+    Params s = unlit();
+    s.background = rgb(51, 102, 153);
+    Mesh m;
+    const dvec3 a = at_pixel(s, w, h, 10.4, 6.7), b = at_pixel(s, w, h, 40, 40);
+    m.rect_z(kWhite, a.x, b.y, b.x, a.y, 0);
+    const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Gouraud, 3));
+    const dvec3 bg = s.background.value, c(1.0);
+    auto expect = [&](int x, int y, double f) {
+        EXPECT_LE(max_channel_diff(px(img, x, y), f * c + (1 - f) * bg), 1e-6) << x << "," << y << " fraction " << f;
+    };
+    expect(10, 6, 2.0 / 9);
+    for (int y = 7; y < h; ++y) expect(10, y, 2.0 / 3);
+    for (int x = 11; x < w; ++x) expect(x, 6, 1.0 / 3);
+    expect(20, 15, 1.0);
+    expect(9, 15, 0.0);
+    expect(20, 5, 0.0);
+}
+
+TEST(SoftgraNumerics, FanVertexOnThePixelCentreIsNeverAHole) {
+    // Eight triangles around a vertex on the optical axis, their edges along the axes and
+    // diagonals: the middle pixel's centre is the shared vertex, the middle row and column
+    // and the diagonals lie on shared edges. No pixel inside the fan is background.
+    Mesh m;
+    const Color cols[2] = {kRed, kGreen};
+    // The rim, exactly: neighbouring triangles share these very numbers.
+    const dvec3 rim[8] = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}, {1, -1, 0}};
+    for (int i = 0; i < 8; ++i) m.poly(cols[i % 2], {{0, 0, 0}, rim[i], rim[(i + 1) % 8]});
+    Params s = unlit();
+    const int w = 31, h = 31;
+    const View v(s, w, h);
+    const dvec2 lo = v.project({-1, 1, 0}), hi = v.project({1, -1, 0});
+    for (Shading sh : {Shading::Flat, Shading::Phong}) {
+        const sr::Image img = softgra(m, s, w, h, soft_opts(sh));
+        EXPECT_NE(img.at(15, 15), glm::vec3(0.0f));
+        for (int y = int(lo.y) + 1; y < int(hi.y); ++y)
+            for (int x = int(lo.x) + 1; x < int(hi.x); ++x) {
+                const glm::vec3 p = img.at(x, y);
+                EXPECT_TRUE(p == glm::vec3(1, 0, 0) || p == glm::vec3(0, 1, 0)) << x << "," << y;
+            }
+    }
+}
+
+}  // namespace
