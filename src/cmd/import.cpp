@@ -19,10 +19,10 @@ namespace {
 /// Collects the importer's builder calls into a generator Mesh for the one object writer.
 class MeshCollector : public sr::ObjectBuilder {
 public:
-    sr::tools::Mesh mesh;
-    void define(const std::string& name, const sr::FileLoc&) override { mesh.name = name; }
+    sr::tools::Mesh out;
+    void define(const std::string& name, const sr::FileLoc&) override { out.name = name; }
     void vertex(const std::string& name, const glm::dvec3& p, const sr::FileLoc&) override {
-        index_[name] = mesh.add_vertex(name, p);
+        index_[name] = out.add_vertex(name, p);
     }
     void polygon(const glm::vec3& c, const std::vector<sr::VertexRef>& refs, const sr::FileLoc&) override {
         char word[8];
@@ -30,7 +30,7 @@ public:
         std::snprintf(word, sizeof word, "#%02X%02X%02X", byte(c.x), byte(c.y), byte(c.z));
         sr::tools::Mesh::Face f{colour(word), {}};
         for (const sr::VertexRef& r : refs) f.vertices.push_back(index_.at(r.name));
-        mesh.faces.push_back(std::move(f));
+        out.faces.push_back(std::move(f));
     }
     void call(const std::string&, const sr::FileLoc&, const std::vector<sr::Transform>&, const sr::FileLoc&) override {}
     void defend(const sr::FileLoc&) override {}
@@ -38,7 +38,7 @@ public:
 private:
     std::uint32_t colour(const std::string& word) {
         auto [it, fresh] = colours_.emplace(word, 0);
-        if (fresh) it->second = mesh.add_color(word);
+        if (fresh) it->second = out.add_color(word);
         return it->second;
     }
     std::map<std::string, std::uint32_t> index_;
@@ -85,12 +85,12 @@ int main(int argc, char** argv) {
                                                                  word + "'): it needs no import");
         MeshCollector collector;
         const sr::MeshData mesh = sr::read_mesh(in, sr::Limits{}.max_file_bytes);
-        sr::build_mesh(mesh, name, sr::FileLoc{in.name, 1, 1}, collector);
-        collector.mesh.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
+        collector.mesh(name, mesh, sr::FileLoc{in.name, 1, 1});
+        collector.out.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
                                           " by import " SR_VERSION);
-        collector.mesh.comments.push_back("bounds: " + sr::cli::describe_bounds(sr::box_of(mesh.positions)));
+        collector.out.comments.push_back("bounds: " + sr::cli::describe_bounds(sr::box_of(mesh.positions)));
         std::ostringstream text;  // all or nothing
-        sr::tools::write_object(text, collector.mesh);
+        sr::tools::write_object(text, collector.out);
         if (!output.empty()) {
             sr::write_file_atomically(output, text.str());
             return 0;

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
 
 namespace sr {
@@ -79,18 +80,44 @@ void ObjectLibrary::vertex(const std::string& name, const glm::dvec3& p, const F
 
 void ObjectLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>& refs, const FileLoc& loc) {
     Definition& d = defs_.back();
-    Definition::Polygon poly{color, {}, loc};
+    std::vector<std::uint32_t> indices;
+    indices.reserve(refs.size());
     for (const VertexRef& r : refs) {
         auto it = vertex_index_.find(r.name);
         if (it == vertex_index_.end())
             throw InputError(r.loc, "undefined vertex '" + r.name + "' in object '" + d.name + "'");
-        // A vertex repeated consecutively is ignored (docs/scene-format.md).
-        if (poly.vertices.empty() || poly.vertices.back() != it->second) poly.vertices.push_back(it->second);
+        indices.push_back(it->second);
     }
+    add_polygon(color, indices.data(), indices.size(), loc);
+}
+
+void ObjectLibrary::add_polygon(const glm::vec3& color, const std::uint32_t* vertices, std::size_t count,
+                                const FileLoc& loc) {
+    Definition& d = defs_.back();
+    Definition::Polygon poly{color, {}, loc};
+    poly.vertices.reserve(count);
+    for (std::size_t k = 0; k < count; ++k)  // a vertex repeated consecutively is ignored (docs/scene-format.md)
+        if (poly.vertices.empty() || poly.vertices.back() != vertices[k]) poly.vertices.push_back(vertices[k]);
     while (poly.vertices.size() > 1 && poly.vertices.front() == poly.vertices.back()) poly.vertices.pop_back();
-    d.polygons.push_back(std::move(poly));
     d.total_polygons = sat_add(d.total_polygons, 1);
-    d.total_corners = sat_add(d.total_corners, d.polygons.back().vertices.size());
+    d.total_corners = sat_add(d.total_corners, poly.vertices.size());
+    d.polygons.push_back(std::move(poly));
+}
+
+void ObjectLibrary::mesh(const std::string& name, const MeshData& m, const FileLoc& at) {
+    define(name, at);
+    Definition& d = defs_.back();
+    d.positions = m.positions;
+    d.polygons.reserve(m.polygon_count());
+    for (std::size_t k = 0; k < m.polygon_count(); ++k) {
+        const std::uint32_t first = m.starts[k], count = m.starts[k + 1] - first;
+        for (std::uint32_t c = first; c < first + count; ++c)
+            if (m.corners[c] >= d.positions.size())  // the readers check this; a mesh built by hand may not
+                throw InputError(at, "polygon " + std::to_string(k + 1) + " of the mesh names vertex " +
+                                         std::to_string(m.corners[c] + 1) + " of " + std::to_string(d.positions.size()));
+        add_polygon(m.colors[k], m.corners.data() + first, count, at);
+    }
+    defend(at);
 }
 
 void ObjectLibrary::call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& ts,

@@ -40,20 +40,20 @@ bool looks_like_obj(std::string_view text) {
     return false;
 }
 
-void build_mesh(const MeshData& mesh, const std::string& name, const FileLoc& at, ObjectBuilder& b) {
-    b.define(name, at);
+void ObjectBuilder::mesh(const std::string& name, const MeshData& mesh, const FileLoc& at) {
+    define(name, at);
     std::vector<std::string> names(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        names[v].assign(1, 'V').append(std::to_string(v + 1));
-        b.vertex(names[v], mesh.positions[v], at);
+        names[v] = mesh_vertex_name(static_cast<std::uint32_t>(v));
+        vertex(names[v], mesh.positions[v], at);
     }
     std::vector<VertexRef> refs;
     for (std::size_t k = 0; k < mesh.polygon_count(); ++k) {
         refs.clear();
         for (std::uint32_t c = mesh.starts[k]; c < mesh.starts[k + 1]; ++c) refs.push_back({names[mesh.corners[c]], at});
-        b.polygon(mesh.colors[k], refs, at);
+        polygon(mesh.colors[k], refs, at);
     }
-    b.defend(at);
+    defend(at);
 }
 
 #ifdef SR_HAVE_ASSIMP

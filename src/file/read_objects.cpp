@@ -78,7 +78,7 @@ void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max
         }
         throw;
     }
-    build_mesh(mesh, object_name_of(in.name), FileLoc{in.name, 1, 1}, builder);
+    builder.mesh(object_name_of(in.name), mesh, FileLoc{in.name, 1, 1});
 }
 
 ObjectLibrary read_objects(const std::string& path, const Limits& limits) {

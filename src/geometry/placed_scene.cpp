@@ -78,7 +78,7 @@ void check_placement(const ObjectLibrary& lib, const Definition::Call* call, con
         for (int k = 0; k < 3; ++k) worst = std::isnan(p[k]) || std::isnan(worst) ? NAN : std::max(worst, std::abs(p[k]));
         char at[80];
         std::snprintf(at, sizeof at, "%g, beyond the %g", worst, numerics::kMaxCoordinate);
-        throw InputError(call ? call->loc : d.loc, (call ? "placed here, vertex '" : "vertex '") + d.vertex_names[i] +
+        throw InputError(call ? call->loc : d.loc, (call ? "placed here, vertex '" : "vertex '") + d.vertex_name(static_cast<std::uint32_t>(i)) +
                                                        "' of '" + d.name + "' has a coordinate of " + at +
                                                        " the renderers compute with");
     }

@@ -20,7 +20,7 @@ inline std::string num(double v) {
 inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 /// The name vertex `v` of `d` was given in the file.
-inline const std::string& vname(const Definition& d, std::uint32_t v) { return d.vertex_names[v]; }
+inline std::string vname(const Definition& d, std::uint32_t v) { return d.vertex_name(v); }
 
 inline void warn(std::vector<Diagnostic>& out, const FileLoc& loc, std::string what) {
     out.push_back({Diagnostic::Kind::Warning, loc, std::move(what)});

@@ -162,6 +162,34 @@ TEST(ObjReader, FacesIndicesAndMaterials) {
     EXPECT_EQ(d.positions[2], glm::dvec3(1, 1, 0));
 }
 
+// The library takes a mesh whole, by index (no vertex names stored or looked up); what it
+// stores is what the statement-by-statement path stores, repeats dropped the same way.
+TEST(ObjReader, AMeshTakenWholeIsStoredAsItsStatementsWouldBe) {
+    srtest::TempDir dir;
+    const std::string path = dir.write("m.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 2 0\n"
+                                                "f 1 2 2 3 1\nf 4 3 5\nf 1 1 2 3 4 4 1\n");
+    const sr::InputFile in = sr::read_text_input(path, sr::Limits{}.max_file_bytes);
+    const sr::MeshData mesh = sr::read_mesh(in, sr::Limits{}.max_file_bytes);
+    sr::ObjectLibrary whole, by_statement;
+    whole.mesh("m", mesh, sr::FileLoc{path, 1, 1});
+    by_statement.ObjectBuilder::mesh("m", mesh, sr::FileLoc{path, 1, 1});  // define, vertex, polygon, defend
+    const sr::Definition& a = whole.definitions().at(0);
+    const sr::Definition& b = by_statement.definitions().at(0);
+    EXPECT_EQ(a.positions, b.positions);
+    ASSERT_EQ(a.polygons.size(), b.polygons.size());
+    for (std::size_t k = 0; k < a.polygons.size(); ++k) {
+        EXPECT_EQ(a.polygons[k].vertices, b.polygons[k].vertices) << k;
+        EXPECT_EQ(a.polygons[k].color, b.polygons[k].color) << k;
+    }
+    EXPECT_EQ(a.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2}));  // 2 repeated, 1 closing the loop
+    EXPECT_EQ(a.polygons[2].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(a.total_polygons, b.total_polygons);
+    EXPECT_EQ(a.total_corners, b.total_corners);
+    EXPECT_TRUE(a.vertex_names.empty());
+    for (std::uint32_t v = 0; v < 5; ++v) EXPECT_EQ(a.vertex_name(v), b.vertex_names[v]);
+    EXPECT_EQ(a.vertex_name(4), "V5");
+}
+
 // Numbers that are not finite, and indices that name no vertex, are errors at their line
 // and column (they used to be dropped in silence, or written as `nan` by import).
 TEST(ObjReader, BadNumbersAndIndicesAreLocated) {

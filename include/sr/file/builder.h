@@ -1,6 +1,7 @@
 #pragma once
 /// What the object-file parser drives, statement by statement: the ObjectBuilder interface
 /// and the values it passes. The grammar (parser.h) and the storage (library.h) meet here.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,14 @@
 #include "sr/util/error.h"
 
 namespace sr {
+
+struct MeshData;
+
+/// The name a mesh's vertex `v` (from 0) has as a vertex of the paper's format: V1, V2, ...
+inline std::string mesh_vertex_name(std::uint32_t v) {
+    std::string name(1, 'V');
+    return name.append(std::to_string(v + 1));
+}
 
 /// One transform of a `call` statement, as written.
 struct Transform {
@@ -37,6 +46,10 @@ public:
     virtual void call(const std::string& name, const FileLoc& name_loc,
                       const std::vector<Transform>& transforms, const FileLoc& loc) = 0;
     virtual void defend(const FileLoc& loc) = 0;
+    /// A mesh (a file of another format) as one object called `name`, its vertices named
+    /// V1, V2, ...: by default as define, vertex, polygon and defend calls (mesh_import.cpp);
+    /// a builder that stores by index may take it whole.
+    virtual void mesh(const std::string& name, const MeshData& mesh, const FileLoc& at);
 };
 
 }  // namespace sr

@@ -29,13 +29,18 @@ struct Definition {
     std::string name;
     FileLoc loc;
     std::vector<glm::dvec3> positions;  ///< vertex positions, in order of definition
-    std::vector<std::string> vertex_names;
+    std::vector<std::string> vertex_names;  ///< as written; empty for a mesh (V1, V2, ...)
     std::vector<Polygon> polygons;
     std::vector<Call> calls;
     std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
     std::uint64_t total_corners = 0;   ///< polygon corners after flattening, saturating
     std::uint64_t total_nodes = 0;     ///< placed copies after flattening, saturating
     int depth = 1;                     ///< 1 + the deepest call chain below
+
+    /// The name vertex `v` was given: as written, or a mesh's V1, V2, ...
+    std::string vertex_name(std::uint32_t v) const {
+        return vertex_names.empty() ? mesh_vertex_name(v) : vertex_names[v];
+    }
 };
 
 /// The composed matrix of a transform list, applied in the order written (docs/scene-format.md).
@@ -51,6 +56,8 @@ public:
     void call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& transforms,
               const FileLoc& loc) override;
     void defend(const FileLoc& loc) override;
+    /// A mesh taken whole: its vertices by index, no names stored or looked up.
+    void mesh(const std::string& name, const MeshData& mesh, const FileLoc& at) override;
 
     const std::vector<Definition>& definitions() const { return defs_; }
     /// The object to render: `scene` if defined, else the last one defined. Requires one.
@@ -60,6 +67,9 @@ public:
     const Limits& limits() const { return limits_; }
 
 private:
+    /// Adds a polygon of the open definition, dropping consecutive repeats of a vertex.
+    void add_polygon(const glm::vec3& color, const std::uint32_t* vertices, std::size_t count, const FileLoc& loc);
+
     Limits limits_;
     std::vector<Definition> defs_;
     std::unordered_map<std::string, std::uint32_t> by_name_;

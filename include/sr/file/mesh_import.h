@@ -53,7 +53,5 @@ public:
 /// Throws NotAMesh (at FILE:1:1) for what no reader recognises, InputError for a bad mesh.
 MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes);
 
-/// Feeds `mesh` to `builder` as one object called `name`, its vertices named V1, V2, ...
-void build_mesh(const MeshData& mesh, const std::string& name, const FileLoc& at, ObjectBuilder& builder);
 
 }  // namespace sr
