@@ -31,3 +31,4 @@ add_custom_command(
   VERBATIM)
 add_custom_target(figure_scenes ALL DEPENDS ${CMAKE_BINARY_DIR}/scenes/generated.stamp)
 add_subdirectory(scene2pov)
+add_subdirectory(scene2obj)

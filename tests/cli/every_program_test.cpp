@@ -14,8 +14,8 @@ namespace {
 const char* const kScene = "define tri V1 -1 -1 0; V2 1 -1 0; V3 0 1 0; P white V1 V2 V3; defend;\n";
 const char* const kUser = "eye 0 0 5\nlook 0 0 0\nsize 16 12\nambient 0.5\n";
 
-const char* const kPrograms[] = {"softgra", "raca",   "check", "donut",     "cylinder",         "sphere",
-                                 "lathe",   "import", "lint",  "scene2pov", "compare-renderers"};
+const char* const kPrograms[] = {"softgra", "raca", "check",     "donut",     "cylinder",         "sphere",
+                                 "lathe",   "import", "lint",   "scene2pov", "scene2obj", "compare-renderers"};
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
@@ -169,10 +169,10 @@ TEST(EveryProgram, EnumeratedOptions) {
     expect_usage_errors(
         f, {{"softgra", "--shading phon", "--shading: expected flat, gouraud or phong, found 'phon' (did you mean 'phong'?)"},
             {"softgra", "--shading 2", "--shading: expected flat, gouraud or phong, found '2'"},
-            {"raca", "--aa 1", "--aa: expected none, corners, adaptive or grid, found '1'"},
+            {"raca", "--aa 1", "--aa: expected none, corners, adaptive, grid or refine, found '1'"},
             {"raca", "--normals smooth", "--normals: expected plane or interpolated, found 'smooth'"},
             {"raca", "--accel 0", "--accel: expected spheres or bvh, found '0'"},
-            {"compare-renderers", "--raca-aa grids", "--raca-aa: expected none, corners, adaptive or grid, found "
+            {"compare-renderers", "--raca-aa grids", "--raca-aa: expected none, corners, adaptive, grid or refine, found "
                                                      "'grids' (did you mean 'grid'?)"}});
     // Any case of a name is that name.
     EXPECT_EQ(srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --shading PHONG").status, 0);

@@ -28,57 +28,12 @@
 #include "sr/geometry/camera.h"
 #include "sr/app/load.h"
 #include "sr/geometry/flatten.h"
+#include "text_out.h"
 
 namespace {
 
-/// A buffered writer of text with fast number formatting (a 1M-polygon scene is ~70 MB).
-class Out {
-public:
-    explicit Out(std::ostream& os) : os_(os) { buf_.reserve(1 << 20); }
-    ~Out() { flush(); }
-    Out& operator<<(const std::string& s) { buf_ += s; return spill(); }
-    Out& operator<<(const char* s) { buf_ += s; return spill(); }
-    Out& operator<<(char c) { buf_ += c; return spill(); }
-    Out& operator<<(std::uint64_t v) { return number(v); }
-    Out& operator<<(std::uint32_t v) { return number(v); }
-    Out& operator<<(int v) { return number(v); }
-    /// A double in the shortest form that reads back to `digits` significant digits.
-    Out& real(double v, int digits = 17) {
-        char tmp[40];
-        auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, digits);
-        buf_.append(tmp, r.ptr);
-        return spill();
-    }
-    Out& vec(const glm::dvec3& v, int digits = 17) {
-        buf_ += '<';
-        real(v.x, digits);
-        buf_ += ',';
-        real(v.y, digits);
-        buf_ += ',';
-        real(v.z, digits);
-        buf_ += '>';
-        return spill();
-    }
-    void flush() {
-        os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-        buf_.clear();
-    }
+using sr::tools::Out;
 
-private:
-    template <class T>
-    Out& number(T v) {
-        char tmp[24];
-        auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-        buf_.append(tmp, r.ptr);
-        return spill();
-    }
-    Out& spill() {
-        if (buf_.size() > (1 << 20)) flush();
-        return *this;
-    }
-    std::ostream& os_;
-    std::string buf_;
-};
 
 /// The scene in POV-Ray 3.7 scene language.
 void write_pov(const sr::Scene& scene, const sr::UserSettings& user, int width, int height, bool shadows,
@@ -204,21 +159,7 @@ int main(int argc, char** argv) {
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
         const std::string source = scene_path + " " + user_path;
         const sr::Scene flat = sr::flatten(in.scene);
-        if (output == "-") {
-            std::ios::sync_with_stdio(false);
-            Out out(std::cout);
-            write_pov(flat, in.user, w, h, shadows, source, out);
-            out.flush();
-            std::cout.flush();
-            if (!std::cout) throw sr::RuntimeFailure("cannot write to stdout");
-        } else {
-            std::ostringstream text;
-            {
-                Out out(text);
-                write_pov(flat, in.user, w, h, shadows, source, out);
-            }
-            sr::write_file_atomically(output, text.str());
-        }
+        sr::tools::write_text(output, [&](Out& out) { write_pov(flat, in.user, w, h, shadows, source, out); });
     } catch (const sr::InputError& e) {
         std::cerr << e.report() << "\n";
         return 2;
