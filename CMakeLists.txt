@@ -72,6 +72,7 @@ add_library(srgeometry
   src/geometry/polygon_shape.cpp
   src/geometry/camera.cpp
   src/geometry/interpolate.cpp
+  src/geometry/vertex_normals.cpp
   src/geometry/hash.cpp)
 target_link_libraries(srgeometry PUBLIC srfile)
 

@@ -22,6 +22,17 @@ for obj in cube check sphere; do
   done
 done
 oiiotool "${tiles[@]}" --mosaic 4x3 -o docs/images/softgra-modes.png
+# The crease angle: the cube (its faces share its corners) and a goblet from lathe, Phong
+# without a crease (the paper's vertex normals) and with --crease 40.
+"$bin/lathe" scenes/profiles/goblet.txt 32 '#D8E8F8' --name goblet > "$tmp/goblet.obj"
+printf 'include "goblet.obj";\ndefine scene call goblet translate 0 -0.95 0 scale 0.9 rotate x 15; defend;\n' \
+  > "$tmp/goblet-scene.obj"
+for obj in cube goblet-scene; do
+  "$bin/softgra" "$tmp/$obj.obj" $g/user.txt -o "$tmp/$obj-paper.png" --quiet --shading phong
+  "$bin/softgra" "$tmp/$obj.obj" $g/user.txt -o "$tmp/$obj-crease.png" --quiet --shading phong --crease 40
+done
+oiiotool "$tmp/cube-paper.png" "$tmp/goblet-scene-paper.png" --mosaic 2x1 -o docs/images/crease-none.png
+oiiotool "$tmp/cube-crease.png" "$tmp/goblet-scene-crease.png" --mosaic 2x1 -o docs/images/crease-40.png
 # raca: the default scene (a cube casting two shadows), each antialiasing mode, and where
 # adaptive subdivision split pixels.
 s=scenes/default

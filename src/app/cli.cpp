@@ -189,6 +189,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits,
                                renderer.polygon_limit ? renderer.polygon_limit() : PlacedScene::PolygonLimit::Placed);
         if (auto status = frame(app, opt, job)) return *status;
+        if (opt.crease) job.input.user.crease = opt.crease;
         job.options = opt;
         job.threads = resolve_threads(opt.threads);
         job.progress = !opt.quiet;
@@ -228,7 +229,8 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
             for (int v : opt.crop) crop.append(crop.empty() ? " --crop " : " ").append(std::to_string(v));
         const std::string options = renderer.settings() + " --size " + std::to_string(job.width) + " " +
                                     std::to_string(job.height) + crop + (opt.mono ? " --mono" : "") +
-                                    (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "");
+                                    (opt.gamma != 1.0 ? " --gamma " + std::to_string(opt.gamma) : "") +
+                                    (opt.crease ? " --crease " + std::to_string(*opt.crease) : "");
         w.attributes = {{"Software", name + " " SR_VERSION},
                         {"ImageDescription", name + " " + opt.scene_path + " " + opt.user_path + " " + options},
                         {"sr:Renderer", name},

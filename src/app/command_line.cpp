@@ -166,6 +166,18 @@ CLI::Validator grid_or_none() {
         "");
 }
 
+CLI::Option* add_crease(CLI::App& app, std::optional<double>& target, const std::string& modes) {
+    return app
+        .add_option_function<double>(
+            "--crease", [&target](const double& degrees) { target = degrees; },
+            "Crease angle in degrees for the vertex normals (" + modes +
+                "): at a vertex, each polygon's corner averages only the polygons whose normals lie within DEG "
+                "of its own, so sharper edges stay hard (overrides the user file's crease; default: every "
+                "polygon at the vertex, as 180 gives)")
+        ->check(number(0, 180))
+        ->type_name("DEG");
+}
+
 std::string list_in_words(const std::vector<std::string>& words) {
     std::string out;
     for (std::size_t i = 0; i < words.size(); ++i)

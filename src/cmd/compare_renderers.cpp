@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
     sr::cli::add_choice<Normals>(app, "--normals", normals,
                                  {{"plane", Normals::Plane}, {"interpolated", Normals::Interpolated}},
                                  "raca's shading normal (interpolated is what Gouraud and Phong use)", "plane");
+    std::optional<double> crease;
+    sr::cli::add_crease(app, crease, "gouraud, phong, --normals interpolated");
     app.add_option("--heatmap", heatmap, "Write the difference heat map (black 0, red, yellow, white >= 32/255)")
         ->type_name("FILE");
     app.add_option("--softgra-out", out_softgra, "Also write softgra's image")->type_name("FILE");
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
     try {
         if (!heatmap.empty() || !out_softgra.empty() || !out_raca.empty()) sr::preload_image_io();
         sr::SceneInput in = sr::load_scene(scene_path, user_path, sr::Limits{});
+        if (crease) in.user.crease = crease;
         const int w = size.empty() ? in.user.width : size[0], h = size.empty() ? in.user.height : size[1];
         sg.supersample = sg_aa == "none" ? 1 : sr::cli::grid_of(sg_aa);
         sg.threads = rc.threads = sr::resolve_threads(threads);
@@ -116,7 +119,7 @@ int main(int argc, char** argv) {
         sr::raca::Counts rcc;
         sr::Image a, b;
         const double ta = median_seconds(runs, [&] { a = sr::softgra::render(in.scene, in.user, w, h, sg, &sgc); });
-        const sr::Scene flat = sr::flatten(in.scene);  // raca's world-space copy, made once
+        const sr::Scene flat = sr::flatten(in.scene, sr::Crease(in.user.crease));  // raca's world-space copy, made once
         const double tb = median_seconds(runs, [&] { b = sr::raca::render(flat, in.user, w, h, rc, &rcc); });
         const sr::ImageDiff d = sr::compare_images(a, b);
         std::cout << std::setprecision(6) << "size: " << w << "x" << h << "\n"

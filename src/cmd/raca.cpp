@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
                                  "coordinates)",
                                  "plane")
         ->group(group);
+    sr::cli::add_crease(app, common.crease, "--normals interpolated")->group(group);
     sr::cli::add_choice<sr::raca::Accel>(app, "--accel", opt.accel,
                                          {{"spheres", sr::raca::Accel::Spheres}, {"bvh", sr::raca::Accel::Bvh}},
                                          "Ray culling: spheres (the paper's bounding-sphere tree) or bvh (a bounding-"
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
             if (threshold->count() > 0)
                 sr::cli::warn(app, "--aa-threshold does nothing with " + mode + " (only adaptive subdivides)");
         }
+        if (common.crease && normals != Normals::Interpolated)
+            sr::cli::warn(app, "--crease does nothing with --normals plane (only interpolated normals use vertex normals)");
         if (opt.aa != Antialias::Grid && samples->count() > 0)
             sr::cli::warn(app, "--aa-samples does nothing with " + mode + " (only grid takes it)");
         if (!aa_map.empty() && opt.aa == Antialias::Adaptive && !sr::check_output_name(aa_map, why)) return 1;

@@ -23,7 +23,7 @@ namespace {
 
 /// The keys of a user file.
 const std::vector<std::string> kKeys{"eye", "look", "dir", "up", "fov", "size", "light", "ambient", "kd", "ks",
-                                     "gloss", "shadow", "background"};
+                                     "gloss", "shadow", "background", "crease"};
 
 struct LineReader {
     Lexer& lex;
@@ -91,7 +91,8 @@ std::string key_hint(const std::string& k) {
         {"position", "eye"},       {"from", "eye"},            {"at", "look"},          {"target", "look"},
         {"lookat", "look"},        {"direction", "dir"},       {"shininess", "gloss"},  {"exponent", "gloss"},
         {"glossiness", "gloss"},   {"bg", "background"},       {"shadows", "shadow"},   {"fieldofview", "fov"},
-        {"angle", "fov"},          {"ka", "ambient"}};
+        {"angle", "fov"},          {"ka", "ambient"},          {"smooth", "crease"},    {"autosmooth", "crease"},
+        {"creaseangle", "crease"}};
     for (const auto& [other, ours] : other_names)
         if (k == other) return " (did you mean '" + ours + "'?)";
     return did_you_mean(k, kKeys);
@@ -156,6 +157,11 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
             if (!(u.shadow >= 0 && u.shadow < 1)) lex.fail(t.loc, "shadow factor must lie in [0, 1), found " + t.text);
         } else if (k == "background") {
             u.background = r.color();
+        } else if (k == "crease") {
+            Token t = r.value("an angle in degrees");
+            u.crease = lex.number(t);
+            if (!(*u.crease >= 0 && *u.crease <= 180))
+                lex.fail(t.loc, "crease angle must lie in [0, 180] degrees, found " + t.text);
         } else {
             lex.fail(key.loc, "unknown key '" + k + "'" + key_hint(k));
         }

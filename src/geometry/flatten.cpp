@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -17,7 +18,8 @@ namespace {
 /// in consecutive slots, given out when the node is placed.
 class Flattener {
 public:
-    Flattener(const PlacedScene& placed, Scene& scene) : in_(placed), s_(scene) {}
+    Flattener(const PlacedScene& placed, Scene& scene, const Crease& crease)
+        : in_(placed), s_(scene), crease_(crease), around_(crease.none() ? 0 : placed.objects().size()) {}
 
     // Places placement `pi` into node slot `node`.
     void place(std::uint32_t pi, std::uint32_t node) {
@@ -32,6 +34,7 @@ public:
         n.first_polygon = static_cast<std::uint32_t>(s_.polygons.size());
         n.polygon_count = o.polygon_count();
         for (std::uint32_t k = 0; k < o.polygon_count(); ++k) add_polygon(o, k, base, pl.mirrored, node);
+        if (!crease_.none()) add_corner_normals(pl, n.first_polygon);
 
         // Children get contiguous node slots before any of them is filled.
         std::vector<std::uint32_t> children;
@@ -43,10 +46,7 @@ public:
         for (std::size_t i = 0; i < children.size(); ++i) place(children[i], first_child + static_cast<std::uint32_t>(i));
 
         // Vertex normals of this copy: normalized sums of adjacent unit plane normals.
-        for (std::uint32_t v = base; v < base + o.positions.size(); ++v) {
-            double len = glm::length(s_.normals[v]);
-            s_.normals[v] = len > numerics::kVertexNormalCancel ? s_.normals[v] / len : glm::dvec3(0.0);
-        }
+        for (std::uint32_t v = base; v < base + o.positions.size(); ++v) s_.normals[v] = unit_normal(s_.normals[v]);
 
         // The node's sphere encloses its polygons' spheres and its children's.
         Node& nn = s_.nodes[node];
@@ -86,15 +86,34 @@ private:
         s_.polygons.push_back(p);
     }
 
+    /// With a crease: the normal at each corner of the copy whose first polygon is `first`.
+    void add_corner_normals(const Placement& pl, std::uint32_t first) {
+        const StoredObject& o = in_.objects()[pl.object];
+        if (!around_[pl.object]) around_[pl.object].emplace(o);
+        const VertexPolygons& vp = *around_[pl.object];
+        auto normal_of = [&](std::uint32_t q) { return s_.polygons[first + q].normal; };
+        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
+            const Polygon& p = s_.polygons[first + k];
+            for (std::uint32_t i = 0; i < p.count; ++i) {
+                const std::uint32_t v = o.corners[pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i];
+                s_.corner_normals.push_back(
+                    p.degenerate() ? glm::dvec3(0.0)
+                                   : corner_normal(vp.at(v), vp.count(v), k, p.normal, crease_, normal_of));
+            }
+        }
+    }
+
     const PlacedScene& in_;
     Scene& s_;
+    const Crease crease_;
+    std::vector<std::optional<VertexPolygons>> around_;  ///< per object, made when first placed (with a crease)
     std::vector<glm::dvec3> pts_;
     std::vector<Sphere> scratch_;
 };
 
 }  // namespace
 
-Scene flatten(const PlacedScene& placed) {
+Scene flatten(const PlacedScene& placed, const Crease& crease) {
     const std::uint64_t verts = placed.placed_vertices();
     std::uint64_t corners = 0;
     for (const Placement& p : placed.placements()) corners += placed.objects()[p.object].corners.size();
@@ -107,7 +126,8 @@ Scene flatten(const PlacedScene& placed) {
     // empty objects: refuse a scene whose arrays would not fit before allocating them.
     // (Each count is below 2^32 here, so the sum cannot overflow.)
     const std::uint64_t bytes = verts * 2 * sizeof(glm::dvec3) + corners * sizeof(std::uint32_t) +
-                                placed.placed_polygons() * sizeof(Polygon) + copies * sizeof(Node);
+                                placed.placed_polygons() * sizeof(Polygon) + copies * sizeof(Node) +
+                                (crease.none() ? 0 : corners * sizeof(glm::dvec3));
     const std::uint64_t budget = placed.memory_allowed();
     if (bytes > budget)
         throw InputError(placed.root_loc(), object + " would take " + std::to_string(bytes >> 20) +
@@ -118,17 +138,18 @@ Scene flatten(const PlacedScene& placed) {
     s.positions.reserve(verts);
     s.normals.reserve(verts);
     s.corners.reserve(corners);
+    if (!crease.none()) s.corner_normals.reserve(corners);
     s.polygons.reserve(placed.placed_polygons());
     s.nodes.reserve(copies);
     s.nodes.resize(1);
-    Flattener f(placed, s);
+    Flattener f(placed, s, crease);
     f.place(0, 0);
     return s;
 }
 
-Scene flatten(const ObjectLibrary& lib) {
+Scene flatten(const ObjectLibrary& lib, const Crease& crease) {
     // The placement walk checks the limits and every copy's coordinates, as for the renderers.
-    return flatten(PlacedScene(lib, PlacedScene::PolygonLimit::Placed));
+    return flatten(PlacedScene(lib, PlacedScene::PolygonLimit::Placed), crease);
 }
 
 }  // namespace sr

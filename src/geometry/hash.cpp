@@ -47,6 +47,7 @@ std::uint64_t settings_hash(const UserSettings& u, const std::string& extra) {
     f.value(u.gloss);
     f.value(u.shadow);
     f.value(u.background);
+    if (u.crease) f.value(*u.crease);  // none hashes as before there was a crease
     f.bytes(extra.data(), extra.size());
     return f.h;
 }

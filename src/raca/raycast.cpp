@@ -229,14 +229,14 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     if (opt.accel == Accel::Spheres) {
         // The paper's tree of spheres is over the world-space copy of the scene.
         const auto t0 = std::chrono::steady_clock::now();
-        const Scene flat = flatten(scene);
+        const Scene flat = flatten(scene, opt.smooth ? Crease(user.crease) : Crease());
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         Image img = render(flat, user, width, height, opt, counts, depth_map);
         if (counts) counts->flatten_seconds = seconds;
         return img;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const PlacedView view(scene);
+    const PlacedView view(scene, Crease(user.crease));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Caster<PlacedView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);

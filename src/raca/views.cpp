@@ -94,21 +94,15 @@ bool FlatView::own_polygons_convex(std::size_t k, double tol) const {
 
 // The placed scene.
 
-PlacedView::PlacedView(const PlacedScene& scene) : scene_(scene), tracer_(scene) {
+PlacedView::PlacedView(const PlacedScene& scene, const Crease& crease) : scene_(scene), tracer_(scene), crease_(crease) {
     const std::vector<StoredObject>& objects = scene.objects();
     adjacency_.resize(objects.size());
     for (std::size_t oi = 0; oi < objects.size(); ++oi) {
         const StoredObject& o = objects[oi];
         Adjacency& a = adjacency_[oi];
-        a.first.assign(o.positions.size() + 1, 0);
-        for (std::uint32_t v : o.corners) ++a.first[v + 1];
-        for (std::size_t v = 0; v < o.positions.size(); ++v) a.first[v + 1] += a.first[v];
-        a.around.resize(o.corners.size());
-        std::vector<std::uint32_t> fill(a.first.begin(), a.first.end() - 1);
-        for (std::uint32_t k = 0; k < o.polygon_count(); ++k)
-            for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) a.around[fill[o.corners[c]]++] = k;
+        a.polygons = VertexPolygons(o);
         for (std::uint32_t v = 0; v < o.positions.size(); ++v)
-            if (a.first[v + 1] > a.first[v]) a.used.push_back(v);
+            if (a.polygons.count(v) > 0) a.used.push_back(v);
     }
     // Each copy's sphere encloses its own world box and its descendants' spheres; the
     // copies come parent first, so children are done before their parent here.
@@ -141,21 +135,20 @@ Surface PlacedView::surface(const Hit& hit, Scratch& s) const {
     return {shape.normal, o.colors[hit.local], hit.placement};
 }
 
-glm::dvec3 PlacedView::vertex_normal(std::uint32_t placement, std::uint32_t v, Scratch& s) const {
-    // A direct-mapped cache of the last normals made, by (copy, vertex).
-    const std::uint64_t key = (static_cast<std::uint64_t>(placement) << 32) | v;
+glm::dvec3 PlacedView::vertex_normal(std::uint32_t placement, std::uint32_t local, std::uint32_t corner,
+                                     const glm::dvec3& own, Scratch& s) const {
+    // A direct-mapped cache of the last normals made, by (copy, vertex), or with a crease
+    // by (copy, corner): there a vertex's polygons may see different normals.
+    const Placement& pl = scene_.placements()[placement];
+    const std::uint32_t v = scene_.objects()[pl.object].corners[corner];
+    const std::uint64_t key = (static_cast<std::uint64_t>(placement) << 32) | (crease_.none() ? v : corner);
     Scratch::CachedNormal& slot = s.normals[(key * 0x9E3779B97F4A7C15ull) >> 54];
     if (slot.key == key) return slot.normal;
-    // flatten's rule: the sum of the adjacent polygons' unit normals, in their order, normalized.
-    const Placement& pl = scene_.placements()[placement];
-    const Adjacency& a = adjacency_[pl.object];
-    glm::dvec3 sum(0.0);
-    for (std::uint32_t i = a.first[v]; i < a.first[v + 1]; ++i) {
-        const PolygonShape shape = placed_shape(placement, a.around[i], s.other, false);
-        if (!shape.degenerate()) sum += shape.normal;
-    }
-    const double len = glm::length(sum);
-    slot = {key, len > numerics::kVertexNormalCancel ? sum / len : glm::dvec3(0.0)};
+    // flatten's rule, on the copy's polygons placed again.
+    const VertexPolygons& a = adjacency_[pl.object].polygons;
+    slot = {key, corner_normal(a.at(v), a.count(v), local, own, crease_, [&](std::uint32_t q) {
+                return placed_shape(placement, q, s.other, false).normal;
+            })};
     return slot.normal;
 }
 
@@ -171,7 +164,7 @@ glm::dvec3 PlacedView::smooth_normal(const Hit& hit, const glm::dvec3& point, Sc
     const std::uint32_t b = o.starts[hit.local], e = o.starts[hit.local + 1];
     s.corner_normals.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) {
-        const glm::dvec3 vn = vertex_normal(hit.placement, o.corners[pl.mirrored ? e - 1 - i : b + i], s);
+        const glm::dvec3 vn = vertex_normal(hit.placement, hit.local, pl.mirrored ? e - 1 - i : b + i, shape.normal, s);
         s.corner_normals[i] = vn == glm::dvec3(0.0) ? shape.normal : vn;
     }
     return interpolated_normal(pts, s.corner_normals.data(), n, shape.normal, shape.sphere.radius, point);

@@ -11,6 +11,7 @@
 #include "sr/geometry/placed_scene.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/geometry/scene.h"
+#include "sr/geometry/vertex_normals.h"
 #include "sr/raca/instances.h"
 #include "sr/raca/tracer.h"
 
@@ -74,7 +75,8 @@ private:
 class PlacedView {
 public:
     /// A worker's own: room for placed corners, and the vertex normals it made last (a ray
-    /// next to the last one mostly meets the same vertices).
+    /// next to the last one mostly meets the same vertices), by copy and vertex — by copy and
+    /// corner with a crease angle.
     struct Scratch {
         CornerBuffer corners, other;
         struct CachedNormal {
@@ -84,7 +86,8 @@ public:
         std::vector<CachedNormal> normals = std::vector<CachedNormal>(1024);
         std::vector<glm::dvec3> corner_normals;
     };
-    explicit PlacedView(const PlacedScene& scene);
+    /// `crease`: the rule of the smooth normals (vertex_normals.h).
+    explicit PlacedView(const PlacedScene& scene, const Crease& crease = {});
 
     Hit nearest(const Ray& ray, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
     bool blocked(const Ray& ray, double tmax, std::int64_t skip, TraceCounts& c) const {
@@ -122,18 +125,20 @@ public:
 private:
     /// The shape (plane, and sphere where asked) of polygon `local` of copy `placement`.
     PolygonShape placed_shape(std::size_t placement, std::uint32_t local, CornerBuffer& buf, bool sphere) const;
-    /// The unit normal of vertex `v` of copy `placement`, as flatten makes it.
-    glm::dvec3 vertex_normal(std::uint32_t placement, std::uint32_t v, Scratch& s) const;
+    /// The unit normal at stored corner `corner` of polygon `local` (unit normal `own`) of
+    /// copy `placement`, as flatten makes it.
+    glm::dvec3 vertex_normal(std::uint32_t placement, std::uint32_t local, std::uint32_t corner, const glm::dvec3& own,
+                             Scratch& s) const;
 
     const PlacedScene& scene_;
     InstanceTracer tracer_;
-    /// Per object, the polygons at each vertex (in their order): vertex v's are
-    /// around[first[v] .. first[v + 1]).
+    /// Per object, the polygons at each vertex (in their order).
     struct Adjacency {
-        std::vector<std::uint32_t> first, around;
+        VertexPolygons polygons;
         std::vector<std::uint32_t> used;  ///< the vertices some polygon has, in order
     };
     std::vector<Adjacency> adjacency_;
+    Crease crease_;
     std::vector<Sphere> tree_;  ///< per placement: around its world box and its descendants'
 };
 

@@ -12,6 +12,7 @@
 #include "sr/geometry/camera.h"
 #include "sr/geometry/placed_scene.h"
 #include "sr/geometry/shading.h"
+#include "sr/geometry/vertex_normals.h"
 #include "sr/softgra/scanline.h"
 #include "sr/util/big_array.h"
 
@@ -78,10 +79,16 @@ struct Frame {
     Grid grid;
     Camera cam;
     Lighting lighting;
+    Crease crease;                           ///< the rule of the vertex normals (user.crease)
     std::vector<std::uint64_t> vertex_base;  ///< per placement: its first vertex in the arrays below
     std::vector<std::uint64_t> plane_base;   ///< per placement: its first polygon in `planes`
     BigArray<Projected> projected;           ///< per vertex of a copy in view (those behind the near plane unread)
     BigArray<glm::dvec3> normals;            ///< Gouraud, Phong: unit vertex normals (zero where they cancel)
+    /// With a crease, Gouraud and Phong: the unit normal at each corner of a copy in view, in
+    /// its object's corner order, from corner_base[placement] on (`normals` then holds, for
+    /// Gouraud, the normal at the corner of each vertex's first polygon).
+    BigArray<glm::dvec3> corner_normals;
+    std::vector<std::uint64_t> corner_base;
     BigArray<Plane> planes;                  ///< Gouraud, Phong: per polygon of a copy in view
     /// Gouraud: the intensity at each vertex, shaded for the colour and side of the first
     /// polygon around it (`vertex_polygon`, its index in the copy's object, kNone where no
@@ -101,19 +108,30 @@ struct Frame {
 
     Frame(const PlacedScene& s, const UserSettings& u, int width, int height, const Options& o);
 
-    /// The corner `k` (in drawing order) of screen polygon `sp`: its vertex in its object.
-    /// A reflection turns counter-clockwise into clockwise: the corners are taken in reverse.
-    std::uint32_t corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const {
+    /// The corner `k` (in drawing order) of screen polygon `sp`: its index in its object's
+    /// corners. A reflection turns counter-clockwise into clockwise: the corners are taken in
+    /// reverse.
+    std::uint32_t corner_index(const ScreenPolygon& sp, std::uint32_t k) const {
         const Placement& pl = scene.placements()[sp.placement];
         const StoredObject& o = scene.objects()[pl.object];
-        return o.corners[pl.mirrored ? o.starts[sp.local + 1] - 1 - k : o.starts[sp.local] + k];
+        return pl.mirrored ? o.starts[sp.local + 1] - 1 - k : o.starts[sp.local] + k;
+    }
+    /// The same corner's vertex in its object.
+    std::uint32_t corner_vertex(const ScreenPolygon& sp, std::uint32_t k) const {
+        return scene.objects()[scene.placements()[sp.placement].object].corners[corner_index(sp, k)];
+    }
+    /// Gouraud, Phong: the unit normal at corner `c` (in its object's corners) of copy
+    /// `placement`: its vertex's, or with a crease its own; zero where the normals cancel.
+    const glm::dvec3& smooth_normal(std::uint32_t placement, std::uint32_t c) const {
+        if (!crease.none()) return corner_normals[corner_base[placement] + c];
+        return normals[vertex_base[placement] + scene.objects()[scene.placements()[placement].object].corners[c]];
     }
     std::uint32_t corner_count(const ScreenPolygon& sp) const {
         const StoredObject& o = scene.objects()[scene.placements()[sp.placement].object];
         return o.starts[sp.local + 1] - o.starts[sp.local];
     }
-    /// Phong: the unit normal at corner `k`, turned toward the eye: the vertex normal, or the
-    /// polygon's where the vertex's cancel.
+    /// Phong: the unit normal at corner `k`, turned toward the eye: smooth_normal, or the
+    /// polygon's where that is zero.
     glm::dvec3 corner_normal(const ScreenPolygon& sp, std::uint32_t k) const;
     const Plane& plane(const ScreenPolygon& sp) const { return planes[plane_base[sp.placement] + sp.local]; }
     /// Gouraud: the intensity at corner `k`.

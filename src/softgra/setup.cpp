@@ -14,6 +14,7 @@
 #include "clip.h"
 #include "frame.h"
 #include "sr/geometry/polygon_shape.h"
+#include "sr/geometry/vertex_normals.h"
 #include "sr/util/numerics.h"
 #include "sr/util/parallel.h"
 
@@ -31,10 +32,10 @@ Grid::Grid(int width, int height, const Options& opt)
 }
 
 Frame::Frame(const PlacedScene& s, const UserSettings& u, int width, int height, const Options& o)
-    : scene(s), user(u), opt(o), grid(width, height, o), cam(u, width, height), lighting(u) {}
+    : scene(s), user(u), opt(o), grid(width, height, o), cam(u, width, height), lighting(u), crease(u.crease) {}
 
 glm::dvec3 Frame::corner_normal(const ScreenPolygon& sp, std::uint32_t k) const {
-    const glm::dvec3& n = normals[vertex_base[sp.placement] + corner_vertex(sp, k)];
+    const glm::dvec3& n = smooth_normal(sp.placement, corner_index(sp, k));
     return static_cast<double>(sp.facing) * (n == glm::dvec3(0.0) ? plane(sp).normal : n);
 }
 
@@ -135,6 +136,7 @@ public:
         f_.vertex_facing = {};
         if (shading_ != Mode::Phong) {
             f_.normals = {};
+            f_.corner_normals = {};
             f_.planes = {};
         }
         const auto t0 = clock::now();
@@ -213,8 +215,9 @@ private:
 
     /// Gouraud and Phong: every copy's planes, then each vertex's normal — the normalized sum
     /// of the unit normals of its copy's polygons around it, summed in polygon order as the
-    /// paper's flattening sums them — and for Gouraud the intensity at each vertex, for the
-    /// colour and side of the first polygon around it (other polygons shade it themselves).
+    /// paper's flattening sums them (vertex_normals.h), or with a crease each corner's — and
+    /// for Gouraud the intensity at each vertex, for the colour, side and normal of the first
+    /// polygon around it (other polygons shade it themselves where theirs differ).
     void vertex_normals(const std::vector<Range>& pranges, const std::vector<Range>& vranges, Counts& c) {
         const int threads = f_.opt.threads;
         f_.planes.resize(plane_count_);
@@ -230,6 +233,8 @@ private:
             }
         });
         const bool gouraud = shading_ == Mode::Gouraud;
+        std::vector<VertexPolygons> around;
+        if (!f_.crease.none()) crease_set_up(around);
         f_.normals.resize(vertex_count_);
         if (gouraud) f_.vertex_polygon.resize(vertex_count_);
         parallel_for(static_cast<int>(visible_.size()), threads, [&](int k, int) {
@@ -247,10 +252,8 @@ private:
                     if (gouraud && f_.vertex_polygon[vb + o.corners[i]] == kNone) f_.vertex_polygon[vb + o.corners[i]] = p;
                 }
             }
-            for (std::uint64_t v = vb; v < vb + o.positions.size(); ++v) {
-                const double len = glm::length(f_.normals[v]);
-                f_.normals[v] = len > numerics::kVertexNormalCancel ? f_.normals[v] / len : glm::dvec3(0.0);
-            }
+            for (std::uint64_t v = vb; v < vb + o.positions.size(); ++v) f_.normals[v] = unit_normal(f_.normals[v]);
+            if (!f_.crease.none()) crease_normals(pi, around[pl.object]);
         });
         if (!gouraud) return;
         f_.vertex_value.resize(vertex_count_);
@@ -273,6 +276,52 @@ private:
         for (const ShadeCounts& s : shaded) c.shade += s;
     }
 
+    /// With a crease: the polygons at each vertex of every object in view (`around`), and
+    /// the frame's room for the normals of the corners in view.
+    void crease_set_up(std::vector<VertexPolygons>& around) {
+        const std::vector<StoredObject>& objects = s_.objects();
+        std::vector<std::uint8_t> in_view(objects.size(), 0);
+        f_.corner_base.assign(s_.placements().size(), 0);
+        std::uint64_t corners = 0;
+        for (std::uint32_t pi : visible_) {
+            const std::uint32_t object = s_.placements()[pi].object;
+            in_view[object] = 1;
+            f_.corner_base[pi] = corners;
+            corners += objects[object].corners.size();
+        }
+        f_.corner_normals.resize(corners);
+        std::vector<std::uint32_t> needed;
+        for (std::uint32_t i = 0; i < objects.size(); ++i)
+            if (in_view[i]) needed.push_back(i);
+        around.resize(objects.size());
+        parallel_for(static_cast<int>(needed.size()), f_.opt.threads,
+                     [&](int k, int) { around[needed[k]] = VertexPolygons(objects[needed[k]]); });
+    }
+
+    /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
+    /// each vertex's normal becomes the one at its first polygon's corner.
+    void crease_normals(std::uint32_t pi, const VertexPolygons& around) {
+        const StoredObject& o = s_.objects()[s_.placements()[pi].object];
+        const std::uint64_t vb = f_.vertex_base[pi], pb = f_.plane_base[pi], cb = f_.corner_base[pi];
+        auto normal_of = [&](std::uint32_t q) { return f_.planes[pb + q].normal; };
+        for (std::uint32_t p = 0; p < o.polygon_count(); ++p) {
+            const glm::dvec3& own = f_.planes[pb + p].normal;
+            for (std::uint32_t i = o.starts[p]; i < o.starts[p + 1]; ++i) {
+                const std::uint32_t v = o.corners[i];
+                f_.corner_normals[cb + i] = own == glm::dvec3(0.0) ? own
+                                          : corner_normal(around.at(v), around.count(v), p, own, f_.crease, normal_of);
+            }
+        }
+        if (shading_ != Mode::Gouraud) return;
+        for (std::uint32_t v = 0; v < o.positions.size(); ++v) {
+            const std::uint32_t first = f_.vertex_polygon[vb + v];
+            if (first == kNone) continue;
+            std::uint32_t i = o.starts[first];
+            while (o.corners[i] != v) ++i;
+            f_.normals[vb + v] = f_.corner_normals[cb + i];
+        }
+    }
+
     /// Which side of a polygon the eye sees: +1 the front, -1 the back.
     double facing_of(const Plane& p) const { return glm::dot(p.normal, f_.user.eye) - p.offset >= 0 ? 1.0 : -1.0; }
 
@@ -282,13 +331,13 @@ private:
         return f_.vertex_facing[v] == static_cast<std::int8_t>(facing) && o.colors[f_.vertex_polygon[v]] == color;
     }
 
-    /// Gouraud: the intensity at placed vertex `v` for a polygon of `color`, plane `p`, seen
-    /// from side `facing` (shaded here where the vertex keeps no value for it).
-    glm::vec3 corner_value(std::uint64_t v, const glm::vec3& color, double facing, const Plane& p, const StoredObject& o,
-                           ShadeCounts& c) const {
-        const glm::dvec3& n = f_.normals[v];
+    /// Gouraud: the intensity at placed vertex `v`, normal `n` (Frame::smooth_normal), for a
+    /// polygon of `color`, plane `p`, seen from side `facing` (shaded here where the vertex
+    /// keeps no value for it).
+    glm::vec3 corner_value(std::uint64_t v, const glm::dvec3& n, const glm::vec3& color, double facing, const Plane& p,
+                           const StoredObject& o, ShadeCounts& c) const {
         if (n == glm::dvec3(0.0)) return f_.shade_point(world_[v], facing * p.normal, color, c);
-        if (keeps_value(v, color, facing, o)) return f_.vertex_value[v];
+        if (n == f_.normals[v] && keeps_value(v, color, facing, o)) return f_.vertex_value[v];
         return f_.shade_point(world_[v], facing * n, color, c);
     }
 
@@ -302,7 +351,8 @@ private:
         std::vector<glm::dvec3> pts;
         for (std::uint32_t k = r.begin; k < r.end; ++k) {
             const std::uint32_t n = o.starts[k + 1] - o.starts[k];
-            auto vertex = [&](std::uint32_t i) { return vb + o.corners[pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i]; };
+            auto corner = [&](std::uint32_t i) { return pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i; };
+            auto vertex = [&](std::uint32_t i) { return vb + o.corners[corner(i)]; };
             Plane plane;
             glm::dvec3 centre(0.0);
             if (shading_ == Mode::Gouraud || shading_ == Mode::Phong) {
@@ -351,8 +401,9 @@ private:
                 bool own = false;
                 for (std::uint32_t i = 0; i < n; ++i) {
                     const std::uint64_t v = vertex(i);
-                    const bool kept = f_.normals[v] != glm::dvec3(0.0) && keeps_value(v, color, facing, o);
-                    in[i].attr = glm::dvec3(kept ? f_.vertex_value[v] : corner_value(v, color, facing, plane, o, c.shade));
+                    const glm::dvec3& vn = f_.crease.none() ? f_.normals[v] : f_.smooth_normal(r.placement, corner(i));
+                    const bool kept = vn != glm::dvec3(0.0) && vn == f_.normals[v] && keeps_value(v, color, facing, o);
+                    in[i].attr = glm::dvec3(kept ? f_.vertex_value[v] : corner_value(v, vn, color, facing, plane, o, c.shade));
                     own = own || !kept;
                 }
                 if (own && !clip) {

@@ -5,6 +5,8 @@ sr_test(scene_parser_errors_test parser_errors_test.cpp)
 sr_test(scene_parser_test parser_test.cpp)
 sr_test(scene_transforms_test transforms_test.cpp)
 sr_test(scene_flatten_test flatten_test.cpp)
+# The crease angle: softgra's and raca's smooth normals, image against image.
+sr_test(scene_crease_test crease_test.cpp)
 sr_test(scene_limits_test limits_test.cpp)
 sr_test(scene_user_file_test user_file_test.cpp)
 sr_test(scene_image_test image_test.cpp)

@@ -2,13 +2,16 @@
 // repeated-vertex rules, vertex normals per placed copy, and bounding spheres that
 // enclose every polygon and every node.
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
 #include "scene_test_util.h"
+#include "support/scenes.h"
 
 namespace {
 
@@ -222,6 +225,82 @@ TEST(Flatten, CancellingNormalsFallBackToThePlaneNormal) {
     EXPECT_EQ(s.normals[0], glm::dvec3(0.0));
     EXPECT_EQ(s.corner_normal(s.polygons[0], 0), glm::dvec3(0, 0, 1));
     EXPECT_EQ(s.corner_normal(s.polygons[1], 0), glm::dvec3(0, 0, -1));
+}
+
+// --- crease angle ---
+
+// Three triangles around vertex O (the first corner of each), their normals n1 = +z, n2
+// 60 degrees from it and n3 90 degrees from it (30 from n2). At each corner a polygon
+// averages only those within the angle of its own, so the normal is per corner.
+TEST(Flatten, ACreaseAngleAveragesOnlyTheNormalsWithinIt) {
+    const double c = 0.5, s = std::sqrt(3.0) / 2;  // cos and sin of 60 degrees
+    char vp[64];
+    std::snprintf(vp, sizeof vp, "VP %.17g 0 %.17g;", -c, s);
+    const std::string fan = "define fan VO 0 0 0; VA 1 0 0; VB 0 1 0; " + std::string(vp) + " VQ 0 0 1; VR 0 -1 0;\n"
+                            "  P white VO VA VB; P white VO VB VP; P white VO VQ VR; defend;\n";
+    const glm::dvec3 n1(0, 0, 1), n2(s, 0, c), n3(1, 0, 0);
+    auto corner = [](const sr::Scene& scene, int polygon, int k) {
+        return scene.corner_normal(scene.polygons[polygon], k);
+    };
+    const sr::PlacedScene placed = srtest::placed_from_text(fan);
+    const sr::Scene none = sr::flatten(placed);
+    EXPECT_TRUE(none.corner_normals.empty());
+    const glm::dvec3 all = glm::normalize(n1 + n2 + n3);
+    for (int p = 0; p < 3; ++p) expect_near(corner(none, p, 0), all);
+
+    const sr::Scene c70 = sr::flatten(placed, sr::Crease(70.0));
+    ASSERT_EQ(c70.corner_normals.size(), c70.corners.size());
+    expect_near(corner(c70, 0, 0), glm::normalize(n1 + n2));       // n3 is 90 degrees away
+    expect_near(corner(c70, 1, 0), all);                           // both within 70 of n2
+    expect_near(corner(c70, 2, 0), glm::normalize(n2 + n3));       // n1 is 90 degrees away
+    expect_near(corner(c70, 0, 2), glm::normalize(n1 + n2));       // VB: the first two, 60 apart
+    expect_near(corner(c70, 1, 1), glm::normalize(n1 + n2));
+    expect_near(corner(c70, 0, 1), n1);                            // VA: the first alone
+
+    const sr::Scene c20 = sr::flatten(placed, sr::Crease(20.0));
+    expect_near(corner(c20, 0, 0), n1);
+    expect_near(corner(c20, 1, 0), n2);
+    expect_near(corner(c20, 2, 0), n3);
+    expect_near(corner(c20, 0, 2), n1);
+
+    const sr::Scene c100 = sr::flatten(placed, sr::Crease(100.0));
+    for (std::size_t i = 0; i < c100.corners.size(); ++i)
+        EXPECT_EQ(c100.corner_normals[i], none.normals[c100.corners[i]]) << "corner " << i;
+}
+
+// With an angle that every two polygons at a vertex are within, each corner's normal is
+// its vertex's, to the bit: the same normals summed in the same order (a globe's vertices
+// have 4 to 16 polygons, whose sums round differently in another order).
+TEST(Flatten, AWideCreaseSumsTheNormalsAsThePapersRuleDoes) {
+    const sr::PlacedScene placed = srtest::placed_from_text(ref::globe({0, 0, 0}, 1, 8, 16, ref::kWhite).shared_text());
+    const sr::Scene paper = sr::flatten(placed), wide = sr::flatten(placed, sr::Crease(179.0));
+    ASSERT_EQ(wide.corner_normals.size(), wide.corners.size());
+    for (std::size_t i = 0; i < wide.corners.size(); ++i)
+        ASSERT_EQ(wide.corner_normals[i], paper.normals[wide.corners[i]]) << "corner " << i;
+}
+
+// Two quads meeting at a right angle along their shared edge, and a mirrored copy of them:
+// 30 degrees keeps the edge sharp, 100 rounds it.
+TEST(Flatten, ACreaseAngleKeepsARightAngleSharp) {
+    const sr::PlacedScene placed = srtest::placed_from_text(
+        "define fold V1 -1 0 0; V2 0 0 0; V3 0 0 -1; V4 -1 0 -1; V5 0 -1 0; V6 0 -1 -1;\n"
+        "  P white V1 V2 V3 V4; P white V2 V5 V6 V3; defend;\n"  // +y, then +x
+        "define scene call fold; call fold mirror x translate 3 0 0; defend;\n");
+    const sr::Scene sharp = sr::flatten(placed, sr::Crease(30.0)), round = sr::flatten(placed, sr::Crease(100.0));
+    // Corner 1 of the first quad and corner 0 of the second are V2; in the mirrored copy
+    // the corners are reversed (corners 2 and 3).
+    EXPECT_EQ(sharp.corner_normal(sharp.polygons[0], 1), glm::dvec3(0, 1, 0));
+    EXPECT_EQ(sharp.corner_normal(sharp.polygons[1], 0), glm::dvec3(1, 0, 0));
+    expect_near(round.corner_normal(round.polygons[0], 1), glm::normalize(glm::dvec3(1, 1, 0)));
+    expect_near(round.corner_normal(round.polygons[1], 0), glm::normalize(glm::dvec3(1, 1, 0)));
+    EXPECT_EQ(sharp.corner_normal(sharp.polygons[2], 2), glm::dvec3(0, 1, 0));
+    EXPECT_EQ(sharp.corner_normal(sharp.polygons[3], 3), glm::dvec3(-1, 0, 0));
+    expect_near(round.corner_normal(round.polygons[3], 3), glm::normalize(glm::dvec3(-1, 1, 0)));
+    // Away from the edge, one polygon: its own normal either way.
+    EXPECT_EQ(round.corner_normal(round.polygons[0], 0), glm::dvec3(0, 1, 0));
+    EXPECT_THROW(sr::Crease(-1.0), std::invalid_argument);
+    EXPECT_THROW(sr::Crease(std::nan("")), std::invalid_argument);
+    EXPECT_TRUE(sr::Crease(180.0).none());
 }
 
 // --- nodes and bounding spheres ---

@@ -38,12 +38,14 @@ TEST(UserFile, Defaults) {
     EXPECT_EQ(u.shadow, 0.5);
     EXPECT_EQ(u.background, glm::vec3(0.0f));
     EXPECT_TRUE(u.lights.empty());
+    EXPECT_FALSE(u.crease.has_value());  // the paper's rule
 }
 
 TEST(UserFile, EveryKey) {
     sr::UserSettings u = user_from_text(
         "// all keys, in no particular order\n"
         "background #FF8000\n"
+        "crease 30\n"
         "gloss 0\n"
         "shadow 0\n"
         "  ks 0\n"
@@ -56,6 +58,7 @@ TEST(UserFile, EveryKey) {
         "look 1 0 0\n"
         "eye 0 0 0\n");
     EXPECT_EQ(u.background, glm::vec3(1.0f, 128 / 255.0f, 0.0f));
+    EXPECT_EQ(u.crease, 30.0);
     EXPECT_EQ(u.gloss, 0.0);
     EXPECT_EQ(u.shadow, 0.0);
     EXPECT_EQ(u.ks, 0.0);
@@ -150,6 +153,11 @@ USER_ERROR(NegativeAmbient, EL "ambient -0.5\n", "3:9: error: 'ambient' must not
 USER_ERROR(NegativeGloss, EL "gloss -2\n", "3:7: error: 'gloss' must not be negative, found -2")
 USER_ERROR(ShadowOne, EL "shadow 1\n", "3:8: error: shadow factor must lie in [0, 1), found 1")
 USER_ERROR(ShadowNegative, EL "shadow -0.1\n", "3:8: error: shadow factor must lie in [0, 1), found -0.1")
+USER_ERROR(CreaseNegative, EL "crease -1\n", "3:8: error: crease angle must lie in [0, 180] degrees, found -1")
+USER_ERROR(CreaseAbove180, EL "crease 180.5\n", "3:8: error: crease angle must lie in [0, 180] degrees, found 180.5")
+USER_ERROR(CreaseNan, EL "crease nan\n", "3:8: error: bad number 'nan'")
+USER_ERROR(CreaseMissingValue, EL "crease\n", "3:7: error: 'crease' needs an angle in degrees")
+USER_ERROR(CreaseOtherName, EL "autosmooth 30\n", "3:1: error: unknown key 'autosmooth' (did you mean 'crease'?)")
 USER_ERROR(SizeZero, EL "size 0 480\n", "3:6: error: integer '0' out of range [1, 1048576]")
 USER_ERROR(SizeHeightZero, EL "size 640 0\n", "3:10: error: integer '0' out of range [1, 1048576]")
 USER_ERROR(SizeNegative, EL "size -640 480\n", "3:6: error: integer '-640' out of range [1, 1048576]")

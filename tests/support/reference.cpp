@@ -1,7 +1,9 @@
 #include "support/reference.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -79,6 +81,22 @@ std::string Mesh::text(dvec3 t, double s) const {
             ++v;
             out += "  V" + std::to_string(v) + " " + vec(q) + ";\n";
             refs += " V" + std::to_string(v);
+        }
+        out += "  P " + p.color.text + refs + ";\n";
+    }
+    out += "defend;\ndefine scene\n  call base scale " + num(s) + " translate " + vec(t) + ";\ndefend;\n";
+    return out;
+}
+
+std::string Mesh::shared_text(dvec3 t, double s) const {
+    std::string out = "define base\n";
+    std::map<std::array<double, 3>, int> names;
+    for (const Poly& p : polys) {
+        std::string refs;
+        for (const dvec3& q : p.pts) {
+            const auto [at, fresh] = names.emplace(std::array<double, 3>{q.x, q.y, q.z}, static_cast<int>(names.size()) + 1);
+            if (fresh) out += "  V" + std::to_string(at->second) + " " + vec(q) + ";\n";
+            refs += " V" + std::to_string(at->second);
         }
         out += "  P " + p.color.text + refs + ";\n";
     }

@@ -105,6 +105,9 @@ struct Mesh {
     /// The object file: the polygons in one object `base` (in this order: the scene
     /// order), placed by `scene` with `scale s translate t`.
     std::string text(dvec3 t = dvec3(0), double s = 1) const;
+    /// The same, but corners at the same point are one vertex (named in the order first
+    /// met), shared by the polygons there: they average their normals at it.
+    std::string shared_text(dvec3 t = dvec3(0), double s = 1) const;
     /// The mean of polygon i's corners.
     dvec3 mean(std::size_t i) const;
 };

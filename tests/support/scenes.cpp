@@ -1,5 +1,7 @@
 #include "support/scenes.h"
 
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -35,6 +37,22 @@ Mesh checker(int n, double side, double y0, const Color& a, const Color& b) {
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < n; ++k)
             m.rect_y((i + k) % 2 ? b : a, o + i * side, o + k * side, o + (i + 1) * side, o + (k + 1) * side, y0);
+    return m;
+}
+
+Mesh globe(dvec3 c, double r, int bands, int slices, const Color& color) {
+    auto at = [&](int i, int j) {
+        if (i == 0 || i == bands) return c + dvec3(0, i == 0 ? r : -r, 0);  // the poles: one point each
+        const double theta = std::numbers::pi * i / bands, phi = 2 * std::numbers::pi * (j % slices) / slices;
+        return c + r * dvec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    };
+    Mesh m;
+    for (int i = 0; i < bands; ++i)
+        for (int j = 0; j < slices; ++j) {
+            if (i == 0) m.poly(color, {at(0, j), at(1, j + 1), at(1, j)});
+            else if (i == bands - 1) m.poly(color, {at(i, j), at(i, j + 1), at(bands, j)});
+            else m.poly(color, {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+        }
     return m;
 }
 

@@ -23,6 +23,11 @@ Mesh cube(dvec3 c, double h, const Color& cx, const Color& cy, const Color& cz);
 /// centred on the origin, facing +y.
 Mesh checker(int n, double side, double y0, const Color& a, const Color& b);
 
+/// A sphere of radius r about c in `bands` bands of latitude and `slices` of longitude:
+/// quads, triangles at the poles, facing outward. Neighbours' corners are the same points,
+/// so Mesh::shared_text makes a smooth mesh of it.
+Mesh globe(dvec3 c, double r, int bands, int slices, const Color& color);
+
 /// A cube standing on a checkerboard, lit by two lights: the scene most tests reuse.
 Mesh cube_on_checker();
 /// The view and lights of cube_on_checker().

@@ -4,6 +4,7 @@
 /// (0 success, 2 bad input or usage, 1 any other failure). The programs' own header (CLI11
 /// shows in it), not installed.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct RenderOptions {
     bool quiet = false, stats = false, mono = false;
     std::string stats_json;  ///< --stats-json FILE
     double gamma = 1.0;
+    std::optional<double> crease;  ///< --crease DEG, overriding the user file (each renderer adds the option)
     Limits limits;
 };
 

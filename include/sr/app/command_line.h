@@ -50,6 +50,10 @@ int grid_of(const std::string& value);
 /// An option that is `none` or an NxN grid (grid_of).
 CLI::Validator grid_or_none();
 
+/// The option `--crease DEG` (0..180) into `target`: smooth shading's crease angle (docs/
+/// user-file.md's `crease`), which it overrides. `modes` names what uses vertex normals.
+CLI::Option* add_crease(CLI::App& app, std::optional<double>& target, const std::string& modes);
+
 /// "a, b or c".
 std::string list_in_words(const std::vector<std::string>& words);
 

@@ -29,6 +29,10 @@ struct UserSettings {
     double ambient = 0.1, kd = 0.7, ks = 0.3, gloss = 10.0;
     double shadow = 0.5;                 ///< raca's shadow factor, 0 ≤ f < 1
     glm::vec3 background{0.0f};
+    /// Smooth shading's crease angle in degrees, 0..180: at a vertex, a polygon's corner
+    /// averages only the polygons whose normals lie within it of its own. None: every
+    /// polygon at the vertex (the paper's rule).
+    std::optional<double> crease;
     FileLoc size_loc;                    ///< where `size` stood (for "too large" errors)
 };
 

@@ -39,13 +39,17 @@ struct Scene {
     std::vector<glm::dvec3> positions;  ///< world-space vertices, one per vertex of each placed copy
     std::vector<glm::dvec3> normals;    ///< unit vertex normals (zero where the adjacent normals cancel)
     std::vector<std::uint32_t> corners; ///< polygon corners: indices into positions
+    /// With a crease angle: the unit normal at each corner (parallel to `corners`; zero where
+    /// the normals counted cancel). Empty without one: the corners take their vertex's.
+    std::vector<glm::dvec3> corner_normals;
     std::vector<Polygon> polygons;
     std::vector<Node> nodes;            ///< nodes[0] is the root
     std::uint64_t degenerate_polygons = 0;
 
-    /// The vertex normal at corner `c` of polygon `p`, falling back to the plane normal.
+    /// The normal at corner `c` of polygon `p` (its vertex's, or with a crease its own),
+    /// falling back to the plane normal.
     glm::dvec3 corner_normal(const Polygon& p, std::uint32_t c) const {
-        const glm::dvec3& n = normals[corners[p.first + c]];
+        const glm::dvec3& n = corner_normals.empty() ? normals[corners[p.first + c]] : corner_normals[p.first + c];
         return n == glm::dvec3(0.0) ? p.normal : n;
     }
     const glm::dvec3& corner_position(const Polygon& p, std::uint32_t c) const {

@@ -70,11 +70,12 @@ struct Counts {
 /// Renders `scene` into a width×height image, or into the pixels of `opt.window` of it (the
 /// same values a full render has there: every ray is placed on the full image's grid).
 /// `depth_map`, if given, receives how many levels each pixel was subdivided (0 .. opt.depth).
+/// Smooth normals (opt.smooth) are the scene's own: flatten made them, with its crease angle.
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 
 /// The same for a placed scene, its copies kept as matrices (--accel bvh: InstanceTracer),
-/// or, for the paper's tree of spheres, flattened first.
+/// or, for the paper's tree of spheres, flattened first; smooth normals with `user.crease`.
 Image render(const PlacedScene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts = nullptr, std::vector<int>* depth_map = nullptr);
 
