@@ -5,13 +5,14 @@
 # Writes its tables into docs/performance.md (between the <!-- bench:NAME --> markers).
 #
 #   bench/run.sh [--build DIR] [--work DIR] [--runs N] [--sizes "1k 10k 100k 1m"]
-#                [--threads N] [--busy] [--no-install] [--no-doc] [--report-only]
+#                [--threads N] [--busy] [--f3d-only] [--no-install] [--no-doc] [--report-only]
 #
 # --build: the build folder (default build-bench; configured and built here, Release, -j2);
 # --work: scenes, images and raw timings (default BUILD/bench-run; emptied first); --runs: timed runs of
 # each program (median; default 5), alternated with the peer's run by run; --threads:
 # for every program (default 2); --busy: keep one core busy with a spinning process
-# throughout (a shared machine, a CI runner); --no-install: skip bench/install-bench-deps.sh;
+# throughout (a shared machine, a CI runner); --f3d-only: measure and write only the table
+# of softgra against f3d (sizes 100k and 1m of --sizes); --no-install: skip bench/install-bench-deps.sh;
 # --no-doc: leave docs/performance.md alone (the tables stay in WORK/results);
 # --report-only: measure nothing, rebuild the tables (and the doc) from WORK's raw data.
 set -euo pipefail
@@ -25,6 +26,7 @@ install=1
 write_doc=1
 report_only=0
 busy=0
+f3d_only=0
 doc=$root/docs/performance.md
 while [ $# -gt 0 ]; do
   case $1 in
@@ -35,6 +37,7 @@ while [ $# -gt 0 ]; do
     --threads) threads=$2; shift 2 ;;
     --no-install) install=0; shift ;;
     --busy) busy=1; shift ;;
+    --f3d-only) f3d_only=1; shift ;;
     --no-doc) write_doc=0; shift ;;
     --report-only) report_only=1; shift ;;
     -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
@@ -62,7 +65,7 @@ if [ "$report_only" = 0 ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSR_BUILD_TESTS=OFF > "$work/build.log" 2>&1
   cmake --build "$build" -j2 >> "$work/build.log" 2>&1 || { tail -20 "$work/build.log" >&2; exit 1; }
   echo "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo -)$(git -C "$root" diff --quiet 2>/dev/null || echo ' with uncommitted changes')" > "$work/git"
-  for t in raca softgra scene2pov check donut sphere; do
+  for t in raca softgra scene2pov scene2obj check donut sphere; do
     [ -x "$bin/$t" ] || { echo "bench/run.sh: $bin/$t was not built" >&2; exit 1; }
   done
   for t in embree_rays osmesa_gouraud sr-micro; do have "$t" || say "note: $t not built (its library is missing); its table stays empty"; done
@@ -115,6 +118,80 @@ declare -A pov_opts=([noaa_sh]="-A" [noaa_ns]="-A +Q3"
 declare -A cfg_name=([noaa_sh]="no AA, shadows" [noaa_ns]="no AA, no shadows"
                      [aa_sh]="adaptive AA, shadows" [aa_ns]="adaptive AA, no shadows")
 configs="noaa_sh noaa_ns aa_sh aa_ns"
+
+# write_doc_tables ONLY: the tables of WORK/results into docs/performance.md, between their
+# markers (ONLY: just that table); a table not measured in this run keeps its old text.
+write_doc_tables() {
+  [ "$write_doc" = 1 ] && [ -f "$doc" ] || return 0
+  local tmp
+  tmp=$(mktemp "$doc.XXXXXX")
+  awk -v dir="$res" -v only="$1" '
+    match($0, /^<!-- bench:[a-z0-9_]+ -->$/) {
+      name = substr($0, 12, length($0) - 15); print
+      if (only != "" && name != only) next
+      file = dir "/" name ".md"
+      if ((getline line < file) <= 0) next  # not measured in this run: the old table stays
+      print line
+      while ((getline line < file) > 0) print line
+      close(file); skip = 1; next
+    }
+    /^<!-- \/bench:[a-z0-9_]+ -->$/ { skip = 0 }
+    !skip { print }' "$doc" > "$tmp"
+  mv "$tmp" "$doc"
+  say "tables written into $doc${1:+ ($1 only)}"
+}
+
+# --- softgra against f3d (VTK + Mesa llvmpipe under Xvfb) on the scenes as OBJ -----------
+# Whole processes on the same triangles: scene2obj writes each scene as one OBJ mesh;
+# softgra reads it like any mesh; f3d renders it to a PNG of the same size and camera.
+# xvfb-run's own start-up (an X server started and stopped) is timed apart.
+f3d_sizes=""
+for s in 100k 1m; do case " $sizes " in *" $s "*) f3d_sizes="$f3d_sizes $s" ;; esac; done
+if [ "$report_only" = 0 ] && { [ "$busy" = 0 ] || [ "$f3d_only" = 1 ]; }; then
+  if command -v f3d > /dev/null && command -v xvfb-run > /dev/null; then
+    for s in $f3d_sizes; do
+      d=$work/scenes/$s
+      data=$work/data/$s
+      mkdir -p "$data"
+      "$bin/scene2obj" "$d/scene.obj" "$d/user.txt" -o "$d/mesh.obj"
+      # The camera of the user file: eye, look point, vertical field of view.
+      read -r ex ey ez < <(awk '$1 == "eye" { print $2, $3, $4 }' "$d/user.txt")
+      read -r lx ly lz < <(awk '$1 == "look" { print $2, $3, $4 }' "$d/user.txt")
+      fov=$(awk '$1 == "fov" { print $2 }' "$d/user.txt")
+      read -r w h < <(awk '$1 == "size" { print $2, $3 }' "$d/user.txt")
+      say "$s: softgra vs f3d on mesh.obj, $runs alternating runs"
+      for ((r = 1; r <= runs; ++r)); do
+        timed "$data/xvfb" "$d" xvfb-run -a true
+        timed "$data/f3d" "$d" xvfb-run -a f3d --output=f3d.png "--resolution=$w,$h" "--camera-position=$ex,$ey,$ez" \
+          "--camera-focal-point=$lx,$ly,$lz" --camera-view-up=0,1,0 "--camera-view-angle=$fov" mesh.obj
+        for a in none 3x3; do
+          timed "$data/softgra_obj.$a" "$d" "$bin/softgra" mesh.obj user.txt -o "softgra-obj-$a.png" --threads "$threads" --quiet --stats --aa "$a"
+        done
+      done
+    done
+  else
+    say "note: f3d or xvfb-run missing (bench/install-bench-deps.sh); the f3d table stays as it was"
+  fi
+fi
+{
+  echo "| scene | triangles | OBJ MB | xvfb-run start-up s | f3d whole process s | f3d less start-up s | softgra --aa none s (parse s) | f3d less start-up / softgra | softgra 3x3 s | f3d less start-up / softgra 3x3 |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  for s in $f3d_sizes; do
+    data=$work/data/$s
+    [ -f "$data/f3d" ] || continue
+    xt=$(median "$data/xvfb" 1); ft=$(median "$data/f3d" 1)
+    nt=$(median "$data/softgra_obj.none" 1); at=$(median "$data/softgra_obj.3x3" 1)
+    less=$(awk -v a="$ft" -v b="$xt" 'BEGIN { print a - b }')
+    tri=$(stat_median "$data/softgra_obj.none.out" softgra.polygons.in)
+    mb=$(awk -v b="$(stat -c %s "$work/scenes/$s/mesh.obj")" 'BEGIN { printf "%.0f", b / 1e6 }')
+    echo "| $s | $tri | $mb | $(secs "$xt") | $(secs "$ft") | $(secs "$less") | $(secs "$nt") ($(printf %.3f "$(stat_median "$data/softgra_obj.none.out" time.parse)")) | $(ratio "$less" "$nt") | $(secs "$at") | $(ratio "$less" "$at") |"
+  done
+} > "$res/f3d.md"
+if [ "$f3d_only" = 1 ]; then
+  write_doc_tables f3d
+  say "done; raw data in $work"
+  exit 0
+fi
 
 # --- raca against POV-Ray, softgra's whole process --------------------------------------
 if [ "$report_only" = 0 ] && [ "$busy" = 1 ]; then
@@ -389,21 +466,5 @@ if [ "$busy" = 1 ] || [ -f "$work/busy" ]; then
   cp "$res/threads.md" "$res/threads_busy.md"
   only=threads_busy
 fi
-if [ "$write_doc" = 1 ] && [ -f "$doc" ]; then
-  tmp=$(mktemp "$doc.XXXXXX")
-  awk -v dir="$res" -v only="$only" '
-    match($0, /^<!-- bench:[a-z_]+ -->$/) {
-      name = substr($0, 12, length($0) - 15); print
-      if (only != "" && name != only) next
-      file = dir "/" name ".md"
-      if ((getline line < file) <= 0) next  # not measured in this run: the old table stays
-      print line
-      while ((getline line < file) > 0) print line
-      close(file); skip = 1; next
-    }
-    /^<!-- \/bench:[a-z_]+ -->$/ { skip = 0 }
-    !skip { print }' "$doc" > "$tmp"
-  mv "$tmp" "$doc"
-  say "tables written into $doc"
-fi
+write_doc_tables "$only"
 say "done; raw data in $work"
