@@ -91,7 +91,7 @@ else()
   message(STATUS "mesh import: off (no Assimp)")
 endif()
 
-add_library(srsoftgra src/softgra/scanline.cpp src/softgra/setup.cpp src/softgra/clip.cpp src/softgra/order.cpp
+add_library(srsoftgra src/softgra/scanline.cpp src/softgra/setup.cpp src/softgra/vertex_shading.cpp src/softgra/prepare.cpp src/softgra/clip.cpp src/softgra/order.cpp
             src/softgra/band.cpp)
 target_link_libraries(srsoftgra PUBLIC srgeometry)
 add_library(srraca src/raca/bvh.cpp src/raca/tracer.cpp src/raca/instances.cpp src/raca/views.cpp src/raca/raycast.cpp)

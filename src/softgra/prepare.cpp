@@ -1,0 +1,129 @@
+// softgra's set-up (setup.h), the polygons: each one culled (degenerate, behind the near
+// plane, outside the view), clipped where it crosses the near plane or the guard band, given
+// its corner values, and put on the sample grid as a ScreenPolygon with its rows.
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+#include "clip.h"
+#include "setup.h"
+#include "sr/geometry/polygon_shape.h"
+
+namespace sr::softgra {
+
+// Culling, near clipping, vertex shading and the rows of one range of polygons.
+void SetUp::prepare(const Range& r, Part& out) {
+    const Placement& pl = s_.placements()[r.placement];
+    const StoredObject& o = s_.objects()[pl.object];
+    const std::uint64_t vb = f_.vertex_base[r.placement], pb = f_.plane_base[r.placement];
+    Counts& c = out.counts;
+    std::vector<CamVertex> in, clipped;
+    std::vector<glm::dvec3> pts;
+    for (std::uint32_t k = r.begin; k < r.end; ++k) {
+        const std::uint32_t n = o.starts[k + 1] - o.starts[k];
+        auto corner = [&](std::uint32_t i) { return pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i; };
+        auto vertex = [&](std::uint32_t i) { return vb + o.corners[corner(i)]; };
+        Plane plane;
+        glm::dvec3 centre(0.0);
+        if (shading_ == Mode::Gouraud || shading_ == Mode::Phong) {
+            plane = f_.planes[pb + k];
+        } else {
+            corners_of(pl, o, k, vb, pts);
+            const PolygonShape shape = polygon_shape(pts.data(), pts.size(), false);
+            plane = {shape.normal, shape.offset};
+            centre = shape.sphere.center;
+        }
+        if (plane.normal == glm::dvec3(0.0) || n < 3) {
+            ++c.work[Count::CulledDegenerate];
+            continue;
+        }
+        in.clear();
+        bool any_front = false, any_behind = false, beyond = false;
+        bool out_l = true, out_r = true, out_t = true, out_b = true;
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const glm::dvec3 q = f_.cam.to_camera(world_[vertex(i)]);
+            (q.z >= near_ ? any_front : any_behind) = true;
+            beyond = beyond || (q.z >= near_ && beyond_guard(q, guard_));
+            out_r = out_r && q.x > right_ * q.z;
+            out_l = out_l && q.x < left_ * q.z;
+            out_t = out_t && q.y > top_ * q.z;
+            out_b = out_b && q.y < bottom_ * q.z;
+            in.push_back({q, glm::dvec3(0.0)});
+        }
+        if (!any_front) {
+            ++c.work[Count::CulledBehind];
+            continue;
+        }
+        if (out_l || out_r || out_t || out_b) {
+            ++c.work[Count::CulledOutside];
+            continue;
+        }
+        // Two-sided lighting: the side the eye sees decides which way normals turn.
+        const double facing = facing_of(plane);
+        const glm::vec3& color = o.colors[k];
+        ScreenPolygon sp{0, 0, r.placement, k, kNone, kNone, 0, color, static_cast<float>(facing)};
+        const bool clip = any_behind || beyond;
+        if (shading_ == Mode::Flat) {
+            sp.flat = f_.shade_point(centre, facing * plane.normal, color, c.shade);
+        } else if (shading_ == Mode::Gouraud) {
+            // Values of its own only where a vertex's does not serve (and not for a
+            // clipped polygon: its outline carries them).
+            bool own = false;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const std::uint64_t v = vertex(i);
+                const glm::dvec3& vn = f_.crease.none() ? f_.normals[v] : f_.smooth_normal(r.placement, corner(i));
+                const bool kept = vn != glm::dvec3(0.0) && vn == f_.normals[v] && keeps_value(v, color, facing, o);
+                in[i].attr = glm::dvec3(kept ? f_.vertex_value[v] : corner_value(v, vn, color, facing, plane, o, c.shade));
+                own = own || !kept;
+            }
+            if (own && !clip) {
+                sp.corner_base = static_cast<std::uint32_t>(out.corner_values.size());
+                for (std::uint32_t i = 0; i < n; ++i) out.corner_values.push_back(glm::vec3(in[i].attr));
+            }
+        } else if (shading_ == Mode::Phong && clip) {  // the normals are read at the scan, but for clipping
+            for (std::uint32_t i = 0; i < n; ++i) in[i].attr = f_.corner_normal(sp, i);
+        }
+        double y_lo, y_hi;
+        std::size_t extra_size = out.extra.size();
+        if (clip) {
+            if (any_behind) clip_near(in, near_, clipped);
+            else clipped = in;
+            if (std::any_of(clipped.begin(), clipped.end(), [&](const CamVertex& v) { return beyond_guard(v.cam, guard_); }))
+                clip_guard(clipped, guard_, in);
+            if (clipped.size() < 3) {  // nothing of it within the guard band
+                ++c.work[Count::CulledOutside];
+                continue;
+            }
+            ++c.work[Count::Clipped];
+            sp.extra = static_cast<std::uint32_t>(out.extra.size());
+            sp.extra_count = static_cast<std::uint32_t>(clipped.size());
+            for (const CamVertex& v : clipped) {
+                const glm::dvec2 sxy = f_.cam.to_image(v.cam) * static_cast<double>(g_.ss);
+                out.extra.push_back({sxy.x, sxy.y, 1.0 / v.cam.z, v.attr});
+            }
+            y_lo = y_hi = out.extra[sp.extra].y;
+            for (std::uint32_t i = 1; i < sp.extra_count; ++i) {
+                y_lo = std::min(y_lo, out.extra[sp.extra + i].y);
+                y_hi = std::max(y_hi, out.extra[sp.extra + i].y);
+            }
+        } else {
+            y_lo = y_hi = f_.projected[vertex(0)].y;
+            for (std::uint32_t i = 1; i < n; ++i) {
+                y_lo = std::min(y_lo, f_.projected[vertex(i)].y);
+                y_hi = std::max(y_hi, f_.projected[vertex(i)].y);
+            }
+        }
+        // Sample rows whose centre lies in [y_lo, y_hi): the rows its edges will cross.
+        sp.top = g_.row_of(y_lo);
+        sp.bottom = g_.row_of(y_hi);
+        if (sp.top < sp.bottom) {
+            f_.screen[out.drawn.begin + out.drawn.count++] = sp;
+            ++c.work[Count::Drawn];
+        } else {
+            out.extra.resize(extra_size);
+            if (sp.corner_base != kNone) out.corner_values.resize(sp.corner_base);
+        }
+    }
+}
+
+}  // namespace sr::softgra

@@ -1,0 +1,99 @@
+#pragma once
+// softgra's set-up, one class in three files by concept: setup.cpp (the copies in view,
+// their vertices placed and projected, the ranges' results joined, then the bands' lists),
+// vertex_shading.cpp (planes, vertex normals with or without a crease, Gouraud's vertex
+// intensities) and prepare.cpp (each polygon culled, clipped and put on the sample grid).
+#include <cstdint>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "frame.h"
+#include "sr/geometry/vertex_normals.h"
+#include "sr/util/big_array.h"
+
+namespace sr::softgra {
+
+/// A piece of work: a range of one copy's vertices or polygons.
+struct Range {
+    std::uint32_t placement, begin, end;
+};
+
+/// What preparing one range of polygons produced besides its screen polygons (written to
+/// its own slots of Frame::screen): the few outlines and corner values they need.
+struct Part {
+    Slots drawn{0, 0};
+    std::vector<SVtx> extra;
+    std::vector<glm::vec3> corner_values;
+    Counts counts;
+};
+
+class SetUp {
+public:
+    SetUp(Frame& f);
+
+    void run(Counts& c);
+
+private:
+    enum class Mode { Flat, Gouraud, Phong, Wire };
+
+    /// Which copies can show anything: the box of a copy wholly behind the near plane, or
+    /// wholly beyond one side of the view, culls all its polygons at once.
+    void visible_copies(Counts& c);
+
+    /// The vertices of range `r` placed in the world and projected onto the sample grid.
+    void place(const Range& r);
+
+    /// The corners of polygon `k` of a copy, in drawing order.
+    void corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, std::uint64_t base,
+                    std::vector<glm::dvec3>& out) const;
+
+    /// Gouraud and Phong: every copy's planes, then each vertex's normal — the normalized sum
+    /// of the unit normals of its copy's polygons around it, summed in polygon order as the
+    /// paper's flattening sums them (vertex_normals.h), or with a crease each corner's — and
+    /// for Gouraud the intensity at each vertex, for the colour, side and normal of the first
+    /// polygon around it (other polygons shade it themselves where theirs differ).
+    void vertex_normals(const std::vector<Range>& pranges, const std::vector<Range>& vranges, Counts& c);
+
+    /// With a crease: the polygons at each vertex of every object in view (`around`), and
+    /// the frame's room for the normals of the corners in view.
+    void crease_set_up(std::vector<VertexPolygons>& around);
+
+    /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
+    /// each vertex's normal becomes the one at its first polygon's corner.
+    void crease_normals(std::uint32_t pi, const VertexPolygons& around);
+
+    /// Which side of a polygon the eye sees: +1 the front, -1 the back.
+    double facing_of(const Plane& p) const { return glm::dot(p.normal, f_.user.eye) - p.offset >= 0 ? 1.0 : -1.0; }
+
+    /// Gouraud: whether placed vertex `v` keeps the intensity of a polygon of `color` seen
+    /// from side `facing` (its value was shaded for that colour and side: the same bits).
+    bool keeps_value(std::uint64_t v, const glm::vec3& color, double facing, const StoredObject& o) const {
+        return f_.vertex_facing[v] == static_cast<std::int8_t>(facing) && o.colors[f_.vertex_polygon[v]] == color;
+    }
+
+    /// Gouraud: the intensity at placed vertex `v`, normal `n` (Frame::smooth_normal), for a
+    /// polygon of `color`, plane `p`, seen from side `facing` (shaded here where the vertex
+    /// keeps no value for it).
+    glm::vec3 corner_value(std::uint64_t v, const glm::dvec3& n, const glm::vec3& color, double facing, const Plane& p,
+                           const StoredObject& o, ShadeCounts& c) const;
+
+    // Culling, near clipping, vertex shading and the rows of one range of polygons.
+    void prepare(const Range& r, Part& out);
+
+    /// The ranges' counts summed, and their outlines and corner values gathered into the
+    /// frame's arrays (the screen polygons' indices moved with them).
+    void join(std::vector<Part>& parts, Counts& c);
+
+    Frame& f_;
+    const Grid& g_;
+    const PlacedScene& s_;
+    Mode shading_;
+    double near_, guard_, left_, right_, top_, bottom_;
+    std::vector<std::uint32_t> visible_;  // the copies in view, in scene order
+    std::uint64_t vertex_count_ = 0, plane_count_ = 0;
+    BigArray<glm::dvec3> world_;          // per vertex of a copy in view
+};
+
+}  // namespace sr::softgra
