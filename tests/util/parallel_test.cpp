@@ -45,11 +45,19 @@ TEST(Parallel, TheWorkersAreKept) {
 }
 
 TEST(Parallel, AnExceptionReachesTheCaller) {
+    // Items taken once item 10 has thrown take a millisecond each, so the other worker
+    // cannot run through the whole loop before the pool stops handing items out (on a busy
+    // machine the throwing thread may wait a while to be scheduled again).
     std::atomic<int> started{0};
+    std::atomic<bool> thrown{false};
     EXPECT_THROW(sr::parallel_for(100000, 2,
                                   [&](int i, int) {
                                       started.fetch_add(1);
-                                      if (i == 10) throw std::runtime_error("item 10");
+                                      if (i == 10) {
+                                          thrown = true;
+                                          throw std::runtime_error("item 10");
+                                      }
+                                      if (thrown) std::this_thread::sleep_for(std::chrono::milliseconds(1));
                                   }),
                  std::runtime_error);
     EXPECT_LT(started.load(), 100000);  // what was not started is skipped
