@@ -10,6 +10,9 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <vector>
+
+#include <time.h>
 
 #include <CLI/CLI.hpp>
 
@@ -28,12 +31,21 @@ struct Method {
     int reference;  // 0: plane normals + shadows, 1: plane, no shadows, 2: smooth, no shadows
 };
 
-double median_seconds(int runs, const std::function<sr::Image()>& fn, sr::Image& out) {
+/// Seconds of the process's CPU time, every thread's summed.
+double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
+
+/// The median over `runs` of fn's wall time, or with `cpu` of its CPU time.
+double median_seconds(int runs, const std::function<sr::Image()>& fn, sr::Image& out, bool cpu) {
     std::vector<double> t;
     for (int i = 0; i < runs; ++i) {
-        auto t0 = std::chrono::steady_clock::now();
+        const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu ? cpu_seconds() : 0;
         out = fn();
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        t.push_back(cpu ? cpu_seconds() - c0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
@@ -44,19 +56,24 @@ double median_seconds(int runs, const std::function<sr::Image()>& fn, sr::Image&
 int main(int argc, char** argv) {
     CLI::App app{"sr-accuracy: error against run time of softgra's and raca's methods on one scene", "sr-accuracy"};
     std::string label, obj, user, table, data;
+    std::vector<std::string> only;
     std::vector<int> size{256, 192};
     int ref_samples = 16, runs = 3, threads = 0;
-    bool check_doubling = true;
+    bool check_doubling = true, cpu = false;
     app.add_option("label", label, "Scene label for the table")->required();
     app.add_option("scene", obj, "Object file")->required();
     app.add_option("user", user, "User file")->required();
     app.add_option("--size", size, "Image size")->expected(2)->capture_default_str();
     app.add_option("--ref-samples", ref_samples, "Reference rays per pixel along each axis")->capture_default_str();
     app.add_option("--runs", runs, "Timed runs per method (median)")->capture_default_str();
+    app.add_flag("--cpu-time", cpu,
+                 "Time by the CPU time the process used (its threads summed) instead of the wall clock: the work "
+                 "done, steadier than wall times on a machine others are using");
     app.add_option("--threads", threads, "Threads (0: all cores)")->capture_default_str();
     app.add_option("--table", table, "Append markdown table rows to this file");
     app.add_option("--data", data, "Append gnuplot data rows to this file");
     app.add_flag("!--no-doubling", check_doubling, "Skip the check of the reference against twice its samples");
+    app.add_option("--only", only, "Measure only the methods whose name contains one of these texts (e.g. 'raca grid 3x3')");
     CLI11_PARSE(app, argc, argv);
 
     const sr::SceneInput in = sr::load_scene(obj, user, sr::Limits{});
@@ -82,12 +99,16 @@ int main(int argc, char** argv) {
 
     // The references, and how much doubling the grid changes them.
     std::cerr << label << ": references (" << ref_samples << "x" << ref_samples << " rays per pixel)\n";
-    sr::Image ref[3] = {raca(grid(ref_samples, true, false))(), raca(grid(ref_samples, false, false))(),
-                        raca(grid(ref_samples, false, true))()};
+    // Each made when a method first needs it (--only may need one of them).
+    sr::Image refs[3];
+    auto ref = [&](int k) -> const sr::Image& {
+        if (refs[k].pixels.empty()) refs[k] = raca(grid(ref_samples, k == 0, k == 2))();
+        return refs[k];
+    };
     double doubling = -1;
     if (check_doubling) {
         const sr::Image fine = raca(grid(2 * ref_samples, true, false))();
-        doubling = sr::compare_images(ref[0], fine).rmse;
+        doubling = sr::compare_images(ref(0), fine).rmse;
     }
 
     std::vector<Method> methods;
@@ -130,6 +151,17 @@ int main(int argc, char** argv) {
         name << "raca adaptive depth " << depth << " t=" << thr;
         methods.push_back({"raca adaptive deep", name.str(), raca(o), 0});
     }
+    for (auto [depth, thr] : {std::pair{1, 0.1}, std::pair{2, 0.1}, std::pair{3, 0.1}, std::pair{4, 0.1},
+                              std::pair{5, 0.1}, std::pair{2, 0.03}, std::pair{3, 0.03}, std::pair{4, 0.03},
+                              std::pair{5, 0.03}}) {
+        sr::raca::Options o;
+        o.aa = sr::raca::Antialias::Refine;
+        o.depth = depth;
+        o.threshold = thr;
+        std::ostringstream name;
+        name << "raca refine depth " << depth << " t=" << thr;
+        methods.push_back({"raca refine", name.str(), raca(o), 0});
+    }
     for (int n : {2, 3, 4, 6}) {
         methods.push_back({"raca grid", "raca grid " + std::to_string(n) + "x" + std::to_string(n),
                            raca(grid(n, true, false)), 0});
@@ -147,9 +179,13 @@ int main(int argc, char** argv) {
     }
     const char* ref_names[] = {"plane+shadows", "plane", "smooth"};
     for (const Method& m : methods) {
+        if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& o) {
+                return m.name.find(o) != std::string::npos;
+            }))
+            continue;
         sr::Image img;
-        const double t = median_seconds(runs, m.render, img);
-        const sr::ImageDiff d = sr::compare_images(img, ref[m.reference]);
+        const double t = median_seconds(runs, m.render, img, cpu);
+        const sr::ImageDiff d = sr::compare_images(img, ref(m.reference));
         std::cout << label << " | " << m.name << " | " << t << " s | RMSE " << d.rmse << " | PSNR " << d.psnr
                   << " | max " << d.max_error << " | vs " << ref_names[m.reference] << "\n";
         if (tab)

@@ -46,11 +46,11 @@ set grid
 set key bottom left font ",8"
 set multiplot layout 2,2
 scenes = "'fig4 still life' 'fig6 ray casting' '100k polygons' 'grazing checkerboard'"
-families = "'softgra flat' 'softgra gouraud' 'softgra phong' 'softgra phong NxN' 'raca' 'raca adaptive' 'raca adaptive deep' 'raca grid'"
+families = "'softgra flat' 'softgra gouraud' 'softgra phong' 'softgra phong NxN' 'raca' 'raca adaptive' 'raca adaptive deep' 'raca grid' 'raca refine'"
 do for [s in "fig4_still_life fig6_ray_casting 100k_polygons grazing_checkerboard"] {
   label = s; label = system("echo '".s."' | tr _ ' '")
   set title label
-  plot for [f=1:8] "docs/accuracy.dat" using ((strcol(1) eq label && strcol(2) eq word(families, f)) ? $4 : 1/0):5 \
+  plot for [f=1:9] "docs/accuracy.dat" using ((strcol(1) eq label && strcol(2) eq word(families, f)) ? $4 : 1/0):5 \
        with linespoints pt f title word(families, f)
 }
 unset multiplot

@@ -47,4 +47,12 @@ for aa in none corners adaptive; do
   oiiotool "$tmp/raca-$aa.png" --cut 40x30+100+50 --resize:filter=box 160x120 -o "$tmp/zoom-$aa.png"
 done
 oiiotool "$tmp/zoom-none.png" "$tmp/zoom-corners.png" "$tmp/zoom-adaptive.png" --mosaic 3x1 -o docs/images/raca-aa-zoom.png
-echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png"
+# --aa refine: the same close-up, adaptive (the paper's mean of 8) against refine at its
+# default depth 3 and the 16 x 16 grid the accuracy report takes as its reference.
+"$bin/raca" $s/scene.obj $s/user.txt -o "$tmp/raca-refine.png" --size 240 180 --quiet --aa refine
+"$bin/raca" $s/scene.obj $s/user.txt -o "$tmp/raca-grid.png" --size 240 180 --quiet --aa grid --aa-samples 16
+for aa in refine grid; do
+  oiiotool "$tmp/raca-$aa.png" --cut 40x30+100+50 --resize:filter=box 160x120 -o "$tmp/zoom-$aa.png"
+done
+oiiotool "$tmp/zoom-adaptive.png" "$tmp/zoom-refine.png" "$tmp/zoom-grid.png" --mosaic 3x1 -o docs/images/raca-refine-zoom.png
+echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png, raca-refine-zoom.png"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <string>
 
 #include "sr/app/command_line.h"
 #include "sr/app/image_compare.h"
@@ -67,14 +68,16 @@ int main(int argc, char** argv) {
                                    {{"none", Antialias::None},
                                     {"corners", Antialias::Corners},
                                     {"adaptive", Antialias::Adaptive},
-                                    {"grid", Antialias::Grid}},
-                                   "raca's antialiasing", "adaptive");
-    app.add_option("--aa-threshold", rc.threshold, "raca's subdivision threshold (--raca-aa adaptive)")
+                                    {"grid", Antialias::Grid},
+                                    {"refine", Antialias::Refine}},
+                                   "raca's antialiasing (as raca --aa)", "adaptive");
+    app.add_option("--aa-threshold", rc.threshold, "raca's subdivision threshold (--raca-aa adaptive or refine)")
         ->check(sr::cli::number(0, 1))
         ->capture_default_str();
-    app.add_option("--aa-depth", rc.depth, "raca's subdivision levels (--raca-aa adaptive)")
-        ->check(sr::cli::whole(1, 8))
-        ->capture_default_str();
+    auto* depth = app.add_option("--aa-depth", rc.depth,
+                                 "raca's subdivision levels (--raca-aa adaptive: default 1; refine: default " +
+                                     std::to_string(sr::raca::kRefineDepth) + ")")
+                      ->check(sr::cli::whole(1, 8));
     app.add_option("--aa-samples", rc.samples, "raca's rays per pixel along each axis (--raca-aa grid)")
         ->check(sr::cli::whole(1, 64))
         ->capture_default_str();
@@ -115,6 +118,7 @@ int main(int argc, char** argv) {
         sg.progress = rc.progress = !quiet;
         rc.shadows = !no_shadows;
         rc.smooth = normals == Normals::Interpolated;
+        if (rc.aa == Antialias::Refine && depth->count() == 0) rc.depth = sr::raca::kRefineDepth;
         sr::softgra::Counts sgc;
         sr::raca::Counts rcc;
         sr::Image a, b;

@@ -4,6 +4,7 @@
 #include "sr/raca/raycast.h"
 
 #include <limits>
+#include <string>
 
 namespace {
 enum class Normals { Plane, Interpolated };
@@ -20,15 +21,20 @@ int main(int argc, char** argv) {
     bool no_shadows = false;
     Normals normals = Normals::Plane;
     std::string aa_map;
+    const char* aa_names[] = {"none", "corners", "adaptive", "grid", "refine"};  // in Antialias's order
     const std::string aa_group = "Antialiasing", group = "Rendering";
     sr::cli::add_choice<Antialias>(app, "--aa", opt.aa,
                                    {{"none", Antialias::None},
                                     {"corners", Antialias::Corners},
                                     {"adaptive", Antialias::Adaptive},
-                                    {"grid", Antialias::Grid}},
+                                    {"grid", Antialias::Grid},
+                                    {"refine", Antialias::Refine}},
                                    "none: a ray through each pixel centre; corners: the mean of the 4 corner rays; "
-                                   "adaptive: corners, subdivided where they differ; grid: --aa-samples squared "
-                                   "rays per pixel (a reference)",
+                                   "adaptive: corners, subdivided where they differ, the mean of the corners and the "
+                                   "4 quarters (the paper's); grid: --aa-samples squared rays per pixel (a reference); "
+                                   "refine: subdivided as adaptive, the pixel the mean of its sub-squares by area (each "
+                                   "one the mean of its own corners), so it tends to the pixel's area average as "
+                                   "--aa-depth grows",
                                    "adaptive")
         ->group(aa_group);
     auto* threshold = app.add_option("--aa-threshold", opt.threshold,
@@ -37,17 +43,19 @@ int main(int argc, char** argv) {
                           ->type_name("T")
                           ->capture_default_str()
                           ->group(aa_group);
-    auto* depth = app.add_option("--aa-depth", opt.depth, "Subdivision levels for --aa adaptive (1: the paper's)")
+    auto* depth = app.add_option("--aa-depth", opt.depth,
+                                 "Subdivision levels for --aa adaptive and refine (default: 1 for adaptive, the "
+                                 "paper's; " + std::to_string(sr::raca::kRefineDepth) + " for refine)")
                       ->check(sr::cli::whole(1, 8))
                       ->type_name("K")
-                      ->capture_default_str()
                       ->group(aa_group);
     auto* samples = app.add_option("--aa-samples", opt.samples, "Rays per pixel along each axis for --aa grid")
                         ->check(sr::cli::whole(1, 64))
                         ->type_name("N")
                         ->capture_default_str()
                         ->group(aa_group);
-    app.add_option("--aa-map", aa_map, "Also write an image of how deep each pixel was subdivided (--aa adaptive)")
+    app.add_option("--aa-map", aa_map,
+                   "Also write an image of how deep each pixel was subdivided (--aa adaptive or refine)")
         ->type_name("FILE")
         ->group(aa_group);
     app.add_flag("--no-shadows", no_shadows, "Cast no shadow rays")->group(group);
@@ -77,20 +85,21 @@ int main(int argc, char** argv) {
     program.polygon_limit = [&] {
         return opt.accel == sr::raca::Accel::Bvh ? sr::PlacedScene::PolygonLimit::Stored : sr::PlacedScene::PolygonLimit::Placed;
     };
+    auto subdivides = [&] { return opt.aa == Antialias::Adaptive || opt.aa == Antialias::Refine; };
     program.check = [&](const sr::RenderOptions&, std::string& why) {
-        const char* aa_names[] = {"none", "corners", "adaptive", "grid"};
         const std::string mode = std::string("--aa ") + aa_names[static_cast<int>(opt.aa)];
-        if (opt.aa != Antialias::Adaptive) {
-            if (!aa_map.empty()) sr::cli::warn(app, "--aa-map does nothing with " + mode + " (only adaptive subdivides)");
-            if (depth->count() > 0) sr::cli::warn(app, "--aa-depth does nothing with " + mode + " (only adaptive subdivides)");
-            if (threshold->count() > 0)
-                sr::cli::warn(app, "--aa-threshold does nothing with " + mode + " (only adaptive subdivides)");
+        if (!subdivides()) {
+            const std::string only = " does nothing with " + mode + " (only adaptive and refine subdivide)";
+            if (!aa_map.empty()) sr::cli::warn(app, "--aa-map" + only);
+            if (depth->count() > 0) sr::cli::warn(app, "--aa-depth" + only);
+            if (threshold->count() > 0) sr::cli::warn(app, "--aa-threshold" + only);
         }
+        if (opt.aa == Antialias::Refine && depth->count() == 0) opt.depth = sr::raca::kRefineDepth;
         if (common.crease && normals != Normals::Interpolated)
             sr::cli::warn(app, "--crease does nothing with --normals plane (only interpolated normals use vertex normals)");
         if (opt.aa != Antialias::Grid && samples->count() > 0)
             sr::cli::warn(app, "--aa-samples does nothing with " + mode + " (only grid takes it)");
-        if (!aa_map.empty() && opt.aa == Antialias::Adaptive && !sr::check_output_name(aa_map, why)) return 1;
+        if (!aa_map.empty() && subdivides() && !sr::check_output_name(aa_map, why)) return 1;
         return 0;
     };
     program.render = [&](const sr::RenderJob& job, sr::Stats& stats) {
@@ -99,7 +108,7 @@ int main(int argc, char** argv) {
         opt.threads = job.threads;
         opt.window = job.window;
         opt.progress = job.progress;
-        const bool map = !aa_map.empty() && opt.aa == Antialias::Adaptive;
+        const bool map = !aa_map.empty() && subdivides();
         sr::raca::Counts counts;
         std::vector<int> depths;
         sr::Image img = sr::raca::render(job.input.scene, job.input.user, job.width, job.height, opt, &counts,
@@ -114,7 +123,6 @@ int main(int argc, char** argv) {
         return img;
     };
     program.settings = [&] {
-        const char* aa_names[] = {"none", "corners", "adaptive", "grid"};
         return std::string("--aa ") + aa_names[static_cast<int>(opt.aa)] + " --aa-threshold " +
                std::to_string(opt.threshold) + " --aa-depth " + std::to_string(opt.depth) +
                (no_shadows ? " --no-shadows" : "") + " --normals " +

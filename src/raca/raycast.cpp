@@ -167,8 +167,9 @@ private:
     }
 
     /// The value of the square at fine-grid offset (fx, fy) of side `side` fine steps, with
-    /// corner values c00 c10 c01 c11. Where the corners agree, their mean; else (paper §5) split it
-    /// into 4 and take the mean of 8 values: the 4 corners and the 4 sub-squares' values.
+    /// corner values c00 c10 c01 c11. Where the corners agree, their mean; else split it into 4
+    /// and take (paper §5, Adaptive) the mean of 8 values, the 4 corners and the 4 sub-squares'
+    /// values, or (Refine) the mean of the 4 sub-squares' values: each weighted by its area.
     glm::vec3 refine(int x, int y, unsigned n, unsigned fx, const glm::vec3& c00, const glm::vec3& c10,
                      const glm::vec3& c01, const glm::vec3& c11, int level, int& reached, Worker& wr,
                      unsigned fy = 0, unsigned side = 0) const {
@@ -186,6 +187,7 @@ private:
         const glm::vec3 s10 = refine(x, y, n, fx + h, top, c10, centre, right, level + 1, reached, wr, fy, h);
         const glm::vec3 s01 = refine(x, y, n, fx, left, centre, c01, bottom, level + 1, reached, wr, fy + h, h);
         const glm::vec3 s11 = refine(x, y, n, fx + h, centre, right, bottom, c11, level + 1, reached, wr, fy + h, h);
+        if (opt_.aa == Antialias::Refine) return (s00 + s10 + s01 + s11) * 0.25f;
         return (c00 + c10 + c01 + c11 + s00 + s10 + s01 + s11) * 0.125f;
     }
 

@@ -95,7 +95,7 @@ TEST_P(RacaCrop, WindowEqualsFullRender) {
     std::vector<int> full_depths;
     sr::raca::Counts counts;
     const sr::Image full = sr::raca::render(scene(), user(), kW, kH, o, &counts, &full_depths);
-    if (GetParam().aa == Antialias::Adaptive) {
+    if (GetParam().aa == Antialias::Adaptive || GetParam().aa == Antialias::Refine) {
         ASSERT_GT(counts.work[sr::raca::Count::PixelsSubdivided], 50u);  // the borders do subdivide
     }
     for (const PixelWindow& w : kWindows) {
@@ -120,7 +120,8 @@ INSTANTIATE_TEST_SUITE_P(Modes, RacaCrop,
                                            RacaCase{"corners", Antialias::Corners, 1},
                                            RacaCase{"adaptive", Antialias::Adaptive, 1},
                                            RacaCase{"adaptive3", Antialias::Adaptive, 3},
-                                           RacaCase{"grid", Antialias::Grid, 1}),
+                                           RacaCase{"grid", Antialias::Grid, 1},
+                                           RacaCase{"refine3", Antialias::Refine, 3}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // A window with no polygon in it renders as background and draws nothing.

@@ -1,10 +1,12 @@
 // raca's antialiasing (paper §5, docs/cli.md): none = pixel centre, corners = mean of the 4
-// corner rays, adaptive = subdivided where the corners differ by more than the threshold.
+// corner rays, adaptive = subdivided where the corners differ by more than the threshold,
+// refine = subdivided as adaptive, each sub-square weighted by its area.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <vector>
 
 #include "support/image_checks.h"
 #include "support/render.h"
@@ -18,7 +20,8 @@ using sr::raca::Antialias;
 
 /// The reference's adaptive value of the square with top-left fine-grid corner (x0, y0) and
 /// side `side` (image units), `levels` subdivisions left: the mean of its corners where they
-/// agree within `threshold`, else the mean of the 4 corners and the 4 quarters' values.
+/// agree within `threshold`, else the mean of the 4 corners and the 4 quarters' values (with
+/// `area`, --aa refine: the mean of the 4 quarters' values alone).
 /// `ok` turns false if a sample it needs lies on an edge; `deepest` gets the level reached.
 struct Adaptive {
     const Mesh& m;
@@ -27,6 +30,7 @@ struct Adaptive {
     double threshold;
     bool shadows;
     bool ok = true;
+    bool area = false;
 
     dvec3 sample(double x, double y) {
         ok = ok && stable(m, s, v, x, y, shadows, 1e-3);
@@ -52,6 +56,7 @@ struct Adaptive {
         const dvec3 s10 = value(x0 + h, y0, h, top, c10, mid, right, levels - 1, level + 1, deepest);
         const dvec3 s01 = value(x0, y0 + h, h, left, mid, c01, bottom, levels - 1, level + 1, deepest);
         const dvec3 s11 = value(x0 + h, y0 + h, h, mid, right, bottom, c11, levels - 1, level + 1, deepest);
+        if (area) return (s00 + s10 + s01 + s11) / 4.0;
         return (c00 + c10 + c01 + c11 + s00 + s10 + s01 + s11) / 8.0;
     }
     dvec3 pixel(int x, int y, int levels, int& deepest) {
@@ -111,19 +116,22 @@ TEST(RacaAntialias, NoneIsThePixelCentre) {
     EXPECT_GT(compare_centres(img, m, s, true, 1e-5).checked, w * h * 9 / 10);
 }
 
-TEST(RacaAntialias, AdaptiveMatchesTheReferenceSubdivisionAtDepthOneAndTwo) {
+TEST(RacaAntialias, AdaptiveAndRefineMatchTheReferenceSubdivisionAtDepthsOneToThree) {
     const Mesh m = aa_scene();
     const Params s = aa_view();
     const int w = 40, h = 30;
     const View v(s, w, h);
+    for (Antialias aa : {Antialias::Adaptive, Antialias::Refine})
     for (int depth : {1, 2, 3}) {
-        sr::raca::Options o = raca_opts(Antialias::Adaptive);
+        SCOPED_TRACE(aa == Antialias::Refine ? "refine" : "adaptive");
+        sr::raca::Options o = raca_opts(aa);
         o.depth = depth;
         o.threshold = 0.1;
         sr::raca::Counts c;
         std::vector<int> map;
         const sr::Image img = raca(m, s, w, h, o, &c, dvec3(0), 1, &map);
         Adaptive ref{m, s, v, 0.1, true};
+        ref.area = aa == Antialias::Refine;
         int n = 0, subdivided = 0, deepest_seen = 0;
         bool all_ok = true;
         for (int y = 0; y < h; ++y)
@@ -146,7 +154,7 @@ TEST(RacaAntialias, AdaptiveMatchesTheReferenceSubdivisionAtDepthOneAndTwo) {
         }
         EXPECT_GT(subdivided, 20);
         EXPECT_LT(subdivided, w * h / 3);  // only along edges
-        if (depth == 2) dump("raca_adaptive_2", img);
+        if (depth == 2) dump(aa == Antialias::Refine ? "raca_refine_2" : "raca_adaptive_2", img);
     }
 }
 
@@ -196,6 +204,142 @@ TEST(RacaAntialias, AdaptiveEdgePixelIsTheMeanOfEightValues) {
     const dvec3 by_hand = (2.0 * bg + 4.0 * C + 2.0 * q) / 8.0;
     EXPECT_LE(max_channel_diff(want, by_hand), 1e-12);
     EXPECT_LE(max_channel_diff(px(deep, 10, 5), by_hand), 1e-6);
+}
+
+/// An unlit scene where the image is a half-plane of colour C (to the right of the line
+/// through image point (x0, 0) with slope dx/dy = `slope`) over the background: each pixel's
+/// area average is known exactly.
+struct HalfPlane {
+    Params s;
+    Mesh m;
+    dvec3 C, bg;
+    double x0, slope;
+    int w, h;
+    HalfPlane(double x0_, double slope_, int w_, int h_) : x0(x0_), slope(slope_), w(w_), h(h_) {
+        s.eye = {0, 0, 5};
+        s.ambient = 0.8;  // I = Ia·C: no light terms
+        s.kd = 0;
+        s.ks = 0;
+        s.background = rgb(20, 40, 200);
+        const View v(s, w, h);
+        // The image plane maps onto z = 0 affinely (it is parallel to it), so a quad there
+        // through the images of four points of the image plane is that quad in the image.
+        auto on_plane = [&](dvec2 p) {
+            const dvec3 d = v.dir(p.x, p.y);
+            return s.eye + (-s.eye.z / d.z) * d;
+        };
+        const dvec2 o(x0, 0), along(slope, 1), across(1, -slope);
+        m.poly(rgb(255, 200, 0), {on_plane(o - 100.0 * along), on_plane(o + 100.0 * along),
+                                  on_plane(o + 100.0 * along + 100.0 * across), on_plane(o - 100.0 * along + 100.0 * across)});
+        C = s.ambient * m.polys[0].color.value;
+        bg = s.background.value;
+    }
+    /// The share of pixel (x, y) the half-plane covers: the unit square clipped by it (Sutherland–Hodgman), by the shoelace formula.
+    double coverage(int x, int y) const {
+        auto inside = [&](dvec2 p) { return (p.x - x0) - slope * p.y; };  // > 0: colour C
+        const dvec2 sq[4] = {{x, y}, {x + 1.0, y}, {x + 1.0, y + 1.0}, {x, y + 1.0}};
+        std::vector<dvec2> kept;
+        for (int i = 0; i < 4; ++i) {
+            const dvec2 a = sq[i], b = sq[(i + 1) % 4];
+            const double fa = inside(a), fb = inside(b);
+            if (fa > 0) kept.push_back(a);
+            if ((fa > 0) != (fb > 0)) kept.push_back(a + (fa / (fa - fb)) * (b - a));
+        }
+        double twice = 0;
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+            const dvec2 a = kept[i], b = kept[(i + 1) % kept.size()];
+            twice += a.x * b.y - a.y * b.x;
+        }
+        return std::abs(twice) / 2;
+    }
+    dvec3 area_value(int x, int y) const {
+        const double c = coverage(x, y);
+        return c * C + (1 - c) * bg;
+    }
+    double contrast() const { return max_channel_diff(C, bg); }
+    /// The largest channel error of an image against the area values, over every pixel.
+    double worst(const sr::Image& img) const {
+        double e = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) e = std::max(e, max_channel_diff(px(img, x, y), area_value(x, y)));
+        return e;
+    }
+};
+
+TEST(RacaAntialias, RefineEdgePixelIsTheMeanOfItsQuartersNotOfEightValues) {
+    // The vertical edge of AdaptiveEdgePixelIsTheMeanOfEightValues, at x = 10.3: pixel 10's
+    // corners are bg | C, its quarters' corners bg C bg C (left) and C (right). Depth 1:
+    // (2·(bg + C)/2 + 2·C) / 4 = (bg + 3·C) / 4, where the mean of 8 is (3·bg + 5·C) / 8.
+    // Depth 2: the left quarters split again into bg and (bg + C)/2, so they are (3·bg + C)/4
+    // and the pixel (2·(3·bg + C)/4 + 2·C) / 4 = (3·bg + 5·C) / 8. The area value is 0.3·bg + 0.7·C.
+    const HalfPlane e(10.3, 0, 24, 16);
+    sr::raca::Options o = raca_opts(Antialias::Refine, false);
+    for (int depth : {1, 2}) {
+        o.depth = depth;
+        sr::raca::Counts c;
+        const sr::Image img = raca(e.m, e.s, e.w, e.h, o, &c);
+        const dvec3 by_hand = depth == 1 ? (e.bg + 3.0 * e.C) / 4.0 : (3.0 * e.bg + 5.0 * e.C) / 8.0;
+        for (int y = 0; y < e.h; ++y) {
+            EXPECT_LE(max_channel_diff(px(img, 10, y), by_hand), 1e-6) << "depth " << depth << " row " << y;
+            EXPECT_LE(max_channel_diff(px(img, 9, y), e.bg), 1e-6);
+            EXPECT_LE(max_channel_diff(px(img, 11, y), e.C), 1e-6);
+        }
+        EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], std::uint64_t(e.h));
+    }
+}
+
+TEST(RacaAntialias, RefineConvergesToTheAreaAverageAndAdaptiveDoesNot) {
+    // A slanted edge (chosen so that no fine-grid point up to depth 6 lies within 1e-5 pixel
+    // of it). At depth d: a fine cell the edge crosses has corners on both sides of it (the
+    // cell is convex), so every square above it was split too; its value, the mean of its
+    // corners, is off its area share by at most half the contrast times its area 4^-d; a line
+    // crosses at most 2·2^d cells of a pixel's 2^d × 2^d grid, and cells it does not cross
+    // are exact. So every pixel is within 2^-d of the contrast of its area value: first order.
+    const HalfPlane e(6.3137, 0.5773, 24, 16);
+    const double contrast = e.contrast(), tol = 1e-6;  // tol: float pixels
+    sr::raca::Options o = raca_opts(Antialias::Refine, false);
+    double previous = contrast;
+    for (int depth = 1; depth <= 6; ++depth) {
+        o.depth = depth;
+        const double err = e.worst(raca(e.m, e.s, e.w, e.h, o));
+        EXPECT_LE(err, std::ldexp(contrast, -depth) + tol) << "depth " << depth;
+        EXPECT_LT(err, previous) << "depth " << depth;  // and it keeps falling
+        previous = err;
+    }
+    // The paper's mean of 8 keeps half of each split square's weight on its corners: as the
+    // depth grows it tends to a filter wider than the pixel, not to the area average.
+    o.aa = Antialias::Adaptive;
+    o.depth = 1;
+    const double adaptive1 = e.worst(raca(e.m, e.s, e.w, e.h, o));
+    o.depth = 6;
+    const double adaptive6 = e.worst(raca(e.m, e.s, e.w, e.h, o));
+    EXPECT_GT(adaptive6, 0.5 * adaptive1);
+    EXPECT_GT(adaptive6, 4 * std::ldexp(contrast, -6));
+}
+
+TEST(RacaAntialias, RefineWithNothingToSplitIsCornersBitForBit) {
+    // Threshold 1: no two channel values in [0, 1] differ by more, so no square is split at
+    // any depth, and every pixel is the mean of its 4 corners as --aa corners computes it.
+    const Mesh m = aa_scene();
+    const Params s = aa_view();
+    const int w = 40, h = 30;
+    sr::raca::Counts cc;
+    const sr::Image corners = raca(m, s, w, h, raca_opts(Antialias::Corners), &cc);
+    for (int depth : {1, 4, 8}) {
+        sr::raca::Options o = raca_opts(Antialias::Refine);
+        o.depth = depth;
+        o.threshold = 1;
+        sr::raca::Counts c;
+        const sr::Image img = raca(m, s, w, h, o, &c);
+        EXPECT_TRUE(identical(img, corners)) << "depth " << depth;
+        EXPECT_EQ(c.work[sr::raca::Count::PixelsSubdivided], 0u);
+        EXPECT_EQ(c.work[sr::raca::Count::PrimaryRays], cc.work[sr::raca::Count::PrimaryRays]);
+    }
+    // And at the default threshold the same scene is split along its edges (so the test above
+    // is not empty: the scene has edges to refine).
+    sr::raca::Counts c;
+    raca(m, s, w, h, raca_opts(Antialias::Refine), &c);
+    EXPECT_GT(c.work[sr::raca::Count::PixelsSubdivided], 20u);
 }
 
 TEST(RacaAntialias, UniformImageIsNeverSubdivided) {

@@ -17,9 +17,14 @@ namespace sr::raca {
 enum class Antialias {
     None,      ///< one ray through each pixel centre
     Corners,   ///< the mean of the pixel's 4 corner rays (paper §5)
-    Adaptive,  ///< corners, subdivided where they differ (paper §5)
-    Grid       ///< the mean of samples×samples rays at stratum centres: the dense reference
+    Adaptive,  ///< corners, subdivided where they differ (paper §5): the mean of 8 values
+    Grid,      ///< the mean of samples×samples rays at stratum centres: the dense reference
+    Refine     ///< subdivided as Adaptive, every sample weighted by its area: converges with depth
 };
+
+/// The subdivision levels of Antialias::Refine where none are asked for (raca --aa refine):
+/// an 8×8 fine grid along edges.
+inline constexpr int kRefineDepth = 3;
 
 struct Options {
     Antialias aa = Antialias::Adaptive;
