@@ -122,6 +122,17 @@ int main(int argc, char** argv) {
                                std::string("softgra ") + shading_names[s] + (n == 1 ? " aa none" : " aa 3x3"),
                                softgra(o), s == 0 ? 1 : 2});
         }
+    for (int s = 1; s < 3; ++s)
+        for (int n : {1, 3}) {
+            sr::softgra::Options o;
+            o.shading = static_cast<sr::softgra::Shading>(s);
+            o.supersample = n;
+            o.interpolation = sr::softgra::Interpolation::Perspective;
+            methods.push_back({std::string("softgra ") + shading_names[s] + " perspective",
+                               std::string("softgra ") + shading_names[s] + (n == 1 ? " aa none" : " aa 3x3") +
+                                   " perspective",
+                               softgra(o), 2});
+        }
     for (int n : {2, 4, 6, 8}) {
         sr::softgra::Options o;
         o.shading = sr::softgra::Shading::Phong;
