@@ -55,4 +55,18 @@ for aa in refine grid; do
   oiiotool "$tmp/raca-$aa.png" --cut 40x30+100+50 --resize:filter=box 160x120 -o "$tmp/zoom-$aa.png"
 done
 oiiotool "$tmp/zoom-adaptive.png" "$tmp/zoom-refine.png" "$tmp/zoom-grid.png" --mosaic 3x1 -o docs/images/raca-refine-zoom.png
-echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png, raca-refine-zoom.png"
+# --normals interpolated at the shadow terminator: a coarse sphere (sphere 1 8 16) on a floor,
+# lit from behind on the right, and Debian's Wuson mesh (where it is installed) lit low from
+# the front, enlarged 2x about its shoulder. The -before images were rendered the same way by
+# the build before shadow rays left from the lifted point (commit dd9d5dc), and are kept.
+"$bin/sphere" 1 8 16 '#D8D0C0' --name ball > "$tmp/ball.obj"
+cp "$g/terminator.obj" "$tmp/terminator.obj"
+"$bin/raca" "$tmp/terminator.obj" $g/terminator-user.txt -o docs/images/terminator-after.png --size 320 240 --quiet \
+  --normals interpolated
+wuson=/usr/share/assimp/models/PLY/Wuson.ply
+if [ -f "$wuson" ]; then
+  "$bin/raca" "$wuson" $g/wuson-user.txt -o "$tmp/wuson.png" --size 640 480 --quiet --normals interpolated
+  oiiotool "$tmp/wuson.png" --cut 200x150+260+140 --resize:filter=box 400x300 -o docs/images/wuson-after.png
+fi
+echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png, raca-refine-zoom.png, terminator-after.png" \
+  "$([ -f "$wuson" ] && echo ", wuson-after.png")"

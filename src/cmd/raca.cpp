@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
     sr::cli::add_choice<Normals>(app, "--normals", normals,
                                  {{"plane", Normals::Plane}, {"interpolated", Normals::Interpolated}},
                                  "Shading normal: plane (the paper's) or interpolated (vertex normals, mean value "
-                                 "coordinates)",
+                                 "coordinates; shadow rays then leave from the hit point lifted toward the smooth "
+                                 "surface, so no facet-shaped shadows near the terminator)",
                                  "plane")
         ->group(group);
     sr::cli::add_crease(app, common.crease, "--normals interpolated")->group(group);

@@ -55,7 +55,12 @@ public:
         const glm::dvec3 point = ray.origin + hit.t * ray.direction;
         // Two-sided lighting: the normal turned toward the eye.
         const double side = glm::dot(p.normal, ray.direction) < 0 ? 1.0 : -1.0;
-        const glm::dvec3 n = side * (opt_.smooth ? view_.smooth_normal(hit, point, wr.scratch) : p.normal);
+        // Where shadow rays leave from: the hit point, or with smooth normals the point
+        // lifted toward the smooth surface (Hanika's terminator fix, interpolate.h).
+        glm::dvec3 from = point;
+        const glm::dvec3 n =
+            side * (opt_.smooth ? view_.smooth_normal(hit, point, wr.scratch, opt_.shadows ? &from : nullptr, side)
+                                : p.normal);
         const glm::dvec3 v = glm::normalize(-ray.direction);
         // A convex scene cannot shadow the outside of itself: a point on its front side,
         // lit from in front of its polygon's plane, sees the light past every other plane
@@ -64,9 +69,9 @@ public:
             return illuminate(lighting_, point, n, v, p.color, NoShadows{}, c.shade);
         // Shadow rays start a little off the surface, on the lit side, by an amount that
         // grows with the point's magnitude (its rounding error) and the scene's size.
-        const double mag = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z)});
+        const double mag = std::max({std::abs(from.x), std::abs(from.y), std::abs(from.z)});
         const double offset = numerics::kShadowOffsetScene * scene_size_ + numerics::kShadowOffsetUlps * numerics::kEpsilon * mag;
-        const glm::dvec3 origin = point + offset * n;
+        const glm::dvec3 origin = from + offset * n;
         auto shadow = [&](std::size_t i, const glm::dvec3&) {
             const Light& light = lighting_.lights[i];
             if (side > 0 && !unoccludable_.empty() && unoccludable_[i * view_.groups() + p.group]) {

@@ -27,8 +27,9 @@ constexpr std::uint64_t kPlaceAgainLimit = 10'000'000;
 
 // The flattened scene.
 
-glm::dvec3 FlatView::smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch&) const {
-    return interpolated_normal(scene_, polygon(hit), point);
+glm::dvec3 FlatView::smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch&, glm::dvec3* shadow_point,
+                                   double side) const {
+    return interpolated_normal(scene_, polygon(hit), point, shadow_point, side);
 }
 
 bool FlatView::convex_scene(double tol) const {
@@ -152,7 +153,9 @@ glm::dvec3 PlacedView::vertex_normal(std::uint32_t placement, std::uint32_t loca
     return slot.normal;
 }
 
-glm::dvec3 PlacedView::smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch& s) const {
+glm::dvec3 PlacedView::smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch& s, glm::dvec3* shadow_point,
+                                     double side) const {
+    if (shadow_point) *shadow_point = point;
     glm::dvec3* pts;
     const std::uint32_t n = tracer_.place_corners(hit.placement, hit.local, s.corners, pts);
     glm::dvec3* copy = s.other.reserve(n);  // polygon_shape may scale the points it is given
@@ -167,7 +170,8 @@ glm::dvec3 PlacedView::smooth_normal(const Hit& hit, const glm::dvec3& point, Sc
         const glm::dvec3 vn = vertex_normal(hit.placement, hit.local, pl.mirrored ? e - 1 - i : b + i, shape.normal, s);
         s.corner_normals[i] = vn == glm::dvec3(0.0) ? shape.normal : vn;
     }
-    return interpolated_normal(pts, s.corner_normals.data(), n, shape.normal, shape.sphere.radius, point);
+    return interpolated_normal(pts, s.corner_normals.data(), n, shape.normal, shape.sphere.radius, point, shadow_point,
+                               side);
 }
 
 Box PlacedView::bounds() const {

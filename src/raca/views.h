@@ -39,7 +39,10 @@ public:
         const Polygon& p = polygon(hit);
         return {p.normal, p.color, p.node};
     }
-    glm::dvec3 smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch&) const;
+    /// The interpolated normal at `point` of the hit polygon; with `shadow_point`, also
+    /// where a shadow ray starts, seen from `side` (terminator_point, interpolate.h).
+    glm::dvec3 smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch&, glm::dvec3* shadow_point = nullptr,
+                             double side = 1) const;
 
     /// The box of every vertex.
     Box bounds() const { return box_of(scene_.positions); }
@@ -94,7 +97,9 @@ public:
         return tracer_.blocked(ray, 0.0, tmax, skip, c);
     }
     Surface surface(const Hit& hit, Scratch& s) const;
-    glm::dvec3 smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch& s) const;
+    /// As FlatView's.
+    glm::dvec3 smooth_normal(const Hit& hit, const glm::dvec3& point, Scratch& s, glm::dvec3* shadow_point = nullptr,
+                             double side = 1) const;
 
     /// The box of every placed vertex (for a scene too large to place again, of the copies' boxes).
     Box bounds() const;
