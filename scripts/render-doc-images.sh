@@ -68,5 +68,13 @@ if [ -f "$wuson" ]; then
   "$bin/raca" "$wuson" $g/wuson-user.txt -o "$tmp/wuson.png" --size 640 480 --quiet --normals interpolated
   oiiotool "$tmp/wuson.png" --cut 200x150+260+140 --resize:filter=box 400x300 -o docs/images/wuson-after.png
 fi
-echo "wrote docs/images/softgra-modes.png, raca-aa.png, raca-aa-zoom.png, raca-refine-zoom.png, terminator-after.png" \
-  "$([ -f "$wuson" ] && echo ", wuson-after.png")"
+# softgra --interpolation: one quad reaching far from the eye, Gouraud, interpolated on the
+# screen (the paper) and in space (perspective), beside raca's per-point lighting.
+for m in screen perspective; do
+  "$bin/softgra" $g/slanted-floor.obj $g/slanted-user.txt -o "$tmp/slanted-$m.png" --quiet --shading gouraud --interpolation "$m"
+done
+"$bin/raca" $g/slanted-floor.obj $g/slanted-user.txt -o "$tmp/slanted-raca.png" --quiet --no-shadows --aa grid
+oiiotool "$tmp/slanted-screen.png" "$tmp/slanted-perspective.png" "$tmp/slanted-raca.png" --mosaic 3x1 \
+  -o docs/images/interpolation.png
+echo "wrote docs/images/softgra-modes.png, crease-none.png, crease-40.png, raca-aa.png, raca-aa-zoom.png," \
+  "raca-refine-zoom.png, terminator-after.png, interpolation.png$([ -f "$wuson" ] && echo ", wuson-after.png")"
