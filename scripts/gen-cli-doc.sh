@@ -31,7 +31,7 @@ out=${2:-docs/cli.md}
 - `-` as an input file name reads standard input; inputs are read once, so pipes and
   FIFOs work like files.
 DOC
-  for p in softgra raca check donut cylinder sphere lathe import lint scene2pov compare-renderers; do
+  for p in softgra raca check donut cylinder sphere lathe import lint scene2pov scene2obj compare-renderers; do
     [ -x "$bin/$p" ] || continue
     echo
     echo "## $p"
