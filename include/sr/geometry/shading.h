@@ -25,6 +25,7 @@ enum class ShadeCount {
 };
 using ShadeCounts = Counters<ShadeCount>;
 inline constexpr ShadeCounts::Keys kShadeKeys = {"shade.evaluations", "shade.diffuse_terms", "shade.specular_terms"};
+static_assert(every_key_given(kShadeKeys), "a counter without a --stats key");
 
 /// Lights and material of a user file, ready for shading.
 struct Lighting {

@@ -50,6 +50,7 @@ enum class Count {
 };
 inline constexpr Counters<Count>::Keys kCountKeys = {"raca.rays.primary", "raca.rays.shadow", "raca.rays.shadow_blocked",
                                                      "raca.rays.shadow_unoccludable", "raca.pixels.subdivided"};
+static_assert(every_key_given(kCountKeys), "a counter without a --stats key");
 
 /// What a render did (for --stats and tests).
 struct Counts {

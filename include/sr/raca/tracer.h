@@ -28,6 +28,7 @@ enum class TraceCount {
 using TraceCounts = Counters<TraceCount>;
 inline constexpr TraceCounts::Keys kTraceKeys = {"raca.tests.object_sphere", "raca.tests.polygon_sphere", "raca.tests.box",
                                                  "raca.tests.instance", "raca.tests.polygon"};
+static_assert(every_key_given(kTraceKeys), "a counter without a --stats key");
 
 struct Hit {
     double t = 0;                ///< ray parameter: point = origin + t · direction

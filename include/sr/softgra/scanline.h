@@ -51,6 +51,7 @@ inline constexpr Counters<Count>::Keys kCountKeys = {
     "softgra.polygons.behind_eye", "softgra.polygons.outside_view", "softgra.polygons.clipped",
     "softgra.polygons.drawn", "softgra.sub_lines", "softgra.spans", "softgra.samples.depth_tested",
     "softgra.samples.shaded"};
+static_assert(every_key_given(kCountKeys), "a counter without a --stats key");
 
 /// What a render did (for --stats and tests).
 struct Counts {

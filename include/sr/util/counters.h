@@ -29,4 +29,13 @@ struct Counters {
     }
 };
 
+/// Whether every counter has a key: a table written shorter than its enum leaves the last
+/// ones null, which the static_assert beside each table refuses.
+template <std::size_t N>
+constexpr bool every_key_given(const std::array<const char*, N>& keys) {
+    for (const char* k : keys)
+        if (k == nullptr || *k == '\0') return false;
+    return true;
+}
+
 }  // namespace sr
