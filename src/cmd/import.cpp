@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 
 #include "mesh_writer.h"
@@ -84,11 +85,12 @@ int main(int argc, char** argv) {
             throw sr::InputError(sr::FileLoc{in.name, 1, 1}, "already an object file of the paper's format (it starts with '" +
                                                                  word + "'): it needs no import");
         MeshCollector collector;
-        const sr::MeshData mesh = sr::read_mesh(in, sr::Limits{}.max_file_bytes);
-        collector.mesh(name, mesh, sr::FileLoc{in.name, 1, 1});
+        sr::MeshData mesh = sr::read_mesh(in, sr::Limits{}.max_file_bytes);
+        const std::string bounds = sr::cli::describe_bounds(sr::box_of(mesh.positions));
+        collector.mesh(name, std::move(mesh), sr::FileLoc{in.name, 1, 1});
         collector.out.comments.push_back("imported from " + std::filesystem::path(path).filename().string() +
                                           " by import " SR_VERSION);
-        collector.out.comments.push_back("bounds: " + sr::cli::describe_bounds(sr::box_of(mesh.positions)));
+        collector.out.comments.push_back("bounds: " + bounds);
         std::ostringstream text;  // all or nothing
         sr::tools::write_object(text, collector.out);
         if (!output.empty()) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -104,10 +105,10 @@ void ObjectLibrary::add_polygon(const glm::vec3& color, const std::uint32_t* ver
     d.polygons.push_back(std::move(poly));
 }
 
-void ObjectLibrary::mesh(const std::string& name, const MeshData& m, const FileLoc& at) {
+void ObjectLibrary::mesh(const std::string& name, MeshData m, const FileLoc& at) {
     define(name, at);
     Definition& d = defs_.back();
-    d.positions = m.positions;
+    d.positions = std::move(m.positions);
     d.polygons.reserve(m.polygon_count());
     for (std::size_t k = 0; k < m.polygon_count(); ++k) {
         const std::uint32_t first = m.starts[k], count = m.starts[k + 1] - first;

@@ -40,7 +40,7 @@ bool looks_like_obj(std::string_view text) {
     return false;
 }
 
-void ObjectBuilder::mesh(const std::string& name, const MeshData& mesh, const FileLoc& at) {
+void ObjectBuilder::mesh(const std::string& name, MeshData mesh, const FileLoc& at) {
     define(name, at);
     std::vector<std::string> names(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {

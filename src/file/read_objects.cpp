@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
@@ -78,7 +79,7 @@ void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max
         }
         throw;
     }
-    builder.mesh(object_name_of(in.name), mesh, FileLoc{in.name, 1, 1});
+    builder.mesh(object_name_of(in.name), std::move(mesh), FileLoc{in.name, 1, 1});
 }
 
 ObjectLibrary read_objects(const std::string& path, const Limits& limits) {

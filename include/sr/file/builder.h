@@ -48,8 +48,8 @@ public:
     virtual void defend(const FileLoc& loc) = 0;
     /// A mesh (a file of another format) as one object called `name`, its vertices named
     /// V1, V2, ...: by default as define, vertex, polygon and defend calls (mesh_import.cpp);
-    /// a builder that stores by index may take it whole.
-    virtual void mesh(const std::string& name, const MeshData& mesh, const FileLoc& at);
+    /// a builder that stores by index may take it whole (by value: it may keep its arrays).
+    virtual void mesh(const std::string& name, MeshData mesh, const FileLoc& at);
 };
 
 }  // namespace sr

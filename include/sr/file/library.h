@@ -56,8 +56,9 @@ public:
     void call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& transforms,
               const FileLoc& loc) override;
     void defend(const FileLoc& loc) override;
-    /// A mesh taken whole: its vertices by index, no names stored or looked up.
-    void mesh(const std::string& name, const MeshData& mesh, const FileLoc& at) override;
+    /// A mesh taken whole: its vertices by index (its positions kept, not copied), no names
+    /// stored or looked up.
+    void mesh(const std::string& name, MeshData mesh, const FileLoc& at) override;
 
     const std::vector<Definition>& definitions() const { return defs_; }
     /// The object to render: `scene` if defined, else the last one defined. Requires one.
