@@ -11,14 +11,23 @@ namespace {
 
 constexpr double kBig = std::numeric_limits<double>::max();
 
-/// Builds top-down over the items' boxes (binned SAH, see node()).
+/// A node of the binary tree the build makes first: its left child follows it.
+struct BinaryNode {
+    glm::dvec3 lo, hi;
+    std::uint32_t first;  ///< leaf: first index in Bvh::order; inner: right child
+    std::uint16_t count;  ///< leaf: item count; inner: 0
+};
+
+/// Builds a binary tree top-down over the items' boxes (binned SAH, see node()).
 class Builder {
 public:
-    Builder(Bvh& out, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi) : out_(out), lo_(lo), hi_(hi) {}
+    Builder(std::vector<BinaryNode>& nodes, std::vector<std::uint32_t>& order, const std::vector<glm::dvec3>& lo,
+            const std::vector<glm::dvec3>& hi)
+        : nodes_(nodes), order_(order), lo_(lo), hi_(hi) {}
 
     std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
-        std::vector<BvhNode>& nodes = out_.nodes;
-        std::vector<std::uint32_t>& order = out_.order;
+        std::vector<BinaryNode>& nodes = nodes_;
+        std::vector<std::uint32_t>& order = order_;
         const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
         nodes.push_back({});
         glm::dvec3 blo(kBig), bhi(-kBig), clo(kBig), chi(-kBig);
@@ -120,19 +129,88 @@ public:
     }
 
 private:
-    Bvh& out_;
+    std::vector<BinaryNode>& nodes_;
+    std::vector<std::uint32_t>& order_;
     const std::vector<glm::dvec3>& lo_;
     const std::vector<glm::dvec3>& hi_;
 };
 
+/// Collapses the binary tree into nodes of up to four children: a node takes its binary
+/// node's two children and opens the largest inner one among them until it holds four.
+class Collapser {
+public:
+    Collapser(const std::vector<BinaryNode>& binary, std::vector<BvhNode>& out) : binary_(binary), out_(out) {}
+
+    std::uint32_t node(std::uint32_t b) {
+        std::uint32_t kids[4];
+        std::uint32_t n = 0;
+        if (binary_[b].count > 0) {
+            kids[n++] = b;  // a root that is a leaf
+        } else {
+            kids[n++] = b + 1;
+            kids[n++] = binary_[b].first;
+            while (n < 4) {
+                int open = -1;
+                double widest = -1;
+                for (std::uint32_t k = 0; k < n; ++k)
+                    if (binary_[kids[k]].count == 0 && area(kids[k]) > widest) {
+                        widest = area(kids[k]);
+                        open = static_cast<int>(k);
+                    }
+                if (open < 0) break;
+                const std::uint32_t c = kids[open];
+                for (std::uint32_t k = n; k > static_cast<std::uint32_t>(open) + 1; --k) kids[k] = kids[k - 1];
+                kids[open] = c + 1;
+                kids[open + 1] = binary_[c].first;
+                ++n;
+            }
+        }
+        const std::uint32_t index = static_cast<std::uint32_t>(out_.size());
+        out_.emplace_back();
+        BvhNode filled{};
+        filled.children = n;
+        for (std::uint32_t k = 0; k < 4; ++k)
+            for (int a = 0; a < 3; ++a) {
+                filled.lo[a][k] = k < n ? binary_[kids[k]].lo[a] : std::numeric_limits<double>::infinity();
+                filled.hi[a][k] = k < n ? binary_[kids[k]].hi[a] : -std::numeric_limits<double>::infinity();
+            }
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const BinaryNode& c = binary_[kids[k]];
+            filled.count[k] = c.count;
+            filled.first[k] = c.count > 0 ? c.first : node(kids[k]);
+        }
+        out_[index] = filled;
+        return index;
+    }
+
+private:
+    double area(std::uint32_t b) const {
+        const glm::dvec3 e = binary_[b].hi - binary_[b].lo;
+        return e.x * e.y + e.y * e.z + e.z * e.x;
+    }
+
+    const std::vector<BinaryNode>& binary_;
+    std::vector<BvhNode>& out_;
+};
+
 }  // namespace
+
+Lanes4 native_lanes() {
+    static const Lanes4 lanes = __builtin_cpu_supports("avx2") ? Lanes4::Avx2 : Lanes4::Sse2;
+    return lanes;
+}
 
 Bvh build_bvh(std::vector<std::uint32_t> items, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi) {
     Bvh out;
     out.order = std::move(items);
     if (out.order.empty()) return out;
-    out.nodes.reserve(out.order.size());
-    Builder(out, lo, hi).node(0, static_cast<std::uint32_t>(out.order.size()), 0);
+    std::vector<BinaryNode> binary;
+    binary.reserve(out.order.size());
+    Builder(binary, out.order, lo, hi).node(0, static_cast<std::uint32_t>(out.order.size()), 0);
+    out.lo = binary[0].lo;
+    out.hi = binary[0].hi;
+    out.nodes.reserve(binary.size() / 2 + 1);
+    Collapser(binary, out.nodes).node(0);
     return out;
 }
 

@@ -87,7 +87,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
         const Placement& pl = placements[pi];
         const Bvh& bvh = objects_[pl.object];
         if (bvh.nodes.empty()) continue;
-        const Box local{bvh.nodes[0].lo, bvh.nodes[0].hi};
+        const Box local{bvh.lo, bvh.hi};
         Box world = place_box(pl.matrix, local);
         const double placing = linear_norm(pl.matrix) * box_norm(local) + translation_norm(pl.matrix);
         world.lo -= kUlps * placing;
