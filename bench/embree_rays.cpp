@@ -96,11 +96,13 @@ int main(int argc, char** argv) {
     if (accel_name == "instances") instances.emplace(in.scene);
     else flat.emplace(scene, accel_name == "bvh" ? sr::raca::Accel::Bvh : sr::raca::Accel::Spheres);
     const double our_build = bench::now_seconds() - t0;
-    auto nearest = [&](const sr::Ray& r, sr::raca::TraceCounts& c) {
-        return instances ? instances->nearest(r, 0.0, c) : flat->nearest(r, 0.0, c);
+    // Each worker's memory of the placed polygons it tested (the instance tracer's).
+    std::vector<sr::raca::PlacedPolygons> memory(static_cast<std::size_t>(threads));
+    auto nearest = [&](const sr::Ray& r, int wk, sr::raca::TraceCounts& c) {
+        return instances ? instances->nearest(r, 0.0, memory[wk], c) : flat->nearest(r, 0.0, c);
     };
-    auto blocked = [&](const sr::Ray& r, double tmax, std::int64_t skip, sr::raca::TraceCounts& c) {
-        return instances ? instances->blocked(r, 0.0, tmax, skip, c) : flat->blocked(r, 0.0, tmax, skip, c);
+    auto blocked = [&](const sr::Ray& r, double tmax, std::int64_t skip, int wk, sr::raca::TraceCounts& c) {
+        return instances ? instances->blocked(r, 0.0, tmax, skip, memory[wk], c) : flat->blocked(r, 0.0, tmax, skip, c);
     };
 
     const std::vector<bench::FanTriangle> tris = bench::fan_triangles(scene);
@@ -153,7 +155,7 @@ int main(int argc, char** argv) {
         sr::parallel_for(chunks, threads, [&](int c, int wk) {
             const std::size_t end = std::min(nprimary, static_cast<std::size_t>(c + 1) * kChunk);
             for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                ours[i] = nearest(rays[i], counts[wk]);
+                ours[i] = nearest(rays[i], wk, counts[wk]);
         });
     };
     auto embree_primary = [&] {
@@ -213,7 +215,7 @@ int main(int argc, char** argv) {
         sr::parallel_for(schunks, threads, [&](int c, int wk) {
             const std::size_t end = std::min(nshadow, static_cast<std::size_t>(c + 1) * kChunk);
             for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                our_blocked[i] = blocked(shadow[i].ray, 1.0 - 1e-9, shadow[i].skip, counts[wk]);
+                our_blocked[i] = blocked(shadow[i].ray, 1.0 - 1e-9, shadow[i].skip, wk, counts[wk]);
         });
     };
     // Embree cannot skip one primitive without a filter callback; it starts the segment a

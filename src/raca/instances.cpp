@@ -113,22 +113,55 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
     top_ = build_bvh(std::move(tops), lo, hi);
 }
 
-std::uint32_t InstanceTracer::place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
-                                            glm::dvec3*& corners) const {
+std::uint32_t InstanceTracer::place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const {
     const Placement& pl = scene_.placements()[placement];
     const StoredObject& o = scene_.objects()[pl.object];
     const std::uint32_t b = o.starts[local], e = o.starts[local + 1], n = e - b;
-    corners = buf.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i)
-        corners[i] = place_point(pl.matrix, o.positions[o.corners[pl.mirrored ? e - 1 - i : b + i]]);
+        out[i] = place_point(pl.matrix, o.positions[o.corners[pl.mirrored ? e - 1 - i : b + i]]);
     return n;
 }
 
+std::uint32_t InstanceTracer::place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
+                                            glm::dvec3*& corners) const {
+    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
+    corners = buf.reserve(o.starts[local + 1] - o.starts[local]);
+    return place_into(placement, local, corners);
+}
+
+const PlacedPolygons::Polygon& InstanceTracer::placed(std::uint32_t placement, std::uint32_t local, bool plane,
+                                                      PlacedPolygons& memory) const {
+    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
+    const std::uint32_t n = o.starts[local + 1] - o.starts[local];
+    const std::uint64_t key = (static_cast<std::uint64_t>(placement) << 32) | local;
+    const bool wide = n > std::size(memory.wide_.own);
+    PlacedPolygons::Polygon& p =
+        wide ? memory.wide_ : memory.slots_[(key * 0x9E3779B97F4A7C15ull) >> (64 - PlacedPolygons::kSlotBits)];
+    if (wide || p.key != key) {
+        glm::dvec3* corners = wide ? memory.wide_corners_.reserve(n) : p.own;
+        p.count = place_into(placement, local, corners);
+        p.corners = corners;
+        p.key = wide ? PlacedPolygons::kNone : key;
+        p.planed = false;
+    }
+    if (plane && !p.planed) {
+        // polygon_shape may scale the points it is given: it gets a copy.
+        CornerBuffer copy;
+        glm::dvec3* pts = copy.reserve(n);
+        std::copy(p.corners, p.corners + n, pts);
+        const PolygonShape shape = polygon_shape(pts, n, false);
+        p.normal = shape.normal;
+        p.offset = shape.offset;
+        p.planed = true;
+    }
+    return p;
+}
+
 template <class Visit>
-void InstanceTracer::walk(const Ray& ray, const double& tmax, Visit&& visit, TraceCounts& c) const {
+void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit,
+                          TraceCounts& c) const {
     const RaySpace rs(ray);
     const double origin_norm = numerics::max_abs(ray.origin);
-    CornerBuffer buf;
     std::uint64_t boxes = 0, entries = 0, tests = 0;
     walk_bvh(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) {
         const Instance& in = instances_[i];
@@ -139,12 +172,12 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, Visit&& visit, Tra
             // The exact test, on the corners placed as flatten places them: inside first
             // (it needs no plane), then the plane of those corners.
             ++tests;
-            glm::dvec3* pts;
-            const std::uint32_t n = place_corners(in.placement, k, buf, pts);
-            if (!passes_inside(rs, n, [&](std::uint32_t j) -> const glm::dvec3& { return pts[j]; })) return true;
-            const PolygonShape shape = polygon_shape(pts, n, false);
+            const PlacedPolygons::Polygon& p = placed(in.placement, k, false, memory);
+            if (!passes_inside(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }))
+                return true;
+            placed(in.placement, k, true, memory);
             double t;
-            if (shape.degenerate() || !meets_plane(rs, shape.normal, shape.offset, 0.0, t)) return true;
+            if (p.normal == glm::dvec3(0.0) || !meets_plane(rs, p.normal, p.offset, 0.0, t)) return true;
             go_on = visit(pl.first_polygon + k, in.placement, k, t);
             return go_on;
         };
@@ -164,10 +197,10 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, Visit&& visit, Tra
     c[TraceCount::PolygonTests] += tests;
 }
 
-Hit InstanceTracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
+Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory, TraceCounts& c) const {
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
-    walk(ray, tmax, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+    walk(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
         const std::int64_t i = static_cast<std::int64_t>(index);
         if (t > tmin && nearer_hit(t, i, best.t, best.polygon)) {
             best = {t, i, placement, local};
@@ -178,9 +211,10 @@ Hit InstanceTracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
     return best;
 }
 
-bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const {
+bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
+                             TraceCounts& c) const {
     bool found = false;
-    walk(ray, tmax, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
+    walk(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
         found = static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
         return !found;
     }, c);

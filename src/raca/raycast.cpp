@@ -49,7 +49,7 @@ public:
         Counts& c = wr.counts;
         ++c.work[Count::PrimaryRays];
         const Ray ray = cam_.ray(x, y);
-        const Hit hit = view_.nearest(ray, c.trace);
+        const Hit hit = view_.nearest(ray, wr.scratch, c.trace);
         if (hit.polygon < 0) return user_.background;
         const Surface p = view_.surface(hit, wr.scratch);
         const glm::dvec3 point = ray.origin + hit.t * ray.direction;
@@ -82,7 +82,7 @@ public:
             // The segment to the light, stopping just short of it (a light on a surface
             // is not shadowed by that surface).
             const Ray sray{origin, light.position - origin};
-            if (view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, c.trace)) {
+            if (view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, wr.scratch, c.trace)) {
                 ++c.work[Count::ShadowRaysBlocked];
                 return user_.shadow;
             }

@@ -131,9 +131,9 @@ PolygonShape PlacedView::placed_shape(std::size_t placement, std::uint32_t local
 }
 
 Surface PlacedView::surface(const Hit& hit, Scratch& s) const {
-    const PolygonShape shape = placed_shape(hit.placement, hit.local, s.corners, false);
+    const glm::dvec3 normal = tracer_.placed(hit.placement, hit.local, true, s.placed).normal;  // the hit's, made
     const StoredObject& o = scene_.objects()[scene_.placements()[hit.placement].object];
-    return {shape.normal, o.colors[hit.local], hit.placement};
+    return {normal, o.colors[hit.local], hit.placement};
 }
 
 glm::dvec3 PlacedView::vertex_normal(std::uint32_t placement, std::uint32_t local, std::uint32_t corner,

@@ -31,8 +31,8 @@ public:
     struct Scratch {};
     FlatView(const Scene& scene, Accel accel) : scene_(scene), tracer_(scene, accel) {}
 
-    Hit nearest(const Ray& ray, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
-    bool blocked(const Ray& ray, double tmax, std::int64_t skip, TraceCounts& c) const {
+    Hit nearest(const Ray& ray, Scratch&, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
+    bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch&, TraceCounts& c) const {
         return tracer_.blocked(ray, 0.0, tmax, skip, c);
     }
     Surface surface(const Hit& hit, Scratch&) const {
@@ -77,10 +77,11 @@ private:
 /// The placed scene, copies kept, traced by InstanceTracer.
 class PlacedView {
 public:
-    /// A worker's own: room for placed corners, and the vertex normals it made last (a ray
-    /// next to the last one mostly meets the same vertices), by copy and vertex — by copy and
-    /// corner with a crease angle.
+    /// A worker's own: the placed polygons it tested last, room for placed corners, and the
+    /// vertex normals it made last (a ray next to the last one mostly meets the same
+    /// vertices), by copy and vertex — by copy and corner with a crease angle.
     struct Scratch {
+        PlacedPolygons placed;
         CornerBuffer corners, other;
         struct CachedNormal {
             std::uint64_t key = ~std::uint64_t(0);
@@ -92,9 +93,9 @@ public:
     /// `crease`: the rule of the smooth normals (vertex_normals.h).
     explicit PlacedView(const PlacedScene& scene, const Crease& crease = {});
 
-    Hit nearest(const Ray& ray, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
-    bool blocked(const Ray& ray, double tmax, std::int64_t skip, TraceCounts& c) const {
-        return tracer_.blocked(ray, 0.0, tmax, skip, c);
+    Hit nearest(const Ray& ray, Scratch& s, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, s.placed, c); }
+    bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch& s, TraceCounts& c) const {
+        return tracer_.blocked(ray, 0.0, tmax, skip, s.placed, c);
     }
     Surface surface(const Hit& hit, Scratch& s) const;
     /// As FlatView's.

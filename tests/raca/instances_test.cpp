@@ -156,6 +156,7 @@ defend;
         return static_cast<double>(seed >> 11) * 0x1p-53;
     };
     sr::raca::TraceCounts c;
+    sr::raca::PlacedPolygons memory;
     int hits = 0, rays = 0;
     for (const sr::Polygon& p : flat.polygons)
         for (std::uint32_t k = 0; k < p.count; ++k) {
@@ -167,14 +168,14 @@ defend;
                 const glm::dvec3 from = target + 2.0 * glm::dvec3(next() - 0.5, next() - 0.5, next() - 0.5) +
                                         glm::dvec3(0, 0, 0.5) * p.normal;
                 const sr::Ray ray{from, target - from};
-                const sr::raca::Hit want = spheres.nearest(ray, 0.0, c), got = instances.nearest(ray, 0.0, c);
+                const sr::raca::Hit want = spheres.nearest(ray, 0.0, c), got = instances.nearest(ray, 0.0, memory, c);
                 ++rays;
                 hits += want.polygon >= 0;
                 ASSERT_EQ(want.polygon, got.polygon) << "ray " << rays;
                 if (want.polygon >= 0) {
                     ASSERT_EQ(want.t, got.t) << "ray " << rays;
                 }
-                const bool wb = spheres.blocked(ray, 0.0, 1.0 + 1e-9, -1, c), gb = instances.blocked(ray, 0.0, 1.0 + 1e-9, -1, c);
+                const bool wb = spheres.blocked(ray, 0.0, 1.0 + 1e-9, -1, c), gb = instances.blocked(ray, 0.0, 1.0 + 1e-9, -1, memory, c);
                 ASSERT_EQ(wb, gb) << "shadow ray " << rays;
             }
         }

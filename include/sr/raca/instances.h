@@ -35,6 +35,32 @@ private:
     std::vector<glm::dvec3> heap_;
 };
 
+/// A worker's memory of the placed polygons it tested last — a ray next to the last one
+/// mostly meets the same ones: their world corners, and their plane once made, by copy and
+/// polygon in a direct-mapped table. It holds what placing them again would give, so the
+/// hits are the same bits with it or without. A polygon of more than 8 corners is placed
+/// each time.
+class PlacedPolygons {
+public:
+    struct Polygon {
+        std::uint64_t key = kNone;
+        std::uint32_t count = 0;     ///< corners
+        bool planed = false;         ///< normal and offset made
+        glm::dvec3 normal{0.0};      ///< zero: no area
+        double offset = 0;
+        const glm::dvec3* corners = nullptr;  ///< in drawing order (own, or a wide polygon's)
+        glm::dvec3 own[8];
+    };
+
+private:
+    friend class InstanceTracer;
+    static constexpr std::uint64_t kNone = ~std::uint64_t(0);
+    static constexpr int kSlotBits = 9;
+    std::vector<Polygon> slots_ = std::vector<Polygon>(std::size_t(1) << kSlotBits);
+    Polygon wide_;
+    CornerBuffer wide_corners_;
+};
+
 class InstanceTracer {
 public:
     /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind).
@@ -43,14 +69,21 @@ public:
 
     /// As Tracer::nearest: the nearest hit with t in (tmin, ∞), ties to the lower index
     /// among all placed polygons (flatten's order).
-    Hit nearest(const Ray& ray, double tmin, TraceCounts& c) const;
+    /// `memory`: the calling worker's own.
+    Hit nearest(const Ray& ray, double tmin, PlacedPolygons& memory, TraceCounts& c) const;
     /// As Tracer::blocked: whether a placed polygon other than `skip` is hit in (tmin, tmax).
-    bool blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, TraceCounts& c) const;
+    bool blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
+                 TraceCounts& c) const;
 
     /// The world corners of polygon `local` of copy `placement`, in drawing order (reversed
-    /// for a mirrored copy), as flatten makes them; returns their number.
+    /// for a mirrored copy), as flatten makes them, into `corners` (room for them); returns
+    /// their number.
     std::uint32_t place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
                                 glm::dvec3*& corners) const;
+    /// The same corners through the worker's `memory`, and with `plane` the polygon's plane
+    /// as flatten makes it. Valid until the next call with the same `memory`.
+    const PlacedPolygons::Polygon& placed(std::uint32_t placement, std::uint32_t local, bool plane,
+                                          PlacedPolygons& memory) const;
 
     const PlacedScene& scene() const { return scene_; }
     /// The placed copies that hold polygons, with the box each was given.
@@ -63,8 +96,9 @@ private:
         std::uint32_t placement;
         bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
     };
+    std::uint32_t place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const;
     template <class Visit>
-    void walk(const Ray& ray, const double& tmax, Visit&& visit, TraceCounts& c) const;
+    void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
 
     const PlacedScene& scene_;
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
