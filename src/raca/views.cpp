@@ -233,7 +233,10 @@ Sphere PlacedView::own_sphere(std::size_t k) const {
 bool PlacedView::own_polygons_convex(std::size_t k, double tol) const {
     const Placement& pl = scene_.placements()[k];
     const StoredObject& o = scene_.objects()[pl.object];
-    const std::vector<std::uint32_t>& verts = adjacency_[pl.object].used;
+    // The vertices are placed once: the check may visit each for every plane.
+    std::vector<glm::dvec3> verts;
+    verts.reserve(adjacency_[pl.object].used.size());
+    for (std::uint32_t v : adjacency_[pl.object].used) verts.push_back(place_point(pl.matrix, o.positions[v]));
     CornerBuffer buf;
     return convex(
         o.polygon_count(), verts.size(),
@@ -244,8 +247,8 @@ bool PlacedView::own_polygons_convex(std::size_t k, double tol) const {
             }
         },
         [&](auto&& f) {
-            for (std::uint32_t v : verts)
-                if (!f(place_point(pl.matrix, o.positions[v]))) return;
+            for (const glm::dvec3& v : verts)
+                if (!f(v)) return;
         },
         tol, 1e7);
 }
