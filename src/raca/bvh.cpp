@@ -10,6 +10,7 @@ namespace sr::raca {
 namespace {
 
 constexpr double kBig = std::numeric_limits<double>::max();
+constexpr std::uint32_t kMaxBins = 16;
 
 /// A node of the binary tree the build makes first: its left child follows it.
 struct BinaryNode {
@@ -21,13 +22,15 @@ struct BinaryNode {
 /// Builds a binary tree top-down over the items' boxes (binned SAH, see node()).
 class Builder {
 public:
-    Builder(std::vector<BinaryNode>& nodes, std::vector<std::uint32_t>& order, const std::vector<glm::dvec3>& lo,
-            const std::vector<glm::dvec3>& hi)
-        : nodes_(nodes), order_(order), lo_(lo), hi_(hi) {}
+    Builder(BigArray<BinaryNode>& nodes, BigArray<std::uint32_t>& order, const BigArray<glm::dvec3>& lo,
+            const BigArray<glm::dvec3>& hi)
+        : nodes_(nodes), order_(order), lo_(lo), hi_(hi), centre_(lo.size()) {
+        for (std::uint32_t i : order) centre_[i] = lo[i] + hi[i];  // twice the centre: no rounding
+    }
 
     std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
-        std::vector<BinaryNode>& nodes = nodes_;
-        std::vector<std::uint32_t>& order = order_;
+        BigArray<BinaryNode>& nodes = nodes_;
+        std::uint32_t* order = order_.data();
         const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
         nodes.push_back({});
         glm::dvec3 blo(kBig), bhi(-kBig), clo(kBig), chi(-kBig);
@@ -35,9 +38,8 @@ public:
             const std::uint32_t i = order[k];
             blo = glm::min(blo, lo_[i]);
             bhi = glm::max(bhi, hi_[i]);
-            const glm::dvec3 c = lo_[i] + hi_[i];
-            clo = glm::min(clo, c);
-            chi = glm::max(chi, c);
+            clo = glm::min(clo, centre_[i]);
+            chi = glm::max(chi, centre_[i]);
         }
         nodes[index].lo = blo;
         nodes[index].hi = bhi;
@@ -49,47 +51,59 @@ public:
         };
         if (count <= 2) return make_leaf();
 
-        // Binned surface-area heuristic: 16 bins along each axis of the centres' box; the
-        // cheapest plane wins, or a leaf when splitting does not pay (leaves hold at most 8).
-        constexpr int kBins = 16;
+        // Binned surface-area heuristic: up to 16 bins along each axis of the centres' box, filled
+        // in one pass over the items; the cheapest plane wins, or a leaf when splitting does
+        // not pay (leaves hold at most 8).
+        // A node of fewer items than that has as many bins as items (a bin set up costs
+        // more than the item it holds).
+        const int bins_n = static_cast<int>(std::min<std::uint32_t>(kMaxBins, count));
         auto area = [](const glm::dvec3& lo, const glm::dvec3& hi) {
             const glm::dvec3 e = glm::max(hi - lo, glm::dvec3(0.0));
             return e.x * e.y + e.y * e.z + e.z * e.x;
         };
+        struct Bin {
+            glm::dvec3 lo, hi;
+            std::uint32_t n;
+        } bins[3][kMaxBins];
+        double scale[3];
+        for (int axis = 0; axis < 3; ++axis) {
+            const double extent = chi[axis] - clo[axis];
+            scale[axis] = extent > 0 ? bins_n / extent : 0.0;
+            for (int b = 0; b < bins_n; ++b) bins[axis][b] = {glm::dvec3(kBig), glm::dvec3(-kBig), 0};
+        }
+        auto bin_of = [&](std::uint32_t i, int axis) {
+            return std::min(bins_n - 1, static_cast<int>((centre_[i][axis] - clo[axis]) * scale[axis]));
+        };
+        for (std::uint32_t j = begin; j < end; ++j) {
+            const std::uint32_t i = order[j];
+            for (int axis = 0; axis < 3; ++axis) {
+                Bin& b = bins[axis][bin_of(i, axis)];
+                b.lo = glm::min(b.lo, lo_[i]);
+                b.hi = glm::max(b.hi, hi_[i]);
+                ++b.n;
+            }
+        }
         double best_cost = std::numeric_limits<double>::infinity();
         int best_axis = -1, best_split = 0;
         for (int axis = 0; axis < 3; ++axis) {
-            const double extent = chi[axis] - clo[axis];
-            if (!(extent > 0)) continue;
-            struct Bin {
-                glm::dvec3 lo{kBig}, hi{-kBig};
-                std::uint32_t n = 0;
-            } bins[kBins];
-            const double k = kBins / extent;
-            for (std::uint32_t j = begin; j < end; ++j) {
-                const std::uint32_t i = order[j];
-                const int b = std::min(kBins - 1, static_cast<int>((lo_[i][axis] + hi_[i][axis] - clo[axis]) * k));
-                bins[b].lo = glm::min(bins[b].lo, lo_[i]);
-                bins[b].hi = glm::max(bins[b].hi, hi_[i]);
-                ++bins[b].n;
-            }
-            double right_area[kBins];
-            std::uint32_t right_n[kBins];
+            if (!(scale[axis] > 0)) continue;
+            double right_area[kMaxBins];
+            std::uint32_t right_n[kMaxBins];
             glm::dvec3 rlo(kBig), rhi(-kBig);
             std::uint32_t rn = 0;
-            for (int b = kBins - 1; b > 0; --b) {
-                rlo = glm::min(rlo, bins[b].lo);
-                rhi = glm::max(rhi, bins[b].hi);
-                rn += bins[b].n;
+            for (int b = bins_n - 1; b > 0; --b) {
+                rlo = glm::min(rlo, bins[axis][b].lo);
+                rhi = glm::max(rhi, bins[axis][b].hi);
+                rn += bins[axis][b].n;
                 right_area[b] = rn ? area(rlo, rhi) : 0;
                 right_n[b] = rn;
             }
             glm::dvec3 llo(kBig), lhi(-kBig);
             std::uint32_t ln = 0;
-            for (int b = 0; b < kBins - 1; ++b) {
-                llo = glm::min(llo, bins[b].lo);
-                lhi = glm::max(lhi, bins[b].hi);
-                ln += bins[b].n;
+            for (int b = 0; b < bins_n - 1; ++b) {
+                llo = glm::min(llo, bins[axis][b].lo);
+                lhi = glm::max(lhi, bins[axis][b].hi);
+                ln += bins[axis][b].n;
                 if (ln == 0 || right_n[b + 1] == 0) continue;
                 const double cost = ln * area(llo, lhi) + right_n[b + 1] * right_area[b + 1];
                 if (cost < best_cost) {
@@ -107,19 +121,14 @@ public:
         std::uint32_t mid = begin + count / 2;
         const int axis = best_axis < 0 ? 0 : best_axis;
         if (best_axis >= 0 && depth < 48) {
-            const double k = kBins / (chi[axis] - clo[axis]);
-            auto left_side = [&](std::uint32_t i) {
-                return std::min(kBins - 1, static_cast<int>((lo_[i][axis] + hi_[i][axis] - clo[axis]) * k)) < best_split;
-            };
-            mid = static_cast<std::uint32_t>(std::stable_partition(order.data() + begin, order.data() + end, left_side) -
-                                             order.data());
+            mid = static_cast<std::uint32_t>(
+                std::partition(order + begin, order + end, [&](std::uint32_t i) { return bin_of(i, axis) < best_split; }) -
+                order);
         } else if (best_axis >= 0) {
-            std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                             [&](std::uint32_t a, std::uint32_t b) {
-                                 const double ca = lo_[a][axis] + hi_[a][axis];
-                                 const double cb = lo_[b][axis] + hi_[b][axis];
-                                 return ca != cb ? ca < cb : a < b;
-                             });
+            std::nth_element(order + begin, order + mid, order + end, [&](std::uint32_t a, std::uint32_t b) {
+                const double ca = centre_[a][axis], cb = centre_[b][axis];
+                return ca != cb ? ca < cb : a < b;
+            });
         }
         node(begin, mid, depth + 1);  // the left child follows its parent directly
         const std::uint32_t right = node(mid, end, depth + 1);
@@ -129,17 +138,18 @@ public:
     }
 
 private:
-    std::vector<BinaryNode>& nodes_;
-    std::vector<std::uint32_t>& order_;
-    const std::vector<glm::dvec3>& lo_;
-    const std::vector<glm::dvec3>& hi_;
+    BigArray<BinaryNode>& nodes_;
+    BigArray<std::uint32_t>& order_;
+    const BigArray<glm::dvec3>& lo_;
+    const BigArray<glm::dvec3>& hi_;
+    BigArray<glm::dvec3> centre_;  ///< lo + hi of each item (those not items unset)
 };
 
 /// Collapses the binary tree into nodes of up to four children: a node takes its binary
 /// node's two children and opens the largest inner one among them until it holds four.
 class Collapser {
 public:
-    Collapser(const std::vector<BinaryNode>& binary, std::vector<BvhNode>& out) : binary_(binary), out_(out) {}
+    Collapser(const BigArray<BinaryNode>& binary, BigArray<BvhNode>& out) : binary_(binary), out_(out) {}
 
     std::uint32_t node(std::uint32_t b) {
         std::uint32_t kids[4];
@@ -189,8 +199,8 @@ private:
         return e.x * e.y + e.y * e.z + e.z * e.x;
     }
 
-    const std::vector<BinaryNode>& binary_;
-    std::vector<BvhNode>& out_;
+    const BigArray<BinaryNode>& binary_;
+    BigArray<BvhNode>& out_;
 };
 
 }  // namespace
@@ -200,12 +210,12 @@ Lanes4 native_lanes() {
     return lanes;
 }
 
-Bvh build_bvh(std::vector<std::uint32_t> items, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi) {
+Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi) {
     Bvh out;
     out.order = std::move(items);
     if (out.order.empty()) return out;
-    std::vector<BinaryNode> binary;
-    binary.reserve(out.order.size());
+    BigArray<BinaryNode> binary;
+    binary.reserve(2 * out.order.size());  // a binary tree of n leaves has 2n - 1 nodes
     Builder(binary, out.order, lo, hi).node(0, static_cast<std::uint32_t>(out.order.size()), 0);
     out.lo = binary[0].lo;
     out.hi = binary[0].hi;

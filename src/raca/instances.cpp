@@ -57,13 +57,13 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
     // decided by the exact test, in world space.
     const std::vector<StoredObject>& objects = scene.objects();
     objects_.resize(objects.size());
-    std::vector<std::uint32_t> items;
-    std::vector<glm::dvec3> lo, hi;
+    BigArray<glm::dvec3> lo, hi;
     for (std::size_t oi = 0; oi < objects.size(); ++oi) {
         const StoredObject& o = objects[oi];
-        items.clear();
-        lo.assign(o.polygon_count(), glm::dvec3(0.0));
-        hi.assign(o.polygon_count(), glm::dvec3(0.0));
+        BigArray<std::uint32_t> items;
+        items.reserve(o.polygon_count());
+        lo.resize(o.polygon_count());  // read only for the items
+        hi.resize(o.polygon_count());
         for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
             if (o.starts[k + 1] - o.starts[k] < 3) continue;
             items.push_back(k);
@@ -73,14 +73,14 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
                 hi[k] = glm::max(hi[k], o.positions[o.corners[c]]);
             }
         }
-        objects_[oi] = build_bvh(items, lo, hi);
+        objects_[oi] = build_bvh(std::move(items), lo, hi);
     }
     // The copies, by their objects' boxes placed. Rounding moves a placed corner by at most
     // a few ulps of |matrix| · |corner|: the world box and the object-space ray allow for it
     // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
     constexpr double kUlps = numerics::kInstanceUlps * numerics::kEpsilon;
     const std::vector<Placement>& placements = scene.placements();
-    std::vector<std::uint32_t> tops;
+    BigArray<std::uint32_t> tops;
     lo.clear();
     hi.clear();
     for (std::uint32_t pi = 0; pi < placements.size(); ++pi) {

@@ -30,8 +30,8 @@ Tracer::Tracer(const Scene& scene, Accel accel) : scene_(scene), accel_(accel) {
     if (accel_ != Accel::Bvh) return;
     // The hierarchy over the polygons' boxes; a zero-area polygon is never hit.
     const std::size_t n = scene_.polygons.size();
-    std::vector<std::uint32_t> items;
-    std::vector<glm::dvec3> lo(n, glm::dvec3(0.0)), hi(n, glm::dvec3(0.0));
+    BigArray<std::uint32_t> items;
+    BigArray<glm::dvec3> lo(n), hi(n);  // read only for the items
     for (std::uint32_t i = 0; i < n; ++i) {
         const Polygon& p = scene_.polygons[i];
         if (p.degenerate()) continue;

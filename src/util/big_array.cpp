@@ -2,6 +2,8 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 
@@ -15,14 +17,16 @@ std::size_t mapped_size(std::size_t bytes) { return (bytes + kHugePage - 1) / kH
 
 }  // namespace
 
-void* big_allocate(std::size_t bytes) {
+void* big_allocate(std::size_t bytes, std::size_t align) {
 #if defined(__SANITIZE_ADDRESS__)
     const bool small = true;  // the sanitizer's own allocator checks every access
 #else
     const bool small = bytes < kBigBytes;
 #endif
     if (small) {
-        void* p = std::malloc(bytes == 0 ? 1 : bytes);
+        // aligned_alloc wants a size that is a multiple of the alignment.
+        const std::size_t a = std::max(align, alignof(std::max_align_t));
+        void* p = std::aligned_alloc(a, (std::max<std::size_t>(bytes, 1) + a - 1) / a * a);
         if (!p) throw std::bad_alloc();
         return p;
     }

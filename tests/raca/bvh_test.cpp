@@ -18,7 +18,7 @@ using sr::raca::Lanes4;
 using sr::raca::SlabRay;
 
 struct Boxes {
-    std::vector<dvec3> lo, hi;
+    sr::BigArray<dvec3> lo, hi;
 };
 
 /// n small boxes scattered in [-10, 10]^3; some flat (zero thickness along one axis).
@@ -37,9 +37,9 @@ Boxes random_boxes(int n, std::mt19937& rng) {
 
 /// The hierarchy over all of `b`.
 Bvh build(const Boxes& b) {
-    std::vector<std::uint32_t> items(b.lo.size());
+    sr::BigArray<std::uint32_t> items(b.lo.size());
     for (std::uint32_t i = 0; i < items.size(); ++i) items[i] = i;
-    return sr::raca::build_bvh(items, b.lo, b.hi);
+    return sr::raca::build_bvh(std::move(items), b.lo, b.hi);
 }
 
 /// Whether the ray o + t d, t in [0, tmax], meets box [lo, hi]: in long double, by slabs.

@@ -12,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "sr/util/big_array.h"
 #include "sr/util/numerics.h"
 
 namespace sr::raca {
@@ -24,14 +25,15 @@ struct alignas(32) BvhNode {
     std::uint32_t children;     ///< lanes in use, 1 to 4 (fewer than 2 only at a root)
 };
 
+/// Its arrays are BigArrays: at a million items they are tens of MiB, touched once.
 struct Bvh {
-    std::vector<BvhNode> nodes;        ///< nodes[0] is the root (none: empty)
-    std::vector<std::uint32_t> order;  ///< the items in leaf order
+    BigArray<BvhNode> nodes;        ///< nodes[0] is the root (none: empty)
+    BigArray<std::uint32_t> order;  ///< the items in leaf order
     glm::dvec3 lo{0.0}, hi{0.0};       ///< the box of every item (when not empty)
 };
 
 /// The hierarchy over `items`, item i bounded by [lo[i], hi[i]].
-Bvh build_bvh(std::vector<std::uint32_t> items, const std::vector<glm::dvec3>& lo, const std::vector<glm::dvec3>& hi);
+Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi);
 
 /// A ray as the box tests see it: its origin, the inverses of its direction's components
 /// (zero where a component is zero: that slab is tested by position), and which of them

@@ -14,8 +14,9 @@
 namespace sr {
 
 namespace detail {
-/// Memory for `bytes`: huge-page-backed (where the system allows) from kBigBytes up.
-void* big_allocate(std::size_t bytes);
+/// Memory for `bytes` aligned to `align` (a power of two up to 2 MiB): huge-page-backed
+/// (where the system allows) from kBigBytes up.
+void* big_allocate(std::size_t bytes, std::size_t align);
 void big_free(void* p, std::size_t bytes) noexcept;
 constexpr std::size_t kBigBytes = std::size_t{1} << 21;
 }  // namespace detail
@@ -28,7 +29,7 @@ struct BigAllocator {
     BigAllocator(const BigAllocator<U>&) noexcept {}
     T* allocate(std::size_t n) {
         if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
-        return static_cast<T*>(detail::big_allocate(n * sizeof(T)));
+        return static_cast<T*>(detail::big_allocate(n * sizeof(T), alignof(T)));
     }
     void deallocate(T* p, std::size_t n) noexcept { detail::big_free(p, n * sizeof(T)); }
     /// Default-initializes (a trivial T is left unset) where std::allocator would zero.
