@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
         opt.threads = job.threads;
         opt.window = job.window;
         opt.progress = job.progress;
+        opt.timing = job.options.stats || !job.options.stats_json.empty();
         const bool map = !aa_map.empty() && subdivides();
         sr::raca::Counts counts;
         std::vector<int> depths;

@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#if defined(__x86_64__)
+#include <x86intrin.h>
+#endif
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -20,6 +24,20 @@
 namespace sr::raca {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A cheap clock for timing single samples: the time-stamp counter (a few ns to read), or
+/// elsewhere the steady clock in nanoseconds; converted to seconds over the whole render.
+std::uint64_t ticks() {
+#if defined(__x86_64__)
+    return __rdtsc();
+#else
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
+#endif
+}
 
 template <class View>
 struct alignas(64) Worker {  // a cache line of its own: no false sharing of the counters
@@ -46,10 +64,23 @@ public:
 
     /// The colour seen along the ray through image point (x, y).
     glm::vec3 sample(double x, double y, Worker& wr) const {
+        if (!opt_.timing) return shade(x, y, wr, nullptr);
+        SampleTimes& t = wr.counts.times;
+        const std::uint64_t t0 = ticks();
+        const glm::vec3 v = shade(x, y, wr, &t);
+        t.sample += ticks() - t0;
+        return v;
+    }
+
+    /// The colour seen along the ray through image point (x, y); with `times`, the time its
+    /// traces take added there.
+    glm::vec3 shade(double x, double y, Worker& wr, SampleTimes* times) const {
         Counts& c = wr.counts;
         ++c.work[Count::PrimaryRays];
         const Ray ray = cam_.ray(x, y);
+        const std::uint64_t t0 = times ? ticks() : 0;
         const Hit hit = view_.nearest(ray, wr.scratch, c.trace);
+        if (times) times->primary += ticks() - t0;
         if (hit.polygon < 0) return user_.background;
         const Surface p = view_.surface(hit, wr.scratch);
         const glm::dvec3 point = ray.origin + hit.t * ray.direction;
@@ -82,7 +113,10 @@ public:
             // The segment to the light, stopping just short of it (a light on a surface
             // is not shadowed by that surface).
             const Ray sray{origin, light.position - origin};
-            if (view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, wr.scratch, c.trace)) {
+            const std::uint64_t t1 = times ? ticks() : 0;
+            const bool blocked = view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, wr.scratch, c.trace);
+            if (times) times->shadow += ticks() - t1;
+            if (blocked) {
                 ++c.work[Count::ShadowRaysBlocked];
                 return user_.shadow;
             }
@@ -93,6 +127,8 @@ public:
     }
 
     Image run(Counts* out, std::vector<int>* depth_map) {
+        const Clock::time_point start = Clock::now();
+        const std::uint64_t start_ticks = ticks();
         const int threads = opt_.threads;
         std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, threads)));
         // Window-relative indices i, j; image-plane positions x0 + i, y0 + j of the full image.
@@ -145,6 +181,10 @@ public:
         if (out) {
             *out = {};
             for (const Worker& wr : workers) *out += wr.counts;
+            const double seconds = since(start);
+            out->sampling_thread_seconds = seconds * threads;
+            const std::uint64_t elapsed = ticks() - start_ticks;
+            if (opt_.timing && elapsed > 0) out->seconds_per_tick = seconds / static_cast<double>(elapsed);
             out->shadow_rays_skipped = out->shade[ShadeCount::Evaluations] * lighting_.lights.size() - out->work[Count::ShadowRays];
             if (!opt_.shadows) out->shadow_rays_skipped = 0;
             out->convex_scene = convex_;
@@ -268,6 +308,17 @@ void report(const Counts& c, std::uint64_t polygons, Stats& s) {
     const std::uint64_t brute = rays * polygons, tests = c.trace[TraceCount::PolygonTests];
     s.set("raca.tests.polygon_saved", brute > tests ? brute - tests : 0);
     c.shade.report(kShadeKeys, s);
+    // The split of the sampling's thread time: tracing primary rays, tracing shadow rays,
+    // shading (the rest of a sample), and the rest of the loops (antialiasing's bookkeeping,
+    // the corner grid, waiting for the last row).
+    if (c.seconds_per_tick > 0) {
+        const double k = c.seconds_per_tick, samples = static_cast<double>(c.times.sample) * k;
+        s.set_seconds("raca.time.trace_primary", static_cast<double>(c.times.primary) * k);
+        s.set_seconds("raca.time.trace_shadow", static_cast<double>(c.times.shadow) * k);
+        s.set_seconds("raca.time.shade",
+                      static_cast<double>(c.times.sample - c.times.primary - c.times.shadow) * k);
+        s.set_seconds("raca.time.outside_samples", std::max(0.0, c.sampling_thread_seconds - samples));
+    }
 }
 
 }  // namespace sr::raca

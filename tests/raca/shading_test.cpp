@@ -174,10 +174,27 @@ TEST(RacaStats, CommandLineStatsReportShadowRays) {
     ASSERT_EQ(off.status, 0) << off.err;
     EXPECT_NE(off.out.find("raca.rays.shadow: 0\n"), std::string::npos) << off.out;
     const srtest::RunResult on =
-        srtest::run_program("raca", obj + " " + user + " -o " + dir.file("b.png") + " --aa none --stats --quiet");
+        srtest::run_program("raca", obj + " " + user + " -o " + dir.file("b.png") + " --aa none --stats --quiet --threads 1");
     ASSERT_EQ(on.status, 0) << on.err;
     EXPECT_NE(on.out.find("raca.rays.primary: 768\n"), std::string::npos) << on.out;
     EXPECT_EQ(on.out.find("raca.rays.shadow: 0\n"), std::string::npos) << on.out;
+    // The split of the sampling's time: every part there, none negative, and together no
+    // more than the render's thread time (one thread here, a little for the clock reads).
+    auto seconds = [&](const std::string& key) {
+        const std::size_t at = on.out.find(key + ": ");
+        EXPECT_NE(at, std::string::npos) << key << "\n" << on.out;
+        return at == std::string::npos ? -1.0 : std::stod(on.out.substr(at + key.size() + 2));
+    };
+    const double primary = seconds("raca.time.trace_primary"), shadow = seconds("raca.time.trace_shadow");
+    const double shade = seconds("raca.time.shade"), rest = seconds("raca.time.outside_samples");
+    EXPECT_GT(primary, 0);
+    EXPECT_GT(shadow, 0);
+    EXPECT_GE(shade, 0);
+    EXPECT_GE(rest, 0);
+    EXPECT_LE(primary + shadow + shade + rest, seconds("time.render") * 1.05 + 1e-3);
+    sr::raca::Counts untimed;  // the library times only when asked
+    raca(m, s, 32, 24, raca_opts(Antialias::None), &untimed);
+    EXPECT_EQ(untimed.seconds_per_tick, 0.0);
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ struct Options {
     PixelWindow window;      ///< render only these pixels of the full image (empty: all)
     int threads = 1;
     bool progress = false;
+    bool timing = false;     ///< time the samples and their traces (--stats' split; costs a few per cent)
 };
 
 /// Work counters of the caster (per thread, then summed).
@@ -52,6 +53,19 @@ inline constexpr Counters<Count>::Keys kCountKeys = {"raca.rays.primary", "raca.
                                                      "raca.rays.shadow_unoccludable", "raca.pixels.subdivided"};
 static_assert(every_key_given(kCountKeys), "a counter without a --stats key");
 
+/// Where the sampling's time goes (with Options::timing), in ticks of a cheap counter
+/// (the processor's time-stamp counter where there is one): the samples' whole evaluation,
+/// their primary rays' traces and their shadow rays' traces.
+struct SampleTimes {
+    std::uint64_t sample = 0, primary = 0, shadow = 0;
+    SampleTimes& operator+=(const SampleTimes& o) {
+        sample += o.sample;
+        primary += o.primary;
+        shadow += o.shadow;
+        return *this;
+    }
+};
+
 /// What a render did (for --stats and tests).
 struct Counts {
     Counters<Count> work;
@@ -64,11 +78,15 @@ struct Counts {
     std::uint64_t degenerate_polygons = 0;  ///< zero-area polygons of the placed scene (never hit)
     double flatten_seconds = 0;             ///< making the world-space copy of a placed scene (--accel spheres)
     double build_seconds = 0;               ///< building the placed scene's hierarchies (--accel bvh)
+    SampleTimes times;                      ///< with Options::timing, summed over the workers
+    double seconds_per_tick = 0;            ///< of `times` (0: not timed)
+    double sampling_thread_seconds = 0;     ///< the sampling loops' wall time × threads
 
     Counts& operator+=(const Counts& o) {  // the per-thread counters; the rest is set once
         work += o.work;
         trace += o.trace;
         shade += o.shade;
+        times += o.times;
         return *this;
     }
 };
