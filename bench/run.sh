@@ -221,6 +221,19 @@ if [ "$report_only" = 0 ]; then
     done
   done
 
+  # --- the same scenes written out: every polygon in one object, no copies to share ------
+  # (scene2obj's mesh, as the f3d comparison reads it); POV-Ray's scene is the same either
+  # way, so raca's times are set against POV-Ray's adaptive-AA runs above.
+  for s in 100k 1m; do
+    case " $sizes " in *" $s "*) ;; *) continue ;; esac
+    d=$work/scenes/$s
+    [ -f "$d/mesh.obj" ] || "$bin/scene2obj" "$d/scene.obj" "$d/user.txt" -o "$d/mesh.obj"
+    say "$s: raca on the scene written out, $runs runs"
+    for ((r = 1; r <= runs; ++r)); do
+      timed "$work/data/$s/raca_flat.aa_sh" "$d" "$bin/raca" mesh.obj user.txt -o raca-flat.png --threads "$threads" --quiet --stats ${raca_opts[aa_sh]}
+    done
+  done
+
   # --- 1 thread against 2: each renderer's phases ----------------------------------------
   for s in 100k 1m; do
     case " $sizes " in *" $s "*) ;; *) continue ;; esac
@@ -300,6 +313,37 @@ fi
     echo "| $s | $n | $pf | $(printf %.3f "$(stat_median "$out" time.render)") | $(printf %.3f "$(stat_median "$out" time.write)") | $(povray_time "$data/pov.aa_sh.err" Parse) | $(povray_time "$data/pov.aa_sh.err" Bounding) | $(povray_time "$data/pov.aa_sh.err" Trace) |"
   done
 } > "$res/phases.md"
+
+# raca's render phase split (--stats: thread seconds of tracing and shading the samples; the
+# rest is the corner grid and antialiasing's bookkeeping), and raca on the written-out scenes.
+split_row() {  # split_row LABEL STATS-FILE
+  local f=$2
+  awk -v l="$1" -v a="$(stat_median "$f" raca.time.trace_primary)" -v b="$(stat_median "$f" raca.time.trace_shadow)" \
+      -v c="$(stat_median "$f" raca.time.shade)" -v d="$(stat_median "$f" raca.time.outside_samples)" \
+      -v r="$(stat_median "$f" time.render)" -v bu="$(stat_median "$f" raca.time.build)" 'BEGIN {
+    t = a + b + c + d; printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f %% |\n", l, r, bu, a, b, c, d, (t > 0 ? 100 * (c + d) / t : 0) }'
+}
+{
+  echo "| scene | render s (wall) | of which build s | trace primary s | trace shadow s | shade s | outside samples s | not tracing |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|"
+  for s in $sizes; do
+    data=$work/data/$s
+    [ -f "$data/raca.aa_sh.out" ] && split_row "$s" "$data/raca.aa_sh.out"
+    [ -f "$data/raca_flat.aa_sh.out" ] && split_row "$s written out" "$data/raca_flat.aa_sh.out"
+  done
+} > "$res/split.md"
+{
+  echo "| scene | polygons | raca s (written out) | parse + place s | render s | raca MiB | POV-Ray s | POV / raca | POV-Ray MiB |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+  for s in 100k 1m; do
+    data=$work/data/$s
+    [ -f "$data/raca_flat.aa_sh" ] || continue
+    out=$data/raca_flat.aa_sh.out
+    rt=$(median "$data/raca_flat.aa_sh" 1); pt=$(median "$data/pov.aa_sh" 1)
+    pf=$(awk -v a="$(stat_median "$out" time.parse)" -v b="$(stat_median "$out" time.place)" 'BEGIN { printf "%.3f", a + b }')
+    echo "| $s | $(polygons_of "$out") | $(secs "$rt") | $pf | $(printf %.3f "$(stat_median "$out" time.render)") | $(mib "$(median "$data/raca_flat.aa_sh" 2)") | $(secs "$pt") | $(ratio "$pt" "$rt") | $(mib "$(median "$data/pov.aa_sh" 2)") |"
+  done
+} > "$res/written_out.md"
 
 {
   echo "| scene | mode | RMSE (0..1) | RMSE (8-bit levels) | max difference | pixels that differ |"
@@ -406,6 +450,16 @@ fi
     sp=$(ratio "$(median "$data/pov.aa_sh" 1)" "$(median "$data/raca.aa_sh" 1)")
     want=4; [ "$s" = 1m ] && want=8
     awk -v s="$s" -v v="$sp" -v w="$want" 'BEGIN { printf "| raca adaptive AA + shadows, whole process, POV-Ray +AM2 time / raca time | %s | %.2f× | ≥ %d× | %s |\n", s, v, w, (v >= w ? "met" : sprintf("short by %.1f×", w / v)) }'
+    if [ -f "$data/raca_flat.aa_sh" ]; then
+      sp=$(ratio "$(median "$data/pov.aa_sh" 1)" "$(median "$data/raca_flat.aa_sh" 1)")
+      awk -v s="$s" -v v="$sp" -v w="$want" 'BEGIN { printf "| the same, the scene written out (one object) | %s | %.2f× | ≥ %d× | %s |\n", s, v, w, (v >= w ? "met" : sprintf("short by %.1f×", w / v)) }'
+    fi
+    if [ "$s" = 100k ] && grep -q '^raca.time.trace_primary: ' "$data/raca.aa_sh.out"; then
+      awk -v a="$(stat_median "$data/raca.aa_sh.out" raca.time.trace_primary)" -v b="$(stat_median "$data/raca.aa_sh.out" raca.time.trace_shadow)" \
+          -v c="$(stat_median "$data/raca.aa_sh.out" raca.time.shade)" -v d="$(stat_median "$data/raca.aa_sh.out" raca.time.outside_samples)" 'BEGIN {
+        t = a + b + c + d; v = t > 0 ? 100 * (c + d) / t : 0
+        printf "| work not tracing, share of raca'"'"'s render phase (thread time) | 100k | %.0f %% | ≤ 30 %% | %s |\n", v, (v <= 30 ? "met" : sprintf("short by %.1f×", v / 30)) }'
+    fi
     if [ -f "$data/embree.txt" ]; then
       for k in primary shadow; do
         v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/embree.txt")
@@ -429,6 +483,10 @@ fi
     done
     m=$(median "$data/raca.aa_sh" 2)
     awk -v m="$m" 'BEGIN { printf "| peak memory, raca (instanced bench scene) | 1m | %.0f MiB | ≤ 108 MiB (a quarter of the flattened 433) | %s |\n", m / 1024, (m / 1024 <= 108 ? "met" : sprintf("short by %.1f×", m / 1024 / 108)) }'
+    if [ -f "$data/raca_flat.aa_sh" ]; then
+      m=$(median "$data/raca_flat.aa_sh" 2)
+      awk -v m="$m" -v p="$pr" 'BEGIN { printf "| peak memory, raca, the scene written out | 1m | %.0f MiB | < POV-Ray %.0f MiB | %s |\n", m / 1024, p / 1024, (m < p ? "met" : sprintf("short by %.2f×", m / p)) }'
+    fi
   fi
   g=$work/data/giga/raca
   if [ -f "$g" ]; then
