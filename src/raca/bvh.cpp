@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <glm/common.hpp>
+
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
@@ -19,20 +23,36 @@ struct BinaryNode {
     std::uint16_t count;  ///< leaf: item count; inner: 0
 };
 
-/// Builds a binary tree top-down over the items' boxes (binned SAH, see node()).
+/// Builds a binary tree top-down over the items' boxes (binned SAH, see split()). Several
+/// builders may work at once on disjoint ranges of one `order`, each into its own nodes.
 class Builder {
 public:
+    /// What split() decides for a range: its box, and where it is split (`end`: a leaf).
+    struct Split {
+        glm::dvec3 lo, hi;
+        std::uint32_t mid;
+    };
+
     Builder(BigArray<BinaryNode>& nodes, BigArray<std::uint32_t>& order, const BigArray<glm::dvec3>& lo,
-            const BigArray<glm::dvec3>& hi)
-        : nodes_(nodes), order_(order), lo_(lo), hi_(hi), centre_(lo.size()) {
-        for (std::uint32_t i : order) centre_[i] = lo[i] + hi[i];  // twice the centre: no rounding
+            const BigArray<glm::dvec3>& hi, const BigArray<glm::dvec3>& centre)
+        : nodes_(nodes), order_(order), lo_(lo), hi_(hi), centre_(centre) {}
+
+    /// The subtree over order[begin, end) into the nodes, in preorder; returns its root.
+    std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
+        const Split s = split(begin, end, depth);
+        const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
+        nodes_.push_back({s.lo, s.hi, begin, static_cast<std::uint16_t>(end - begin)});
+        if (s.mid == end) return index;  // a leaf
+        node(begin, s.mid, depth + 1);   // the left child follows its parent directly
+        const std::uint32_t right = node(s.mid, end, depth + 1);
+        nodes_[index].first = right;
+        nodes_[index].count = 0;
+        return index;
     }
 
-    std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
-        BigArray<BinaryNode>& nodes = nodes_;
+    /// The box of order[begin, end) and where to split it, the range partitioned there.
+    Split split(std::uint32_t begin, std::uint32_t end, int depth) {
         std::uint32_t* order = order_.data();
-        const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
-        nodes.push_back({});
         glm::dvec3 blo(kBig), bhi(-kBig), clo(kBig), chi(-kBig);
         for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t i = order[k];
@@ -41,15 +61,9 @@ public:
             clo = glm::min(clo, centre_[i]);
             chi = glm::max(chi, centre_[i]);
         }
-        nodes[index].lo = blo;
-        nodes[index].hi = bhi;
         const std::uint32_t count = end - begin;
-        auto make_leaf = [&] {
-            nodes[index].first = begin;
-            nodes[index].count = static_cast<std::uint16_t>(count);
-            return index;
-        };
-        if (count <= 2) return make_leaf();
+        const Split leaf{blo, bhi, end};
+        if (count <= 2) return leaf;
 
         // Binned surface-area heuristic: up to 16 bins along each axis of the centres' box, filled
         // in one pass over the items; the cheapest plane wins, or a leaf when splitting does
@@ -117,7 +131,7 @@ public:
         // depth 48 (or when the centres coincide) split at the middle instead, which keeps
         // the depth, and so the traversal stack, bounded.
         const double leaf_cost = count * area(blo, bhi);
-        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(blo, bhi) >= leaf_cost)) return make_leaf();
+        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(blo, bhi) >= leaf_cost)) return leaf;
         std::uint32_t mid = begin + count / 2;
         const int axis = best_axis < 0 ? 0 : best_axis;
         if (best_axis >= 0 && depth < 48) {
@@ -130,11 +144,7 @@ public:
                 return ca != cb ? ca < cb : a < b;
             });
         }
-        node(begin, mid, depth + 1);  // the left child follows its parent directly
-        const std::uint32_t right = node(mid, end, depth + 1);
-        nodes[index].first = right;
-        nodes[index].count = 0;
-        return index;
+        return {blo, bhi, mid};
     }
 
 private:
@@ -142,36 +152,115 @@ private:
     BigArray<std::uint32_t>& order_;
     const BigArray<glm::dvec3>& lo_;
     const BigArray<glm::dvec3>& hi_;
-    BigArray<glm::dvec3> centre_;  ///< lo + hi of each item (those not items unset)
+    const BigArray<glm::dvec3>& centre_;  ///< lo + hi of each item
+};
+
+/// The binary tree as built: the top few levels, split first on one thread (piece 0), and
+/// below them the subtrees each built into a piece of its own, at once (pieces 1...). A
+/// node is named by its piece and index; a subtree's children are found as one builder
+/// lays them out, the top's in `top_children`.
+struct Forest {
+    using Ref = std::uint64_t;  ///< piece << 32 | index
+    std::vector<BigArray<BinaryNode>> pieces;
+    std::vector<std::pair<Ref, Ref>> top_children;  ///< per node of piece 0 (inner ones)
+
+    static Ref ref(std::uint64_t piece, std::uint32_t index) { return piece << 32 | index; }
+    const BinaryNode& at(Ref r) const { return pieces[r >> 32][static_cast<std::uint32_t>(r)]; }
+    Ref left(Ref r) const { return r >> 32 == 0 ? top_children[static_cast<std::uint32_t>(r)].first : r + 1; }
+    Ref right(Ref r) const {
+        return r >> 32 == 0 ? top_children[static_cast<std::uint32_t>(r)].second : ref(r >> 32, at(r).first);
+    }
+};
+
+/// Builds the forest on `threads`. The splits depend on the ranges alone, so the tree is the
+/// same, node for node, at any thread count.
+class ParallelBuild {
+public:
+    ParallelBuild(BigArray<std::uint32_t>& order, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
+                  int threads)
+        : order_(order), lo_(lo), hi_(hi), centre_(lo.size()), threads_(threads) {
+        for (std::uint32_t i : order) centre_[i] = lo[i] + hi[i];  // twice the centre: no rounding
+    }
+
+    /// Returns the root.
+    Forest::Ref run(Forest& f) {
+        // Subtrees enough for each thread to take four, none under kGrain items.
+        int levels = 0;
+        while (threads_ > 1 && (1 << levels) < 4 * threads_) ++levels;
+        f.pieces.emplace_back();
+        BigArray<BinaryNode> unused;
+        Builder splitter(unused, order_, lo_, hi_, centre_);
+        const Forest::Ref root = plan(f, splitter, 0, static_cast<std::uint32_t>(order_.size()), 0, levels);
+        parallel_for(static_cast<int>(tasks_.size()), threads_, [&](int t, int) {
+            const Task& k = tasks_[t];
+            BigArray<BinaryNode>& nodes = f.pieces[k.piece];
+            nodes.reserve(2 * (k.end - k.begin));  // a binary tree of n leaves has 2n - 1 nodes
+            Builder(nodes, order_, lo_, hi_, centre_).node(k.begin, k.end, k.depth);
+        });
+        return root;
+    }
+
+private:
+    static constexpr std::uint32_t kGrain = 1u << 14;
+    struct Task {
+        std::uint32_t begin, end;
+        int depth;
+        std::size_t piece;
+    };
+
+    Forest::Ref plan(Forest& f, Builder& b, std::uint32_t begin, std::uint32_t end, int depth, int levels) {
+        if (depth >= levels || end - begin < kGrain) {
+            tasks_.push_back({begin, end, depth, f.pieces.size()});
+            f.pieces.emplace_back();
+            return Forest::ref(f.pieces.size() - 1, 0);
+        }
+        const Builder::Split s = b.split(begin, end, depth);
+        const std::uint32_t index = static_cast<std::uint32_t>(f.pieces[0].size());
+        f.pieces[0].push_back({s.lo, s.hi, begin, static_cast<std::uint16_t>(s.mid == end ? end - begin : 0)});
+        f.top_children.emplace_back();
+        if (s.mid == end) return index;  // a leaf (of at most 8)
+        const Forest::Ref left = plan(f, b, begin, s.mid, depth + 1, levels);
+        const Forest::Ref right = plan(f, b, s.mid, end, depth + 1, levels);
+        f.top_children[index] = {left, right};
+        return index;
+    }
+
+    BigArray<std::uint32_t>& order_;
+    const BigArray<glm::dvec3>& lo_;
+    const BigArray<glm::dvec3>& hi_;
+    BigArray<glm::dvec3> centre_;
+    int threads_;
+    std::vector<Task> tasks_;
 };
 
 /// Collapses the binary tree into nodes of up to four children: a node takes its binary
 /// node's two children and opens the largest inner one among them until it holds four.
 class Collapser {
 public:
-    Collapser(const BigArray<BinaryNode>& binary, BigArray<BvhNode>& out) : binary_(binary), out_(out) {}
+    using Ref = Forest::Ref;
+    Collapser(const Forest& forest, BigArray<BvhNode>& out) : f_(forest), out_(out) {}
 
-    std::uint32_t node(std::uint32_t b) {
-        std::uint32_t kids[4];
+    std::uint32_t node(Ref b) {
+        Ref kids[4];
         std::uint32_t n = 0;
-        if (binary_[b].count > 0) {
+        if (f_.at(b).count > 0) {
             kids[n++] = b;  // a root that is a leaf
         } else {
-            kids[n++] = b + 1;
-            kids[n++] = binary_[b].first;
+            kids[n++] = f_.left(b);
+            kids[n++] = f_.right(b);
             while (n < 4) {
                 int open = -1;
                 double widest = -1;
                 for (std::uint32_t k = 0; k < n; ++k)
-                    if (binary_[kids[k]].count == 0 && area(kids[k]) > widest) {
+                    if (f_.at(kids[k]).count == 0 && area(kids[k]) > widest) {
                         widest = area(kids[k]);
                         open = static_cast<int>(k);
                     }
                 if (open < 0) break;
-                const std::uint32_t c = kids[open];
+                const Ref c = kids[open];
                 for (std::uint32_t k = n; k > static_cast<std::uint32_t>(open) + 1; --k) kids[k] = kids[k - 1];
-                kids[open] = c + 1;
-                kids[open + 1] = binary_[c].first;
+                kids[open] = f_.left(c);
+                kids[open + 1] = f_.right(c);
                 ++n;
             }
         }
@@ -181,11 +270,11 @@ public:
         filled.children = n;
         for (std::uint32_t k = 0; k < 4; ++k)
             for (int a = 0; a < 3; ++a) {
-                filled.lo[a][k] = k < n ? binary_[kids[k]].lo[a] : std::numeric_limits<double>::infinity();
-                filled.hi[a][k] = k < n ? binary_[kids[k]].hi[a] : -std::numeric_limits<double>::infinity();
+                filled.lo[a][k] = k < n ? f_.at(kids[k]).lo[a] : std::numeric_limits<double>::infinity();
+                filled.hi[a][k] = k < n ? f_.at(kids[k]).hi[a] : -std::numeric_limits<double>::infinity();
             }
         for (std::uint32_t k = 0; k < n; ++k) {
-            const BinaryNode& c = binary_[kids[k]];
+            const BinaryNode& c = f_.at(kids[k]);
             filled.count[k] = c.count;
             filled.first[k] = c.count > 0 ? c.first : node(kids[k]);
         }
@@ -194,12 +283,12 @@ public:
     }
 
 private:
-    double area(std::uint32_t b) const {
-        const glm::dvec3 e = binary_[b].hi - binary_[b].lo;
+    double area(Ref b) const {
+        const glm::dvec3 e = f_.at(b).hi - f_.at(b).lo;
         return e.x * e.y + e.y * e.z + e.z * e.x;
     }
 
-    const BigArray<BinaryNode>& binary_;
+    const Forest& f_;
     BigArray<BvhNode>& out_;
 };
 
@@ -210,17 +299,19 @@ Lanes4 native_lanes() {
     return lanes;
 }
 
-Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi) {
+Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
+              int threads) {
     Bvh out;
     out.order = std::move(items);
     if (out.order.empty()) return out;
-    BigArray<BinaryNode> binary;
-    binary.reserve(2 * out.order.size());  // a binary tree of n leaves has 2n - 1 nodes
-    Builder(binary, out.order, lo, hi).node(0, static_cast<std::uint32_t>(out.order.size()), 0);
-    out.lo = binary[0].lo;
-    out.hi = binary[0].hi;
-    out.nodes.reserve(binary.size() / 2 + 1);
-    Collapser(binary, out.nodes).node(0);
+    Forest forest;
+    const Forest::Ref root = ParallelBuild(out.order, lo, hi, threads).run(forest);
+    out.lo = forest.at(root).lo;
+    out.hi = forest.at(root).hi;
+    std::size_t binary = 0;
+    for (const BigArray<BinaryNode>& p : forest.pieces) binary += p.size();
+    out.nodes.reserve(binary / 2 + 1);
+    Collapser(forest, out.nodes).node(root);
     return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "sr/raca/exact_test.h"
 #include "sr/util/numerics.h"
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
@@ -51,19 +52,17 @@ bool affine_inverse(const glm::dmat4& m, glm::dmat4& out) {
 
 }  // namespace
 
-InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
+InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(scene) {
     // One hierarchy per stored object, over its own polygons' boxes in its own coordinates.
     // A polygon of fewer than 3 corners has no area anywhere; whether a placed one has is
     // decided by the exact test, in world space.
     const std::vector<StoredObject>& objects = scene.objects();
     objects_.resize(objects.size());
-    BigArray<glm::dvec3> lo, hi;
-    for (std::size_t oi = 0; oi < objects.size(); ++oi) {
+    auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
         BigArray<std::uint32_t> items;
         items.reserve(o.polygon_count());
-        lo.resize(o.polygon_count());  // read only for the items
-        hi.resize(o.polygon_count());
+        BigArray<glm::dvec3> lo(o.polygon_count()), hi(o.polygon_count());  // read only for the items
         for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
             if (o.starts[k + 1] - o.starts[k] < 3) continue;
             items.push_back(k);
@@ -73,8 +72,18 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
                 hi[k] = glm::max(hi[k], o.positions[o.corners[c]]);
             }
         }
-        objects_[oi] = build_bvh(std::move(items), lo, hi);
+        objects_[oi] = build_bvh(std::move(items), lo, hi, build_threads);
+    };
+    // A large object is built on every thread, one after another; the others at once, one
+    // object a thread.
+    constexpr std::uint32_t kLarge = 1u << 16;
+    std::vector<std::uint32_t> small;
+    for (std::uint32_t oi = 0; oi < objects.size(); ++oi) {
+        if (objects[oi].polygon_count() >= kLarge) build(oi, threads);
+        else small.push_back(oi);
     }
+    parallel_for(static_cast<int>(small.size()), threads, [&](int k, int) { build(small[k], 1); });
+    BigArray<glm::dvec3> lo, hi;
     // The copies, by their objects' boxes placed. Rounding moves a placed corner by at most
     // a few ulps of |matrix| · |corner|: the world box and the object-space ray allow for it
     // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
@@ -110,7 +119,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene) : scene_(scene) {
         lo.push_back(world.lo);
         hi.push_back(world.hi);
     }
-    top_ = build_bvh(std::move(tops), lo, hi);
+    top_ = build_bvh(std::move(tops), lo, hi, threads);
 }
 
 std::uint32_t InstanceTracer::place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const {

@@ -263,7 +263,7 @@ void check_options(int width, int height, const Options& opt) {
 Image render(const Scene& scene, const UserSettings& user, int width, int height, const Options& opt,
              Counts* counts, std::vector<int>* depth_map) {
     check_options(width, height, opt);
-    const FlatView view(scene, opt.accel);
+    const FlatView view(scene, opt.accel, opt.threads);
     Caster<FlatView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);
     if (counts) counts->degenerate_polygons = scene.degenerate_polygons;
@@ -283,7 +283,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
         return img;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const PlacedView view(scene, Crease(user.crease));
+    const PlacedView view(scene, Crease(user.crease), opt.threads);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Caster<PlacedView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);

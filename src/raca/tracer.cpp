@@ -26,7 +26,7 @@ bool hits_sphere(const Ray& r, const Sphere& s, double tmin, double tmax) {
 
 }  // namespace
 
-Tracer::Tracer(const Scene& scene, Accel accel) : scene_(scene), accel_(accel) {
+Tracer::Tracer(const Scene& scene, Accel accel, int threads) : scene_(scene), accel_(accel) {
     if (accel_ != Accel::Bvh) return;
     // The hierarchy over the polygons' boxes; a zero-area polygon is never hit.
     const std::size_t n = scene_.polygons.size();
@@ -42,7 +42,7 @@ Tracer::Tracer(const Scene& scene, Accel accel) : scene_(scene), accel_(accel) {
             hi[i] = glm::max(hi[i], scene_.corner_position(p, k));
         }
     }
-    bvh_ = build_bvh(std::move(items), lo, hi);
+    bvh_ = build_bvh(std::move(items), lo, hi, threads);
 }
 
 bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const {

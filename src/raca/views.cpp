@@ -95,7 +95,8 @@ bool FlatView::own_polygons_convex(std::size_t k, double tol) const {
 
 // The placed scene.
 
-PlacedView::PlacedView(const PlacedScene& scene, const Crease& crease) : scene_(scene), tracer_(scene), crease_(crease) {
+PlacedView::PlacedView(const PlacedScene& scene, const Crease& crease, int threads)
+    : scene_(scene), tracer_(scene, threads), crease_(crease) {
     const std::vector<StoredObject>& objects = scene.objects();
     adjacency_.resize(objects.size());
     for (std::size_t oi = 0; oi < objects.size(); ++oi) {

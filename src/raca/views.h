@@ -29,7 +29,7 @@ struct Surface {
 class FlatView {
 public:
     struct Scratch {};
-    FlatView(const Scene& scene, Accel accel) : scene_(scene), tracer_(scene, accel) {}
+    FlatView(const Scene& scene, Accel accel, int threads = 1) : scene_(scene), tracer_(scene, accel, threads) {}
 
     Hit nearest(const Ray& ray, Scratch&, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
     bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch&, TraceCounts& c) const {
@@ -91,7 +91,8 @@ public:
         std::vector<glm::dvec3> corner_normals;
     };
     /// `crease`: the rule of the smooth normals (vertex_normals.h).
-    explicit PlacedView(const PlacedScene& scene, const Crease& crease = {});
+    /// Builds the tracer's hierarchies on `threads`.
+    explicit PlacedView(const PlacedScene& scene, const Crease& crease = {}, int threads = 1);
 
     Hit nearest(const Ray& ray, Scratch& s, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, s.placed, c); }
     bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch& s, TraceCounts& c) const {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -163,6 +164,35 @@ TEST(RacaBvh, PaddingWidensEveryBox) {
             }
         }
     }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
+    // Enough boxes for the top levels to be split first and the subtrees built at once.
+    std::mt19937 rng(3);
+    const Boxes b = random_boxes(70000, rng);
+    auto build_on = [&](int threads) {
+        sr::BigArray<std::uint32_t> items(b.lo.size());
+        for (std::uint32_t i = 0; i < items.size(); ++i) items[i] = i;
+        return sr::raca::build_bvh(std::move(items), b.lo, b.hi, threads);
+    };
+    const Bvh one = build_on(1);
+    for (int threads : {2, 3, 8}) {
+        const Bvh many = build_on(threads);
+        ASSERT_EQ(one.nodes.size(), many.nodes.size()) << threads;
+        ASSERT_TRUE(std::equal(one.order.begin(), one.order.end(), many.order.begin())) << threads;
+        for (std::size_t k = 0; k < one.nodes.size(); ++k) {
+            const sr::raca::BvhNode &x = one.nodes[k], &y = many.nodes[k];
+            const bool same = std::memcmp(x.lo, y.lo, sizeof x.lo) == 0 && std::memcmp(x.hi, y.hi, sizeof x.hi) == 0 &&
+                              std::memcmp(x.first, y.first, sizeof x.first) == 0 &&
+                              std::memcmp(x.count, y.count, sizeof x.count) == 0 && x.children == y.children;
+            ASSERT_TRUE(same) << threads << " threads, node " << k;
+        }
+    }
+    EXPECT_GT(one.nodes.size(), 70000u / 16);  // a tree, not a few big leaves
 }
 
 }  // namespace

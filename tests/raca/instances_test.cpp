@@ -92,6 +92,8 @@ TEST(RacaTracers, KeepTheirSceneSoATemporaryCannotBeGiven) {
     static_assert(!std::is_constructible_v<sr::raca::Tracer, sr::Scene&&, sr::raca::Accel>);
     static_assert(std::is_constructible_v<sr::raca::InstanceTracer, const sr::PlacedScene&>);
     static_assert(!std::is_constructible_v<sr::raca::InstanceTracer, sr::PlacedScene&&>);
+    static_assert(!std::is_constructible_v<sr::raca::Tracer, sr::Scene&&, sr::raca::Accel, int>);
+    static_assert(!std::is_constructible_v<sr::raca::InstanceTracer, sr::PlacedScene&&, int>);
     SUCCEED();
 }
 

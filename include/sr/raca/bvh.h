@@ -32,8 +32,10 @@ struct Bvh {
     glm::dvec3 lo{0.0}, hi{0.0};       ///< the box of every item (when not empty)
 };
 
-/// The hierarchy over `items`, item i bounded by [lo[i], hi[i]].
-Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi);
+/// The hierarchy over `items`, item i bounded by [lo[i], hi[i]], built on `threads` (the
+/// same hierarchy at any count).
+Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
+              int threads = 1);
 
 /// A ray as the box tests see it: its origin, the inverses of its direction's components
 /// (zero where a component is zero: that slab is tested by position), and which of them

@@ -63,9 +63,10 @@ private:
 
 class InstanceTracer {
 public:
-    /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind).
-    explicit InstanceTracer(const PlacedScene& scene);
-    explicit InstanceTracer(const PlacedScene&&) = delete;
+    /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind);
+    /// builds its hierarchies on `threads`.
+    explicit InstanceTracer(const PlacedScene& scene, int threads = 1);
+    explicit InstanceTracer(const PlacedScene&&, int = 1) = delete;
 
     /// As Tracer::nearest: the nearest hit with t in (tmin, ∞), ties to the lower index
     /// among all placed polygons (flatten's order).

@@ -42,8 +42,9 @@ struct RaySpace;
 class Tracer {
 public:
     /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind).
-    Tracer(const Scene& scene, Accel accel);
-    Tracer(const Scene&&, Accel) = delete;
+    /// Builds its hierarchy (Accel::Bvh) on `threads`.
+    Tracer(const Scene& scene, Accel accel, int threads = 1);
+    Tracer(const Scene&&, Accel, int = 1) = delete;
 
     /// The nearest hit with t in (tmin, ∞). Ties within numerics::kTie go to the lower
     /// polygon index, the same rule softgra's depth test uses.
