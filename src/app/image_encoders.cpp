@@ -87,6 +87,11 @@ bool encode_png(int width, int height, int channels, RowSource rows, void* conte
         return false;
     }
     png_set_write_fn(png, &output, write_bytes, flush_bytes);
+    // One filter (each row against the row above) and fast deflate: libpng's default tries
+    // all five filters on every row and deflates at level 6, several times the time for a
+    // file a fifth smaller (a rendered 1024x768 image: about 0.1 s against 0.02 s).
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_level(png, 2);
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                  channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
