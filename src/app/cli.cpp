@@ -153,14 +153,16 @@ std::optional<int> frame(const CLI::App& app, const RenderOptions& opt, RenderJo
 }
 
 /// What the scene holds, and (when statistics are asked for) its extent: the box of its
-/// placed vertices and the sphere about the box's centre through its corners.
+/// placed vertices (past 10^8 of them, the box of its copies' boxes: placing 10^9 vertices
+/// would take longer than the render) and the sphere about the box's centre through its
+/// corners.
 void scene_stats(const PlacedScene& scene, bool extent, Stats& stats) {
     stats.set("polygons", scene.placed_polygons());
     stats.set("objects", static_cast<std::uint64_t>(scene.placements().size()));
     stats.set("objects.stored", static_cast<std::uint64_t>(scene.objects().size()));
     stats.set("polygons.stored", scene.stored_polygons());
     if (!extent) return;
-    const Box b = scene.bounds();
+    const Box b = scene.enclosing_box(100'000'000);
     if (b.empty()) return;
     auto text = [](const glm::dvec3& v) {
         char buf[96];

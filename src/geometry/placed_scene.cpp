@@ -197,6 +197,18 @@ Box PlacedScene::bounds() const {
     return b;
 }
 
+Box PlacedScene::enclosing_box(std::uint64_t exact_up_to) const {
+    if (placed_vertices_ <= exact_up_to) return bounds();
+    Box b = box_of({});
+    for (std::size_t k = 0; k < placements_.size(); ++k) {
+        if (objects_[placements_[k].object].positions.empty()) continue;
+        const Box w = world_box(k);
+        b.lo = glm::min(b.lo, w.lo);
+        b.hi = glm::max(b.hi, w.hi);
+    }
+    return b;
+}
+
 std::uint32_t PlacedScene::placement_of(std::uint64_t polygon) const {
     // The last placement whose first polygon is at or before `polygon` and that has polygons.
     auto it = std::upper_bound(placements_.begin(), placements_.end(), polygon,

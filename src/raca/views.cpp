@@ -175,17 +175,7 @@ glm::dvec3 PlacedView::smooth_normal(const Hit& hit, const glm::dvec3& point, Sc
                                side);
 }
 
-Box PlacedView::bounds() const {
-    if (scene_.placed_vertices() <= kPlaceAgainLimit) return scene_.bounds();
-    Box b{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
-    for (std::size_t k = 0; k < scene_.placements().size(); ++k) {
-        if (scene_.objects()[scene_.placements()[k].object].positions.empty()) continue;
-        const Box w = scene_.world_box(k);
-        b.lo = glm::min(b.lo, w.lo);
-        b.hi = glm::max(b.hi, w.hi);
-    }
-    return b;
-}
+Box PlacedView::bounds() const { return scene_.enclosing_box(kPlaceAgainLimit); }
 
 bool PlacedView::convex_scene(double tol) const {
     // As for the flattened scene, on the placed corners; a scene too large to place twice

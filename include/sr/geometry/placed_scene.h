@@ -73,6 +73,10 @@ public:
     /// The box of every placed vertex, each copy's vertices placed as flatten places them
     /// (time in proportion to the placed vertices: for --stats and lint --bounds).
     Box bounds() const;
+    /// bounds() where there are at most `exact_up_to` placed vertices; past that, in time in
+    /// proportion to the copies, the box of the copies' world boxes (it encloses bounds(),
+    /// and may be a little larger).
+    Box enclosing_box(std::uint64_t exact_up_to) const;
     /// The placement holding placed polygon `polygon` (binary search).
     std::uint32_t placement_of(std::uint64_t polygon) const;
 
