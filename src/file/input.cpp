@@ -1,9 +1,11 @@
 #include "sr/file/input.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
@@ -17,7 +19,8 @@ namespace {
 constexpr std::size_t kHead = 64 * 1024;   // what `content` decides from
 constexpr std::size_t kChunk = 1 << 20;    // bytes read at a time
 
-bool is_control(unsigned char c) { return c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v'; }
+/// A byte below 0x20 other than tab, LF, VT, FF and CR (9 to 13), written without branches.
+bool is_control(unsigned char c) { return (c < 9) | (static_cast<unsigned char>(c - 14) < 18); }
 
 std::string byte_text(unsigned char c) {
     char buf[8];
@@ -58,11 +61,73 @@ std::uint64_t find_nonfinite_facet(std::string_view bytes, std::uint64_t& from) 
     return std::string_view::npos;
 }
 
+/// The checks of an input's bytes as they arrive: its format decided from its head, then
+/// a text input's control bytes and a binary STL's facets.
+struct Checks {
+    Checks(const InputFile& in, const std::function<Reading(std::string_view, bool)>& decide, std::uint64_t length)
+        : length(length), in_(in), decide_(decide) {}
+
+    /// Checks `bytes`, all that has arrived so far (`end`: all there is), and returns how
+    /// many of them the input holds (fewer for a format that says its own length).
+    std::size_t arrived(std::string_view bytes, bool end) {
+        if (!decided_ && (bytes.size() >= kHead || end)) {
+            const Reading r = decide_(bytes.substr(0, kChunk), in_.regular);
+            text_ = r.content == Content::Text;
+            stl_ = r.content == Content::BinaryStl;
+            length = std::min(length, r.length);
+            decided_ = true;
+        }
+        if (bytes.size() > length) bytes = bytes.substr(0, static_cast<std::size_t>(length));
+        const FileLoc start{in_.name, 1, 1};
+        if (decided_ && stl_) {
+            const std::uint64_t bad = find_nonfinite_facet(bytes, facets_checked_);
+            if (bad != std::string_view::npos)
+                throw InputError(start, "facet " + std::to_string(bad + 1) +
+                                            " has a vertex coordinate that is not a finite number (binary STL)");
+        }
+        if (decided_ && text_) {
+            const std::size_t bad = find_control_byte(bytes, checked_);
+            if (bad != std::string_view::npos) {
+                const unsigned char c = static_cast<unsigned char>(bytes[bad]);
+                throw InputError(locate(bytes, bad, in_.name),
+                                 c == 0 ? "unexpected NUL byte (this is not a text file)"
+                                        : "unexpected control character (byte " + byte_text(c) + ")",
+                                 line_around(bytes, bad));
+            }
+            checked_ = bytes.size();
+        }
+        return bytes.size();
+    }
+
+    std::uint64_t length;  ///< read at most this much
+
+private:
+    const InputFile& in_;
+    const std::function<Reading(std::string_view, bool)>& decide_;
+    bool decided_ = false, text_ = false, stl_ = false;
+    std::uint64_t facets_checked_ = 0;
+    std::size_t checked_ = 0;  // bytes checked so far
+};
+
 }  // namespace
 
 std::size_t find_control_byte(std::string_view text, std::size_t from) {
-    for (std::size_t i = from; i < text.size(); ++i)
-        if (is_control(static_cast<unsigned char>(text[i]))) return i;
+    // 64 bytes at a time by a loop without branches, which the compiler vectorises; only a
+    // block that holds one is searched byte by byte.
+    constexpr std::size_t kBlock = 64;
+    const unsigned char* p = reinterpret_cast<const unsigned char*>(text.data());
+    for (std::size_t i = from; i < text.size();) {
+        if (i + kBlock <= text.size()) {
+            bool any = false;
+            for (std::size_t k = 0; k < kBlock; ++k) any |= is_control(p[i + k]);
+            if (!any) {
+                i += kBlock;
+                continue;
+            }
+        }
+        for (const std::size_t end = std::min(text.size(), i + kBlock); i < end; ++i)
+            if (is_control(p[i])) return i;
+    }
     return std::string_view::npos;
 }
 
@@ -109,61 +174,54 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
     const std::string limit = std::to_string(max_bytes) + " bytes (--max-file-bytes)";
     if (in.regular && static_cast<std::uint64_t>(st.st_size) > max_bytes)
         throw InputError(start, "file of " + std::to_string(st.st_size) + " bytes is larger than the limit of " + limit);
-    // Room for the whole file and the read that finds its end: no copy on the way.
-    if (in.regular) in.bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
+    Checks checks(in, decide, max_bytes + 1);
 
-    bool decided = false, text = false, stl = false;
-    std::uint64_t facets_checked = 0;
-    std::uint64_t length = max_bytes + 1;  // read at most this much
-    std::size_t checked = 0;               // bytes checked so far
+    // A regular file with a size is mapped, read-only, whole: its pages are the kernel's
+    // page cache, so nothing is copied and no fresh memory is zeroed and then overwritten
+    // (reading a 215 MB OBJ so cost 1.1 s of its 1.4 s). MAP_POPULATE maps every page
+    // now, in one call, rather than one page fault at a time later. The size is the one at
+    // opening; a file truncated while it is mapped ends the process with SIGBUS (a file
+    // rewritten by renaming, as editors and our own writers do, is not affected). Every
+    // other input, and a file that cannot be mapped, is read as a stream below.
+    if (in.regular && st.st_size > 0) {
+        const std::size_t size = static_cast<std::size_t>(st.st_size);
+        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, d.fd, 0);
+        if (map != MAP_FAILED) {
+            in.storage = std::shared_ptr<const void>(map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+            in.bytes = std::string_view(static_cast<const char*>(map), size);
+            in.bytes = in.bytes.substr(0, checks.arrived(in.bytes, true));
+            return in;
+        }
+    }
+    auto buffer = std::make_shared<std::string>();
+    in.storage = buffer;
+    std::string& bytes = *buffer;
+    // Room for the whole file and the read that finds its end: no copy on the way.
+    if (in.regular) bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
     for (;;) {
-        if (in.bytes.size() > max_bytes)
-            throw InputError(start, "input is larger than the limit of " + limit);
-        const std::size_t old = in.bytes.size();
-        if (old >= length) break;  // as long as its format says
-        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, length - old));
+        if (bytes.size() > max_bytes) throw InputError(start, "input is larger than the limit of " + limit);
+        const std::size_t old = bytes.size();
+        if (old >= checks.length) break;  // as long as its format says
+        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, checks.length - old));
         // A regular file: as much as it holds and one byte more to find its end (the
         // buffer is zero-filled before the read: a small file costs a small fill).
         if (in.regular && old <= static_cast<std::uint64_t>(st.st_size))
             want = std::min(want, static_cast<std::size_t>(static_cast<std::uint64_t>(st.st_size) - old + 1));
-        in.bytes.resize(old + want);
+        bytes.resize(old + want);
         ssize_t got;
-        do got = ::read(d.fd, in.bytes.data() + old, want);
+        do got = ::read(d.fd, bytes.data() + old, want);
         while (got < 0 && errno == EINTR);
         if (got < 0) {
             const int error = errno;
             throw InputError(start, error == EISDIR ? std::string("is a directory, not a file")
                                                     : std::string("cannot read file: ") + std::strerror(error));
         }
-        in.bytes.resize(old + static_cast<std::size_t>(got));
+        bytes.resize(old + static_cast<std::size_t>(got));
         const bool end = got == 0;
-        if (!decided && (in.bytes.size() >= kHead || end)) {
-            const Reading r = decide(in.bytes, in.regular);
-            text = r.content == Content::Text;
-            stl = r.content == Content::BinaryStl;
-            length = std::min(length, r.length);
-            decided = true;
-            if (in.bytes.size() > length) in.bytes.resize(static_cast<std::size_t>(length));
-        }
-        if (decided && stl) {
-            const std::uint64_t bad = find_nonfinite_facet(in.bytes, facets_checked);
-            if (bad != std::string_view::npos)
-                throw InputError(start, "facet " + std::to_string(bad + 1) +
-                                            " has a vertex coordinate that is not a finite number (binary STL)");
-        }
-        if (decided && text) {
-            const std::size_t bad = find_control_byte(in.bytes, checked);
-            if (bad != std::string_view::npos) {
-                const unsigned char c = static_cast<unsigned char>(in.bytes[bad]);
-                throw InputError(locate(in.bytes, bad, in.name),
-                                 c == 0 ? "unexpected NUL byte (this is not a text file)"
-                                        : "unexpected control character (byte " + byte_text(c) + ")",
-                                 line_around(in.bytes, bad));
-            }
-            checked = in.bytes.size();
-        }
+        bytes.resize(checks.arrived(bytes, end));
         if (end) break;
     }
+    in.bytes = bytes;
     return in;
 }
 

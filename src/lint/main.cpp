@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
         sr::lint::read_objects(scene, rec);
         std::string user_text;
         if (!user.empty()) {
-            user_text = sr::read_text_input(user, sr::Limits{}.max_file_bytes).bytes;
+            user_text = std::string(sr::read_text_input(user, sr::Limits{}.max_file_bytes).bytes);
             sr::parse_user_text(user_text, user);  // bad input is an error, as in the renderers
         }
         std::vector<sr::lint::Diagnostic> found = sr::lint::lint_objects(rec);

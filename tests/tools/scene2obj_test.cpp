@@ -54,9 +54,10 @@ TEST(ToolSceneToObj, TheFlattenedSceneAsTriangles) {
     EXPECT_EQ(triangle, 6u);  // (2 + 1) per copy
     // One unit normal per vertex.
     std::size_t normals = 0;
-    for (std::size_t at = in.bytes.find("\nvn "); at != std::string::npos; at = in.bytes.find("\nvn ", at + 1)) {
+    const std::string text(in.bytes);
+    for (std::size_t at = text.find("\nvn "); at != std::string::npos; at = text.find("\nvn ", at + 1)) {
         double x, y, z;
-        ASSERT_EQ(std::sscanf(in.bytes.c_str() + at + 4, "%lf %lf %lf", &x, &y, &z), 3);
+        ASSERT_EQ(std::sscanf(text.c_str() + at + 4, "%lf %lf %lf", &x, &y, &z), 3);
         EXPECT_NEAR(glm::length(glm::dvec3(x, y, z)), 1.0, 1e-12);
         ++normals;
     }

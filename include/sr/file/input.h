@@ -5,6 +5,7 @@
 /// forbid, and every input at a size limit, each with an error located in the file.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -40,9 +41,12 @@ struct Reading {
 struct InputFile {
     std::string name;    ///< the name messages use: the path as given, or "<stdin>" for "-"
     std::string folder;  ///< where names in it are found: the file's folder ("" for the current one)
-    std::string bytes;   ///< everything it holds
+    std::string_view bytes;  ///< everything it holds (in `storage`)
     FileId id;
     bool regular = false;  ///< a regular file (not a pipe, FIFO, terminal or device)
+    /// What holds `bytes`, shared by copies: a read-only mapping of a regular file, or the
+    /// bytes read from a stream.
+    std::shared_ptr<const void> storage;
 };
 
 /// Where a file was named (an `include` statement): a file that cannot be opened is

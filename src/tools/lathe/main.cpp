@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
         if (path == "-")
             text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
         else
-            text = sr::read_text_input(path, sr::Limits{}.max_file_bytes).bytes;
+            text = std::string(sr::read_text_input(path, sr::Limits{}.max_file_bytes).bytes);
         const std::vector<sr::tools::ProfilePoint> profile = sr::tools::parse_profile(text, path == "-" ? "<stdin>" : path);
         sr::tools::check_facets(static_cast<double>(steps) * (profile.size() + 2));
         sr::tools::Mesh m = sr::tools::revolve(profile, {steps, loop, closed, c});
