@@ -14,7 +14,7 @@ SceneInput load_scene(const std::string& object_path, const std::string& user_pa
     in.user = parse_user_file(user_path, limits.max_file_bytes);
     ObjectLibrary lib = read_objects(object_path, limits);
     auto t1 = clock::now();
-    in.scene = PlacedScene(lib, limit);
+    in.scene = PlacedScene(std::move(lib), limit);
     auto t2 = clock::now();
     in.parse_seconds = std::chrono::duration<double>(t1 - t0).count();
     in.place_seconds = std::chrono::duration<double>(t2 - t1).count();

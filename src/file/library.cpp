@@ -1,5 +1,6 @@
 #include "sr/file/library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -92,32 +93,57 @@ void ObjectLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>
     add_polygon(color, indices.data(), indices.size(), loc);
 }
 
+namespace {
+/// Drops the consecutive repeats of a vertex from polygon v[0 .. n), the last one repeating
+/// the first included (docs/scene-format.md), in place; returns how many are left.
+std::size_t drop_repeats(std::uint32_t* v, std::size_t n) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        if (kept == 0 || v[kept - 1] != v[k]) v[kept++] = v[k];
+    while (kept > 1 && v[0] == v[kept - 1]) --kept;
+    return kept;
+}
+}  // namespace
+
 void ObjectLibrary::add_polygon(const glm::vec3& color, const std::uint32_t* vertices, std::size_t count,
                                 const FileLoc& loc) {
     Definition& d = defs_.back();
-    Definition::Polygon poly{color, {}, loc};
-    poly.vertices.reserve(count);
-    for (std::size_t k = 0; k < count; ++k)  // a vertex repeated consecutively is ignored (docs/scene-format.md)
-        if (poly.vertices.empty() || poly.vertices.back() != vertices[k]) poly.vertices.push_back(vertices[k]);
-    while (poly.vertices.size() > 1 && poly.vertices.front() == poly.vertices.back()) poly.vertices.pop_back();
+    const std::size_t first = d.corners.size();
+    d.corners.insert(d.corners.end(), vertices, vertices + count);
+    d.corners.resize(first + drop_repeats(d.corners.data() + first, count));
     d.total_polygons = sat_add(d.total_polygons, 1);
-    d.total_corners = sat_add(d.total_corners, poly.vertices.size());
-    d.polygons.push_back(std::move(poly));
+    d.total_corners = sat_add(d.total_corners, d.corners.size() - first);
+    d.starts.push_back(static_cast<std::uint32_t>(d.corners.size()));
+    d.colors.push_back(color);
+    d.polygon_locs.push_back(loc);
 }
 
 void ObjectLibrary::mesh(const std::string& name, MeshData m, const FileLoc& at) {
     define(name, at);
     Definition& d = defs_.back();
-    d.positions = std::move(m.positions);
-    d.polygons.reserve(m.polygon_count());
+    // The mesh's arrays become the definition's, repeats dropped in place (a polygon moves
+    // only toward the front): nothing is copied. Its polygons are all at `at`, the
+    // definition's own place.
+    std::size_t read = 0, kept = 0;
     for (std::size_t k = 0; k < m.polygon_count(); ++k) {
-        const std::uint32_t first = m.starts[k], count = m.starts[k + 1] - first;
-        for (std::uint32_t c = first; c < first + count; ++c)
-            if (m.corners[c] >= d.positions.size())  // the readers check this; a mesh built by hand may not
+        const std::size_t end = m.starts[k + 1];
+        for (std::size_t c = read; c < end; ++c)
+            if (m.corners[c] >= m.positions.size())  // the readers check this; a mesh built by hand may not
                 throw InputError(at, "polygon " + std::to_string(k + 1) + " of the mesh names vertex " +
-                                         std::to_string(m.corners[c] + 1) + " of " + std::to_string(d.positions.size()));
-        add_polygon(m.colors[k], m.corners.data() + first, count, at);
+                                         std::to_string(m.corners[c] + 1) + " of " + std::to_string(m.positions.size()));
+        std::copy(m.corners.begin() + static_cast<std::ptrdiff_t>(read), m.corners.begin() + static_cast<std::ptrdiff_t>(end),
+                  m.corners.begin() + static_cast<std::ptrdiff_t>(kept));
+        kept += drop_repeats(m.corners.data() + kept, end - read);
+        m.starts[k + 1] = static_cast<std::uint32_t>(kept);
+        read = end;
     }
+    m.corners.resize(kept);
+    d.total_polygons = m.polygon_count();
+    d.total_corners = kept;
+    d.positions = std::move(m.positions);
+    d.corners = std::move(m.corners);
+    d.starts = std::move(m.starts);
+    d.colors = std::move(m.colors);
     defend(at);
 }
 

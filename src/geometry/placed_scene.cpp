@@ -42,18 +42,14 @@ std::string count_text(std::uint64_t n) {
     return n == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64") : std::to_string(n);
 }
 
-/// The compact form of a definition; its box spans every vertex (used or not, as the
-/// coordinate check covers them all).
-StoredObject store(const Definition& d) {
+/// The compact form of a definition, its arrays taken from it; its box spans every vertex
+/// (used or not, as the coordinate check covers them all).
+StoredObject store(Definition& d) {
     StoredObject o;
-    o.positions = d.positions;
-    o.starts.reserve(d.polygons.size() + 1);
-    o.starts.push_back(0);
-    for (const Definition::Polygon& p : d.polygons) {
-        o.corners.insert(o.corners.end(), p.vertices.begin(), p.vertices.end());
-        o.starts.push_back(static_cast<std::uint32_t>(o.corners.size()));
-        o.colors.push_back(p.color);
-    }
+    o.positions = std::move(d.positions);
+    o.corners = std::move(d.corners);
+    o.starts = std::move(d.starts);
+    o.colors = std::move(d.colors);
     o.box = box_of(o.positions);
     return o;
 }
@@ -61,8 +57,7 @@ StoredObject store(const Definition& d) {
 /// Refuses a placement whose matrix overflowed or that takes a vertex beyond the range the
 /// renderers compute with: checked on the placed box, and where that is out of range, on
 /// the vertices themselves (the box of a rotated object reaches further than they do).
-void check_placement(const ObjectLibrary& lib, const Definition::Call* call, const Definition& d, const StoredObject& o,
-                     const glm::dmat4& m) {
+void check_placement(const Definition::Call* call, const Definition& d, const StoredObject& o, const glm::dmat4& m) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(m[c][r]))
@@ -71,8 +66,8 @@ void check_placement(const ObjectLibrary& lib, const Definition::Call* call, con
     if (o.positions.empty()) return;
     const Box b = place_box(m, o.box);
     if (numerics::within_coordinate_range(b.lo) && numerics::within_coordinate_range(b.hi)) return;
-    for (std::size_t i = 0; i < d.positions.size(); ++i) {
-        const glm::dvec3 p = place_point(m, d.positions[i]);
+    for (std::size_t i = 0; i < o.positions.size(); ++i) {
+        const glm::dvec3 p = place_point(m, o.positions[i]);
         if (numerics::within_coordinate_range(p)) continue;
         double worst = 0;  // the largest magnitude, or NaN if one is
         for (int k = 0; k < 3; ++k) worst = std::isnan(p[k]) || std::isnan(worst) ? NAN : std::max(worst, std::abs(p[k]));
@@ -82,16 +77,15 @@ void check_placement(const ObjectLibrary& lib, const Definition::Call* call, con
                                                        "' of '" + d.name + "' has a coordinate of " + at +
                                                        " the renderers compute with");
     }
-    (void)lib;
 }
 
 }  // namespace
 
-PlacedScene::PlacedScene(const ObjectLibrary& lib, PolygonLimit limit) {
-    const std::vector<Definition>& defs = lib.definitions();
+PlacedScene::PlacedScene(ObjectLibrary&& lib, PolygonLimit limit) {
     const std::uint32_t root = lib.root();
+    const Limits limits = lib.limits();
+    std::vector<Definition> defs = std::move(lib).take_definitions();
     const Definition& d = defs[root];
-    const Limits& limits = lib.limits();
     // The objects the root reaches, and what they hold.
     std::vector<bool> reached(defs.size(), false);
     std::vector<std::uint32_t> todo{root};
@@ -100,9 +94,9 @@ PlacedScene::PlacedScene(const ObjectLibrary& lib, PolygonLimit limit) {
     while (!todo.empty()) {
         const Definition& o = defs[todo.back()];
         todo.pop_back();
-        stored_polygons_ += o.polygons.size();
+        stored_polygons_ += o.polygon_count();
         stored_vertices += o.positions.size();
-        for (const Definition::Polygon& p : o.polygons) stored_corners += p.vertices.size();
+        stored_corners += o.corners.size();
         for (const Definition::Call& c : o.calls)
             if (!reached[c.object]) {
                 reached[c.object] = true;
@@ -146,7 +140,7 @@ PlacedScene::PlacedScene(const ObjectLibrary& lib, PolygonLimit limit) {
     };
     std::vector<Frame> stack;
     auto add = [&](std::uint32_t object, const glm::dmat4& m, std::uint32_t parent, const Definition::Call* call) {
-        check_placement(lib, call, defs[object], objects_[object], m);
+        check_placement(call, defs[object], objects_[object], m);
         Placement p;
         p.matrix = m;
         p.object = object;

@@ -72,9 +72,9 @@ void check_t_junctions(const Definition& d, const std::vector<char>& draws, cons
     std::vector<char> used(d.positions.size(), 0);
     std::vector<double> lengths;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (std::size_t p = 0; p < d.polygons.size(); ++p) {
+    for (std::size_t p = 0; p < d.polygon_count(); ++p) {
         if (!draws[p]) continue;
-        const auto& vs = d.polygons[p].vertices;
+        const std::span<const std::uint32_t> vs = d.vertices(p);
         for (std::size_t i = 0; i < vs.size(); ++i) {
             used[vs[i]] = 1;
             lo = glm::min(lo, d.positions[vs[i]]);
@@ -101,9 +101,9 @@ void check_t_junctions(const Definition& d, const std::vector<char>& draws, cons
     std::uint32_t edge_id = 0;
     std::uint64_t work = 0;
     std::vector<std::pair<double, std::uint32_t>> hits;  // (position along the edge, vertex)
-    for (std::size_t p = 0; p < d.polygons.size(); ++p) {
+    for (std::size_t p = 0; p < d.polygon_count(); ++p) {
         if (!draws[p]) continue;
-        const auto& vs = d.polygons[p].vertices;
+        const std::span<const std::uint32_t> vs = d.vertices(p);
         for (std::uint32_t v : vs) in_polygon[v] = static_cast<std::uint32_t>(p + 1);
         for (std::size_t i = 0; i < vs.size(); ++i) {
             const std::uint32_t ia = vs[i], ib = vs[(i + 1) % vs.size()];
@@ -141,14 +141,14 @@ void check_t_junctions(const Definition& d, const std::vector<char>& draws, cons
             }
             std::sort(hits.begin(), hits.end());  // in order along the edge
             for (const auto& [along, v] : hits)
-                warn(out, d.polygons[p].loc,
+                warn(out, d.polygon_loc(p),
                      "T-junction: vertex " + quoted(vname(d, v)) + " lies inside edge " + vname(d, ia) + "-" +
                          vname(d, ib) + " of " + polygon_name(d, p));
             if (work > t.t_junction_work) {
                 out.push_back({Diagnostic::Kind::Note, d.loc,
                                "T-junction check of " + quoted(d.name) + " stopped after " + std::to_string(work) +
                                    " tests, at polygon " + std::to_string(p + 1) + " of " +
-                                   std::to_string(d.polygons.size()) + ": the rest is not checked for T-junctions"});
+                                   std::to_string(d.polygon_count()) + ": the rest is not checked for T-junctions"});
                 return;
             }
         }
@@ -157,17 +157,17 @@ void check_t_junctions(const Definition& d, const std::vector<char>& draws, cons
 
 void check_winding(const Definition& d, const std::vector<char>& draws, std::vector<Diagnostic>& out) {
     std::unordered_map<std::uint64_t, std::uint32_t> first_use;  // directed edge (a, b) -> polygon
-    for (std::size_t p = 0; p < d.polygons.size(); ++p) {
+    for (std::size_t p = 0; p < d.polygon_count(); ++p) {
         if (!draws[p]) continue;
-        const auto& vs = d.polygons[p].vertices;
+        const std::span<const std::uint32_t> vs = d.vertices(p);
         bool reported = false;
         for (std::size_t i = 0; i < vs.size(); ++i) {
             const std::uint32_t a = vs[i], b = vs[(i + 1) % vs.size()];
             const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
             auto [it, fresh] = first_use.emplace(key, static_cast<std::uint32_t>(p));
             if (fresh || it->second == p || reported) continue;
-            const FileLoc& other = d.polygons[it->second].loc;
-            warn(out, d.polygons[p].loc,
+            const FileLoc& other = d.polygon_loc(it->second);
+            warn(out, d.polygon_loc(p),
                  polygon_name(d, p) + " runs edge " + vname(d, a) + "->" + vname(d, b) + " the same way as polygon " +
                      std::to_string(it->second + 1) + " (" + std::to_string(other.line) + ":" +
                      std::to_string(other.column) + "): neighbours wound inconsistently");

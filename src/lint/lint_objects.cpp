@@ -29,8 +29,8 @@ std::vector<Diagnostic> lint_objects(const RecordingLibrary& rec, const Threshol
     const auto& defs = lib.definitions();
     for (std::size_t di = 0; di < defs.size(); ++di) {
         const Definition& d = defs[di];
-        std::vector<char> draws(d.polygons.size(), 0);
-        for (std::size_t p = 0; p < d.polygons.size(); ++p) {
+        std::vector<char> draws(d.polygon_count(), 0);
+        for (std::size_t p = 0; p < d.polygon_count(); ++p) {
             check_repeated_vertices(d, p, rec.raw()[di][p], out);
             const PolygonShape s = measure(d, p, t);
             check_zero_area(d, p, s, out);

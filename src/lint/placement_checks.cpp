@@ -67,7 +67,7 @@ std::vector<Extent> check_large_placements(const ObjectLibrary& lib, const Thres
             e.hi = glm::max(e.hi, hi);
             e.empty = false;
         };
-        for (std::size_t p = 0; p < d.polygons.size(); ++p) {
+        for (std::size_t p = 0; p < d.polygon_count(); ++p) {
             const PolygonShape s = measure(d, p, t);
             if (s.points.empty()) continue;
             glm::dvec3 lo = s.points[0], hi = s.points[0];

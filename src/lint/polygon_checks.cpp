@@ -16,7 +16,7 @@ namespace sr::lint {
 
 PolygonShape measure(const Definition& d, std::size_t p, const Thresholds& t) {
     PolygonShape s;
-    const std::vector<std::uint32_t>& vs = d.polygons[p].vertices;
+    const std::span<const std::uint32_t> vs = d.vertices(p);
     for (std::uint32_t v : vs) s.points.push_back(d.positions[v]);
     const std::size_t n = s.points.size();
     if (n == 0) return s;
@@ -62,7 +62,7 @@ void check_repeated_vertices(const Definition& d, std::size_t p, const std::vect
         list += (repeated++ ? ", " : "") + quoted(vname(d, v)) + " (" + std::to_string(last - first) + " times)";
     }
     if (repeated > 0)
-        warn(out, d.polygons[p].loc,
+        warn(out, d.polygon_loc(p),
              std::string(repeated > 1 ? "repeated vertices" : "repeated vertex") + " in " + polygon_name(d, p) +
                  ": " + list);
 }
@@ -70,7 +70,7 @@ void check_repeated_vertices(const Definition& d, std::size_t p, const std::vect
 void check_zero_area(const Definition& d, std::size_t p, const PolygonShape& s, std::vector<Diagnostic>& out) {
     if (!s.zero_area) return;
     const std::size_t distinct = s.points.size();
-    warn(out, d.polygons[p].loc,
+    warn(out, d.polygon_loc(p),
          polygon_name(d, p) + " has zero area" +
              (distinct < 3 ? " (" + std::to_string(distinct) + " distinct vertices)" : "") + " and draws nothing");
 }
@@ -80,7 +80,7 @@ void check_sliver(const Definition& d, std::size_t p, const PolygonShape& s, con
     if (s.zero_area || s.longest_edge <= 0) return;
     const double thinness = s.area / (s.longest_edge * s.longest_edge);
     if (thinness < t.sliver)
-        warn(out, d.polygons[p].loc,
+        warn(out, d.polygon_loc(p),
              polygon_name(d, p) + " is a sliver (area / longest edge^2 = " + num(thinness) + " < " + num(t.sliver) +
                  ")");
 }
@@ -99,8 +99,8 @@ void check_non_planar(const Definition& d, std::size_t p, const PolygonShape& s,
         if (dist > worst) worst = dist, at = i;
     }
     if (worst > t.planarity * s.size)
-        warn(out, d.polygons[p].loc,
-             polygon_name(d, p) + " is not planar: vertex " + quoted(vname(d, d.polygons[p].vertices[at])) +
+        warn(out, d.polygon_loc(p),
+             polygon_name(d, p) + " is not planar: vertex " + quoted(vname(d, d.vertices(p)[at])) +
                  " lies " + num(worst) + " from its plane (" + num(worst / s.size) + " of its size)");
 }
 
@@ -117,15 +117,15 @@ void check_concave(const Definition& d, std::size_t p, const PolygonShape& s, co
         if (l1 == 0 || l2 == 0) continue;
         const double sine = glm::dot(glm::cross(e1, e2), normal);
         if (sine < -t.reflex * l1 * l2) {
-            warn(out, d.polygons[p].loc,
-                 polygon_name(d, p) + " is concave at vertex " + quoted(vname(d, d.polygons[p].vertices[i])));
+            warn(out, d.polygon_loc(p),
+                 polygon_name(d, p) + " is concave at vertex " + quoted(vname(d, d.vertices(p)[i])));
             return;
         }
         turning += std::atan2(sine, glm::dot(e1, e2));
     }
     const long winds = std::lround(turning / (2 * std::numbers::pi));
     if (winds >= 2)
-        warn(out, d.polygons[p].loc,
+        warn(out, d.polygon_loc(p),
              polygon_name(d, p) + " crosses itself (its outline winds " + std::to_string(winds) + " times)");
 }
 
@@ -136,7 +136,7 @@ void check_large_coordinates(const Definition& d, std::size_t p, const PolygonSh
     for (const glm::dvec3& q : s.points)
         magnitude = std::max({magnitude, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
     if (magnitude / s.shortest_edge > t.float_detail)
-        warn(out, d.polygons[p].loc,
+        warn(out, d.polygon_loc(p),
              polygon_name(d, p) + " has coordinates up to " + num(magnitude) + " but an edge of " +
                  num(s.shortest_edge) + ": single precision (24 bits) would lose its shape");
 }

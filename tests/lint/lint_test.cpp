@@ -426,7 +426,7 @@ TEST(LintChecks, TJunctionWorkLimitGivesANote) {
     t.t_junction_work = 3;
     std::vector<sr::lint::Diagnostic> out;
     const sr::Definition& d = rec.library().definitions()[0];
-    sr::lint::check_t_junctions(d, std::vector<char>(d.polygons.size(), 1), t, out);
+    sr::lint::check_t_junctions(d, std::vector<char>(d.polygon_count(), 1), t, out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].kind, sr::lint::Diagnostic::Kind::Note);
     EXPECT_EQ(sr::lint::format(out[0]).rfind("cube.obj:1:1: note: T-junction check of 'cube' stopped after ", 0), 0u);

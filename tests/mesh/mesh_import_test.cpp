@@ -19,6 +19,12 @@ const double kSame = 0.5 / 255;  // below half an 8-bit step: the same PNG
 const std::string kModels = "/usr/share/assimp/models";
 const std::string kUser = "eye 0.3 0.9 -2.2\nlook 0 0.3 0\nsize 96 72\nlight 2 3 -4 0.9\nlight -3 1 -1 0.3\n";
 
+/// Polygon k's vertex indices, as a vector to compare.
+std::vector<std::uint32_t> indices(const sr::Definition& d, std::size_t k) {
+    const std::span<const std::uint32_t> v = d.vertices(k);
+    return {v.begin(), v.end()};
+}
+
 #define REQUIRE_MESHES()                                                                          \
     if (!sr::mesh_import_available() || !std::filesystem::exists(kModels + "/PLY/Wuson.ply"))    \
     GTEST_SKIP() << "built without Assimp, or assimp-testmodels not installed"
@@ -65,8 +71,8 @@ TEST(MeshImport, StlVerticesAreSharedSoGouraudIsSmooth) {
     // closed surface: on Wuson every vertex is used by several triangles.
     sr::ObjectLibrary lib = sr::read_objects(kModels + "/STL/Wuson.stl", sr::Limits{});
     const sr::Definition& d = lib.definitions().at(0);
-    EXPECT_LT(d.positions.size() * 3, d.polygons.size() * 3);  // far fewer vertices than corners
-    EXPECT_LT(d.positions.size(), d.polygons.size());
+    EXPECT_LT(d.positions.size() * 3, d.polygon_count() * 3);  // far fewer vertices than corners
+    EXPECT_LT(d.positions.size(), d.polygon_count());
     EXPECT_EQ(d.name, "Wuson");
 }
 
@@ -153,12 +159,12 @@ TEST(ObjReader, FacesIndicesAndMaterials) {
     const sr::Definition& d = lib.definitions()[0];
     EXPECT_EQ(d.name, "m");
     EXPECT_EQ(d.positions.size(), 4u);
-    ASSERT_EQ(d.polygons.size(), 3u);  // the line is no polygon
-    EXPECT_EQ(d.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
-    EXPECT_EQ(d.polygons[1].vertices, (std::vector<std::uint32_t>{0, 2, 3}));
-    EXPECT_EQ(d.polygons[0].color, glm::vec3(1, 0, 0));
-    EXPECT_EQ(d.polygons[1].color, glm::vec3(0, 0, 0.5f));  // a material name may hold blanks
-    EXPECT_EQ(d.polygons[2].color, glm::vec3(1, 1, 1));     // an unknown material: white
+    ASSERT_EQ(d.polygon_count(), 3u);  // the line is no polygon
+    EXPECT_EQ(indices(d, 0), (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(indices(d, 1), (std::vector<std::uint32_t>{0, 2, 3}));
+    EXPECT_EQ(d.colors[0], glm::vec3(1, 0, 0));
+    EXPECT_EQ(d.colors[1], glm::vec3(0, 0, 0.5f));  // a material name may hold blanks
+    EXPECT_EQ(d.colors[2], glm::vec3(1, 1, 1));     // an unknown material: white
     EXPECT_EQ(d.positions[2], glm::dvec3(1, 1, 0));
 }
 
@@ -176,13 +182,11 @@ TEST(ObjReader, AMeshTakenWholeIsStoredAsItsStatementsWouldBe) {
     const sr::Definition& a = whole.definitions().at(0);
     const sr::Definition& b = by_statement.definitions().at(0);
     EXPECT_EQ(a.positions, b.positions);
-    ASSERT_EQ(a.polygons.size(), b.polygons.size());
-    for (std::size_t k = 0; k < a.polygons.size(); ++k) {
-        EXPECT_EQ(a.polygons[k].vertices, b.polygons[k].vertices) << k;
-        EXPECT_EQ(a.polygons[k].color, b.polygons[k].color) << k;
-    }
-    EXPECT_EQ(a.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2}));  // 2 repeated, 1 closing the loop
-    EXPECT_EQ(a.polygons[2].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(a.corners, b.corners);
+    EXPECT_EQ(a.starts, b.starts);
+    EXPECT_EQ(a.colors, b.colors);
+    EXPECT_EQ(indices(a, 0), (std::vector<std::uint32_t>{0, 1, 2}));  // 2 repeated, 1 closing the loop
+    EXPECT_EQ(indices(a, 2), (std::vector<std::uint32_t>{0, 1, 2, 3}));
     EXPECT_EQ(a.total_polygons, b.total_polygons);
     EXPECT_EQ(a.total_corners, b.total_corners);
     EXPECT_TRUE(a.vertex_names.empty());

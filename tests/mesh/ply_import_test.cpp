@@ -83,7 +83,7 @@ TEST(PlyImport, ElementCountBeyondTheFileIsAnError) {
                  "bytes after the header can hold");
     // The same header with its end and counts that fit reads.
     sr::ObjectLibrary lib = sr::read_objects(write_file("good.ply", head() + "end_header\n" + kBody), sr::Limits{});
-    EXPECT_EQ(lib.definitions().at(0).polygons.size(), 1u);
+    EXPECT_EQ(lib.definitions().at(0).polygon_count(), 1u);
 }
 
 // Assimp passes on a face index beyond the vertices, which the import then read past the

@@ -44,10 +44,11 @@ defend;
     const sr::Definition& sq = lib.definitions()[0];
     EXPECT_EQ(sq.positions.size(), 4u);
     EXPECT_EQ(sq.vertex_names, (std::vector<std::string>{"V1", "V2", "V3", "V4"}));
-    ASSERT_EQ(sq.polygons.size(), 1u);
-    EXPECT_EQ(sq.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
-    EXPECT_EQ(sq.polygons[0].loc.line, 7);
-    EXPECT_EQ(sq.polygons[0].loc.column, 3);
+    ASSERT_EQ(sq.polygon_count(), 1u);
+    EXPECT_EQ(sq.corners, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(sq.starts, (std::vector<std::uint32_t>{0, 4}));
+    EXPECT_EQ(sq.polygon_loc(0).line, 7);
+    EXPECT_EQ(sq.polygon_loc(0).column, 3);
     EXPECT_EQ(lib.definitions()[1].calls.size(), 3u);
     sr::Scene s = sr::flatten(lib);
     EXPECT_EQ(s.polygons.size(), 3u);
@@ -81,7 +82,7 @@ TEST(Parser, CommentsAnywhere) {
     sr::ObjectLibrary lib = parse("// head\ndefine tri // the name\n  V1 -1 -1 0; // a vertex; with a ';'\n"
                                   "  V2 1 -1 0;\n  V3 0 1 0;\n  P white V1 V2 V3; // P red V1;\ndefend;// end");
     ASSERT_EQ(lib.definitions().size(), 1u);
-    EXPECT_EQ(lib.definitions()[0].polygons.size(), 1u);
+    EXPECT_EQ(lib.definitions()[0].polygon_count(), 1u);
     EXPECT_EQ(lib.definitions()[0].positions.size(), 3u);
 }
 

@@ -2,8 +2,10 @@
 /// The object library: every `define` of the object files, as written (local coordinates,
 /// names resolved to indices). Built by the parser through the ObjectBuilder interface.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -16,11 +18,6 @@ namespace sr {
 
 /// One `define` block.
 struct Definition {
-    struct Polygon {
-        glm::vec3 color;
-        std::vector<std::uint32_t> vertices;  ///< local vertex indices, repeats removed
-        FileLoc loc;
-    };
     struct Call {
         std::uint32_t object;  ///< index of the called definition
         glm::dmat4 matrix;     ///< the composed transforms: world = matrix * local
@@ -30,12 +27,24 @@ struct Definition {
     FileLoc loc;
     std::vector<glm::dvec3> positions;  ///< vertex positions, in order of definition
     std::vector<std::string> vertex_names;  ///< as written; empty for a mesh (V1, V2, ...)
-    std::vector<Polygon> polygons;
+    /// The polygons, compactly (as a mesh and the placed scene hold them): polygon k's
+    /// local vertex indices, repeats removed, are corners[starts[k] .. starts[k + 1]).
+    std::vector<std::uint32_t> corners;
+    std::vector<std::uint32_t> starts{0};
+    std::vector<glm::vec3> colors;       ///< one per polygon
+    std::vector<FileLoc> polygon_locs;   ///< where each polygon is written; empty for a mesh (all at `loc`)
     std::vector<Call> calls;
     std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
     std::uint64_t total_corners = 0;   ///< polygon corners after flattening, saturating
     std::uint64_t total_nodes = 0;     ///< placed copies after flattening, saturating
     int depth = 1;                     ///< 1 + the deepest call chain below
+
+    std::size_t polygon_count() const { return colors.size(); }
+    /// Polygon k's local vertex indices.
+    std::span<const std::uint32_t> vertices(std::size_t k) const {
+        return {corners.data() + starts[k], corners.data() + starts[k + 1]};
+    }
+    const FileLoc& polygon_loc(std::size_t k) const { return polygon_locs.empty() ? loc : polygon_locs[k]; }
 
     /// The name vertex `v` was given: as written, or a mesh's V1, V2, ...
     std::string vertex_name(std::uint32_t v) const {
@@ -61,6 +70,9 @@ public:
     void mesh(const std::string& name, MeshData mesh, const FileLoc& at) override;
 
     const std::vector<Definition>& definitions() const { return defs_; }
+    /// The definitions themselves, for a user that keeps their arrays (the placed scene);
+    /// the library is left without any.
+    std::vector<Definition> take_definitions() && { return std::move(defs_); }
     /// The object to render: `scene` if defined, else the last one defined. Requires one.
     std::uint32_t root() const;
     /// Index of a definition by name, or -1.

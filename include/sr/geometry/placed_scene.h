@@ -54,8 +54,10 @@ public:
 
     /// Walks the library's calls from its root. Throws InputError for a limit exceeded, a
     /// placement whose transforms overflow, or a copy whose coordinates leave the range the
-    /// renderers compute with (docs/scene-format.md) — at the call concerned.
-    PlacedScene(const ObjectLibrary& library, PolygonLimit limit);
+    /// renderers compute with (docs/scene-format.md) — at the call concerned. A library
+    /// given as an rvalue has its objects' arrays moved here, not copied.
+    PlacedScene(ObjectLibrary&& library, PolygonLimit limit);
+    PlacedScene(const ObjectLibrary& library, PolygonLimit limit) : PlacedScene(ObjectLibrary(library), limit) {}
     PlacedScene() = default;
 
     const std::vector<StoredObject>& objects() const { return objects_; }
