@@ -1,4 +1,5 @@
 // Wavefront OBJ, read in one pass over the bytes already in memory (mesh_import.h).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -106,10 +107,61 @@ void read_materials(const InputFile& in, std::unordered_map<std::string, glm::ve
     }
 }
 
+/// How much a mesh read from some text holds.
+struct Room {
+    std::size_t vertices = 0, faces = 0, corners = 0;
+};
+
+/// The room to reserve for the mesh of `text`, so that its arrays do not grow (each growth
+/// copies them): the vertices, faces and face corners of the text counted, or for a long
+/// text those of kSamples windows spread evenly over it, scaled up to its size with a
+/// margin. Short of the truth costs a growth; room beyond it is never touched, so it takes
+/// address space only.
+Room estimate_room(std::string_view text) {
+    constexpr std::size_t kSamples = 64, kWindow = 4096;
+    Room r;
+    std::size_t sampled = 0;
+    auto count = [&](std::string_view part) {
+        sampled += part.size();
+        Lines lines(part, std::string());
+        while (lines.next_statement()) {
+            const std::string_view key = lines.word();
+            if (key == "v") {
+                ++r.vertices;
+            } else if (key == "f") {
+                ++r.faces;
+                while (!lines.word().empty()) ++r.corners;
+            }
+        }
+    };
+    if (text.size() <= kSamples * kWindow) {
+        count(text);
+        return r;
+    }
+    for (std::size_t k = 0; k < kSamples; ++k) {
+        std::string_view w = text.substr(k * (text.size() - kWindow) / (kSamples - 1), kWindow);
+        if (k > 0) w.remove_prefix(std::min(w.size(), w.find('\n') + 1));  // whole lines only
+        const std::size_t last = w.rfind('\n');
+        count(w.substr(0, last == std::string_view::npos ? 0 : last + 1));
+    }
+    // Scaled with a quarter more, and never more than the text could hold: a vertex or a
+    // face takes 8 bytes at least ("v 0 0 0\n"), a corner 2 ("1 ").
+    const double scale = 1.25 * static_cast<double>(text.size()) / static_cast<double>(std::max<std::size_t>(sampled, 1));
+    auto scaled = [&](std::size_t n, std::size_t bytes_each) {
+        return std::min(static_cast<std::size_t>(static_cast<double>(n) * scale) + 16, text.size() / bytes_each + 1);
+    };
+    return {scaled(r.vertices, 8), scaled(r.faces, 8), scaled(r.corners, 2)};
+}
+
 }  // namespace
 
 MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
     MeshData mesh;
+    const Room room = estimate_room(in.bytes);
+    mesh.positions.reserve(room.vertices);
+    mesh.corners.reserve(room.corners);
+    mesh.starts.reserve(room.faces + 1);
+    mesh.colors.reserve(room.faces);
     Lines lines(in.bytes, in.name);
     std::unordered_map<std::string, glm::vec3> materials;
     glm::vec3 color(1.0f);
