@@ -112,14 +112,15 @@ private:
 }  // namespace
 
 std::size_t find_control_byte(std::string_view text, std::size_t from) {
-    // 64 bytes at a time by a loop without branches, which the compiler vectorises; only a
-    // block that holds one is searched byte by byte.
+    // 64 bytes at a time by a loop without branches over bytes, which the compiler
+    // vectorises (an `|=` of bools it does not; measured 0.12 s against 1.0 s on 215 MB);
+    // only a block that holds one is searched byte by byte.
     constexpr std::size_t kBlock = 64;
     const unsigned char* p = reinterpret_cast<const unsigned char*>(text.data());
     for (std::size_t i = from; i < text.size();) {
         if (i + kBlock <= text.size()) {
-            bool any = false;
-            for (std::size_t k = 0; k < kBlock; ++k) any |= is_control(p[i + k]);
+            unsigned char any = 0;
+            for (std::size_t k = 0; k < kBlock; ++k) any |= static_cast<unsigned char>(is_control(p[i + k]));
             if (!any) {
                 i += kBlock;
                 continue;
