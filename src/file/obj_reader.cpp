@@ -1,5 +1,6 @@
 // Wavefront OBJ, read in one pass over the bytes already in memory (mesh_import.h).
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +17,14 @@ namespace sr {
 namespace {
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// The bytes that end a word, as a table (one load a byte in the reader's inner loop):
+/// the blanks, a line end and '#'.
+constexpr std::array<bool, 256> kWordEnd = [] {
+    std::array<bool, 256> t{};
+    for (unsigned char c : {' ', '\t', '\r', '\f', '\v', '\n', '#'}) t[c] = true;
+    return t;
+}();
 
 /// A cursor over OBJ-like text (OBJ and MTL files): statements are lines, words are
 /// separated by blanks, `#` starts a comment.
@@ -44,7 +53,7 @@ public:
     std::string_view word(std::size_t* at = nullptr) {
         skip_blanks();
         const std::size_t start = pos_;
-        while (pos_ < text_.size() && !blank(text_[pos_]) && text_[pos_] != '\n' && text_[pos_] != '#') ++pos_;
+        while (pos_ < text_.size() && !kWordEnd[static_cast<unsigned char>(text_[pos_])]) ++pos_;
         if (at) *at = start;
         return text_.substr(start, pos_ - start);
     }
@@ -165,7 +174,6 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
     Lines lines(in.bytes, in.name);
     std::unordered_map<std::string, glm::vec3> materials;
     glm::vec3 color(1.0f);
-    std::vector<std::uint32_t> face;
     while (lines.next_statement()) {
         const std::string_view key = lines.word();
         if (key == "v") {
@@ -173,7 +181,7 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
             for (int i = 0; i < 3; ++i) p[i] = lines.number("a coordinate");
             mesh.positions.push_back(p);
         } else if (key == "f") {
-            face.clear();
+            const std::size_t first = mesh.corners.size();  // the face's indices go straight into the mesh
             for (;;) {
                 std::size_t at = 0;
                 const std::string_view w = lines.word(&at);
@@ -188,10 +196,12 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
                 if (index == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
                     lines.fail(at, "vertex index " + std::to_string(index) + " names no vertex (" +
                                        std::to_string(count) + " defined so far)");
-                face.push_back(static_cast<std::uint32_t>(resolved));
+                mesh.corners.push_back(static_cast<std::uint32_t>(resolved));
             }
-            if (face.size() < 3) continue;  // a point or a line: nothing to render
-            mesh.corners.insert(mesh.corners.end(), face.begin(), face.end());
+            if (mesh.corners.size() - first < 3) {  // a point or a line: nothing to render
+                mesh.corners.resize(first);
+                continue;
+            }
             mesh.starts.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
             mesh.colors.push_back(color);
         } else if (key == "usemtl") {
