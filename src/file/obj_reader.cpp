@@ -1,4 +1,6 @@
 // Wavefront OBJ, read in one pass over the bytes already in memory (mesh_import.h).
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -9,12 +11,21 @@
 
 #include "sr/file/lexer.h"
 #include "sr/file/mesh_import.h"
+#include "sr/util/big_array.h"
 
 namespace sr {
 
 namespace {
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// The bytes that end a word, as a table (one load a byte in the reader's inner loop):
+/// the blanks, a line end and '#'.
+constexpr std::array<bool, 256> kWordEnd = [] {
+    std::array<bool, 256> t{};
+    for (unsigned char c : {' ', '\t', '\r', '\f', '\v', '\n', '#'}) t[c] = true;
+    return t;
+}();
 
 /// A cursor over OBJ-like text (OBJ and MTL files): statements are lines, words are
 /// separated by blanks, `#` starts a comment.
@@ -43,7 +54,7 @@ public:
     std::string_view word(std::size_t* at = nullptr) {
         skip_blanks();
         const std::size_t start = pos_;
-        while (pos_ < text_.size() && !blank(text_[pos_]) && text_[pos_] != '\n' && text_[pos_] != '#') ++pos_;
+        while (pos_ < text_.size() && !kWordEnd[static_cast<unsigned char>(text_[pos_])]) ++pos_;
         if (at) *at = start;
         return text_.substr(start, pos_ - start);
     }
@@ -106,14 +117,70 @@ void read_materials(const InputFile& in, std::unordered_map<std::string, glm::ve
     }
 }
 
+/// How much a mesh read from some text holds.
+struct Room {
+    std::size_t vertices = 0, faces = 0, corners = 0;
+};
+
+/// The room to reserve for the mesh of `text`, so that its arrays do not grow (each growth
+/// copies them): the vertices, faces and face corners of the text counted, or for a long
+/// text those of kSamples windows spread evenly over it, scaled up to its size with a
+/// margin. Short of the truth costs a growth; room beyond it is never touched, so it takes
+/// address space only.
+Room estimate_room(std::string_view text) {
+    constexpr std::size_t kSamples = 64, kWindow = 4096;
+    Room r;
+    std::size_t sampled = 0;
+    auto count = [&](std::string_view part) {
+        sampled += part.size();
+        Lines lines(part, std::string());
+        while (lines.next_statement()) {
+            const std::string_view key = lines.word();
+            if (key == "v") {
+                ++r.vertices;
+            } else if (key == "f") {
+                ++r.faces;
+                while (!lines.word().empty()) ++r.corners;
+            }
+        }
+    };
+    if (text.size() <= kSamples * kWindow) {
+        count(text);
+        return r;
+    }
+    for (std::size_t k = 0; k < kSamples; ++k) {
+        std::string_view w = text.substr(k * (text.size() - kWindow) / (kSamples - 1), kWindow);
+        if (k > 0) w.remove_prefix(std::min(w.size(), w.find('\n') + 1));  // whole lines only
+        const std::size_t last = w.rfind('\n');
+        count(w.substr(0, last == std::string_view::npos ? 0 : last + 1));
+    }
+    // Scaled with a quarter more, and never more than the text could hold: a vertex or a
+    // face takes 8 bytes at least ("v 0 0 0\n"), a corner 2 ("1 ").
+    const double scale = 1.25 * static_cast<double>(text.size()) / static_cast<double>(std::max<std::size_t>(sampled, 1));
+    auto scaled = [&](std::size_t n, std::size_t bytes_each) {
+        return std::min(static_cast<std::size_t>(static_cast<double>(n) * scale) + 16, text.size() / bytes_each + 1);
+    };
+    return {scaled(r.vertices, 8), scaled(r.faces, 8), scaled(r.corners, 2)};
+}
+
 }  // namespace
 
 MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
     MeshData mesh;
+    const Room room = estimate_room(in.bytes);
+    mesh.positions.reserve(room.vertices);
+    mesh.corners.reserve(room.corners);
+    mesh.starts.reserve(room.faces + 1);
+    mesh.colors.reserve(room.faces);
+    // Tens of MB each for a large mesh, written once here: in 2 MiB pages a first touch
+    // costs a fault per 2 MiB, not per 4 KiB (docs/architecture.md, "Huge pages").
+    advise_huge_pages(mesh.positions);
+    advise_huge_pages(mesh.corners);
+    advise_huge_pages(mesh.starts);
+    advise_huge_pages(mesh.colors);
     Lines lines(in.bytes, in.name);
     std::unordered_map<std::string, glm::vec3> materials;
     glm::vec3 color(1.0f);
-    std::vector<std::uint32_t> face;
     while (lines.next_statement()) {
         const std::string_view key = lines.word();
         if (key == "v") {
@@ -121,7 +188,7 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
             for (int i = 0; i < 3; ++i) p[i] = lines.number("a coordinate");
             mesh.positions.push_back(p);
         } else if (key == "f") {
-            face.clear();
+            const std::size_t first = mesh.corners.size();  // the face's indices go straight into the mesh
             for (;;) {
                 std::size_t at = 0;
                 const std::string_view w = lines.word(&at);
@@ -136,10 +203,12 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
                 if (index == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
                     lines.fail(at, "vertex index " + std::to_string(index) + " names no vertex (" +
                                        std::to_string(count) + " defined so far)");
-                face.push_back(static_cast<std::uint32_t>(resolved));
+                mesh.corners.push_back(static_cast<std::uint32_t>(resolved));
             }
-            if (face.size() < 3) continue;  // a point or a line: nothing to render
-            mesh.corners.insert(mesh.corners.end(), face.begin(), face.end());
+            if (mesh.corners.size() - first < 3) {  // a point or a line: nothing to render
+                mesh.corners.resize(first);
+                continue;
+            }
             mesh.starts.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
             mesh.colors.push_back(color);
         } else if (key == "usemtl") {
