@@ -1,7 +1,6 @@
 #include "sr/file/input.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,6 +10,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+
+#include "sr/util/big_array.h"
 
 namespace sr {
 
@@ -177,35 +178,21 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         throw InputError(start, "file of " + std::to_string(st.st_size) + " bytes is larger than the limit of " + limit);
     Checks checks(in, decide, max_bytes + 1);
 
-    // A regular file with a size is mapped, read-only, whole: its pages are the kernel's
-    // page cache, so nothing is copied and no fresh memory is zeroed and then overwritten
-    // (reading a 215 MB OBJ so cost 1.1 s of its 1.4 s). MAP_POPULATE maps every page
-    // now, in one call, rather than one page fault at a time later. The size is the one at
-    // opening; a file truncated while it is mapped ends the process with SIGBUS (a file
-    // rewritten by renaming, as editors and our own writers do, is not affected). Every
-    // other input, and a file that cannot be mapped, is read as a stream below.
-    if (in.regular && st.st_size > 0) {
-        const std::size_t size = static_cast<std::size_t>(st.st_size);
-        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, d.fd, 0);
-        if (map != MAP_FAILED) {
-            in.storage = std::shared_ptr<const void>(map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-            in.bytes = std::string_view(static_cast<const char*>(map), size);
-            in.bytes = in.bytes.substr(0, checks.arrived(in.bytes, true));
-            return in;
-        }
-    }
-    auto buffer = std::make_shared<std::string>();
+    // Read into a BigArray: room for a regular file's whole size and the read that finds
+    // its end, reserved at once (no copy on the way), huge-page-backed and not zero-filled
+    // before the read overwrites it (a 215 MB OBJ read into a zero-filled string spent 1.1
+    // of its 1.4 s so). Not mapped: a mapped file truncated by another process while it is
+    // read would end this one with SIGBUS; read, it ends where the file does.
+    auto buffer = std::make_shared<BigArray<char>>();
     in.storage = buffer;
-    std::string& bytes = *buffer;
-    // Room for the whole file and the read that finds its end: no copy on the way.
+    BigArray<char>& bytes = *buffer;
     if (in.regular) bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
     for (;;) {
         if (bytes.size() > max_bytes) throw InputError(start, "input is larger than the limit of " + limit);
         const std::size_t old = bytes.size();
         if (old >= checks.length) break;  // as long as its format says
         std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, checks.length - old));
-        // A regular file: as much as it holds and one byte more to find its end (the
-        // buffer is zero-filled before the read: a small file costs a small fill).
+        // A regular file: as much as it holds and one byte more to find its end.
         if (in.regular && old <= static_cast<std::uint64_t>(st.st_size))
             want = std::min(want, static_cast<std::size_t>(static_cast<std::uint64_t>(st.st_size) - old + 1));
         bytes.resize(old + want);
@@ -219,10 +206,10 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         }
         bytes.resize(old + static_cast<std::size_t>(got));
         const bool end = got == 0;
-        bytes.resize(checks.arrived(bytes, end));
+        bytes.resize(checks.arrived(std::string_view(bytes.data(), bytes.size()), end));
         if (end) break;
     }
-    in.bytes = bytes;
+    in.bytes = std::string_view(bytes.data(), bytes.size());
     return in;
 }
 

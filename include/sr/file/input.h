@@ -44,8 +44,7 @@ struct InputFile {
     std::string_view bytes;  ///< everything it holds (in `storage`)
     FileId id;
     bool regular = false;  ///< a regular file (not a pipe, FIFO, terminal or device)
-    /// What holds `bytes`, shared by copies: a read-only mapping of a regular file, or the
-    /// bytes read from a stream.
+    /// What holds `bytes`, shared by copies: the bytes read.
     std::shared_ptr<const void> storage;
 };
 
