@@ -59,6 +59,7 @@ add_library(srfile
   src/file/lexer.cpp
   src/file/parser.cpp
   src/file/library.cpp
+  src/file/vertex_index.cpp
   src/file/user_file.cpp
   src/file/mesh_import.cpp
   src/file/obj_reader.cpp

@@ -22,15 +22,15 @@ class MeshCollector : public sr::ObjectBuilder {
 public:
     sr::tools::Mesh out;
     void define(const std::string& name, const sr::FileLoc&) override { out.name = name; }
-    void vertex(const std::string& name, const glm::dvec3& p, const sr::FileLoc&) override {
-        index_[name] = out.add_vertex(name, p);
+    void vertex(std::string_view name, const glm::dvec3& p, const sr::FileLoc&) override {
+        index_[std::string(name)] = out.add_vertex(std::string(name), p);
     }
-    void polygon(const glm::vec3& c, const std::vector<sr::VertexRef>& refs, const sr::FileLoc&) override {
+    void polygon(const glm::vec3& c, std::span<const sr::VertexRef> refs, const sr::FileLoc&) override {
         char word[8];
         auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
         std::snprintf(word, sizeof word, "#%02X%02X%02X", byte(c.x), byte(c.y), byte(c.z));
         sr::tools::Mesh::Face f{colour(word), {}};
-        for (const sr::VertexRef& r : refs) f.vertices.push_back(index_.at(r.name));
+        for (const sr::VertexRef& r : refs) f.vertices.push_back(index_.at(std::string(r.name)));
         out.faces.push_back(std::move(f));
     }
     void call(const std::string&, const sr::FileLoc&, const std::vector<sr::Transform>&, const sr::FileLoc&) override {}

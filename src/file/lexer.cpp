@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <cmath>
 
 namespace sr {
@@ -39,7 +40,7 @@ std::string_view first_word(std::string_view text, std::string_view comment) {
 }
 
 Lexer::Lexer(std::string_view text, std::string file_name, bool newlines)
-    : text_(text), file_(std::move(file_name)), newlines_(newlines) {
+    : text_(text), file_(std::move(file_name)), here_{file_, 1, 1}, newlines_(newlines) {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = line_start_ = 3;  // UTF-8 byte-order mark
 }
 
@@ -58,6 +59,24 @@ void Lexer::fail(const FileLoc& loc, const std::string& what) const {
     throw InputError(loc, what, std::string(line_at(loc.line)));
 }
 
+namespace {
+
+/// What a byte does to a word: 0 belongs to it, 1 ends it (white space, ';', '"', a
+/// control byte), 2 ends it only when a second '/' follows (a comment).
+enum : unsigned char { kInWord = 0, kEndsWord = 1, kSlash = 2 };
+constexpr auto kWordClass = [] {
+    struct Table {
+        unsigned char of[256];
+    } t{};
+    for (int c = 0; c < 0x20; ++c) t.of[c] = kEndsWord;
+    t.of[static_cast<unsigned char>(' ')] = t.of[static_cast<unsigned char>(';')] = kEndsWord;
+    t.of[static_cast<unsigned char>('"')] = kEndsWord;
+    t.of[static_cast<unsigned char>('/')] = kSlash;
+    return t;
+}();
+
+}  // namespace
+
 void Lexer::skip_blanks() {
     while (pos_ < text_.size()) {
         char c = text_[pos_];
@@ -69,7 +88,8 @@ void Lexer::skip_blanks() {
         } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
             ++pos_;
         } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
-            while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+            const void* eol = std::memchr(text_.data() + pos_, '\n', text_.size() - pos_);
+            pos_ = eol ? static_cast<size_t>(static_cast<const char*>(eol) - text_.data()) : text_.size();
         } else {
             return;
         }
@@ -79,7 +99,7 @@ void Lexer::skip_blanks() {
 Token Lexer::scan() {
     skip_blanks();
     Token t;
-    t.loc = FileLoc{file_, line_, static_cast<int>(pos_ - line_start_) + 1};
+    t.pos = TextPos{line_, static_cast<int>(pos_ - line_start_) + 1};
     if (pos_ >= text_.size()) {
         t.kind = TokenKind::End;
         return t;
@@ -93,38 +113,38 @@ Token Lexer::scan() {
         return t;
     }
     if (c == ';') {
-        ++pos_;
         t.kind = TokenKind::Semicolon;
-        t.text.push_back(';');
+        t.text = text_.substr(pos_++, 1);
         return t;
     }
     if (c == '"') {
         size_t end = pos_ + 1;
         while (end < text_.size() && text_[end] != '"' && text_[end] != '\n') ++end;
-        if (end >= text_.size() || text_[end] != '"') fail(t.loc, "unterminated string");
+        if (end >= text_.size() || text_[end] != '"') fail(t.pos, "unterminated string");
         t.kind = TokenKind::String;
-        t.text = std::string(text_.substr(pos_ + 1, end - pos_ - 1));
+        t.text = text_.substr(pos_ + 1, end - pos_ - 1);
         pos_ = end + 1;
         return t;
     }
     if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
         char byte[8];
         std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(c));
-        fail(t.loc, c == 0 ? "unexpected NUL byte (this is not a text file)"
+        fail(t.pos, c == 0 ? "unexpected NUL byte (this is not a text file)"
                            : std::string("unexpected control character (byte ") + byte + ")");
     }
+    // A word runs to white space, ';', '"', a control byte or "//".
+    const char* const data = text_.data();
     size_t end = pos_;
-    while (end < text_.size()) {
-        char d = text_[end];
-        if (d == ' ' || d == '\t' || d == '\r' || d == '\n' || d == '\f' || d == '\v' || d == ';' ||
-            d == '"')
-            break;
-        if (d == '/' && end + 1 < text_.size() && text_[end + 1] == '/') break;
-        if (static_cast<unsigned char>(d) < 0x20) break;
-        ++end;
+    for (;;) {
+        while (end < text_.size() && kWordClass.of[static_cast<unsigned char>(data[end])] == kInWord) ++end;
+        if (end < text_.size() && data[end] == '/' && !(end + 1 < text_.size() && data[end + 1] == '/')) {
+            ++end;  // a single '/' is part of the word
+            continue;
+        }
+        break;
     }
     t.kind = TokenKind::Word;
-    t.text = std::string(text_.substr(pos_, end - pos_));
+    t.text = text_.substr(pos_, end - pos_);
     pos_ = end;
     return t;
 }
@@ -132,7 +152,7 @@ Token Lexer::scan() {
 Token Lexer::next() {
     if (has_peek_) {
         has_peek_ = false;
-        return std::move(peeked_);
+        return peeked_;
     }
     return scan();
 }
@@ -146,19 +166,20 @@ const Token& Lexer::peek() {
 }
 
 double Lexer::number(const Token& t) const {
-    if (t.kind != TokenKind::Word) fail(t.loc, t.kind == TokenKind::End ? "expected a number, found end of file"
-                                               : t.kind == TokenKind::Newline ? "expected a number, found end of line"
-                                                                            : "expected a number, found '" + t.text + "'");
+    if (t.kind != TokenKind::Word)
+        fail(t.pos, t.kind == TokenKind::End       ? "expected a number, found end of file"
+                    : t.kind == TokenKind::Newline ? "expected a number, found end of line"
+                                                   : "expected a number, found '" + std::string(t.text) + "'");
     double v;
-    if (!parse_decimal(t.text, v)) fail(t.loc, "bad number '" + t.text + "'");
+    if (!parse_decimal(t.text, v)) fail(t.pos, "bad number '" + std::string(t.text) + "'");
     return v;
 }
 
 long long Lexer::integer(const Token& t, long long lo, long long hi) const {
     double v = number(t);
-    if (v != std::floor(v)) fail(t.loc, "expected an integer, found '" + t.text + "'");
+    if (v != std::floor(v)) fail(t.pos, "expected an integer, found '" + std::string(t.text) + "'");
     if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-        fail(t.loc, "integer '" + t.text + "' out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        fail(t.pos, "integer '" + std::string(t.text) + "' out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return static_cast<long long>(v);
 }
 

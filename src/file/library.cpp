@@ -71,25 +71,28 @@ void ObjectLibrary::define(const std::string& name, const FileLoc& loc) {
     open_ = true;
 }
 
-void ObjectLibrary::vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) {
+void ObjectLibrary::vertex(std::string_view name, const glm::dvec3& p, const FileLoc& loc) {
     Definition& d = defs_.back();
-    auto [it, fresh] = vertex_index_.emplace(name, static_cast<std::uint32_t>(d.positions.size()));
-    if (!fresh) throw InputError(loc, "vertex '" + name + "' defined twice in object '" + d.name + "'");
+    const auto v = static_cast<std::uint32_t>(d.positions.size());
+    if (!vertex_index_.add(name, v))
+        throw InputError(loc, "vertex '" + std::string(name) + "' defined twice in object '" + d.name + "'");
     d.positions.push_back(p);
-    d.vertex_names.push_back(name);
+    // The names are kept from the first that is not V<v + 1>, the ones before it made then.
+    if (d.vertex_names.empty() && VertexIndex::number(name) == std::uint64_t{v} + 1) return;
+    for (std::uint32_t k = static_cast<std::uint32_t>(d.vertex_names.size()); k < v; ++k)
+        d.vertex_names.push_back(mesh_vertex_name(k));
+    d.vertex_names.emplace_back(name);
 }
 
-void ObjectLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>& refs, const FileLoc& loc) {
+void ObjectLibrary::polygon(const glm::vec3& color, std::span<const VertexRef> refs, const FileLoc& loc) {
     Definition& d = defs_.back();
-    std::vector<std::uint32_t> indices;
-    indices.reserve(refs.size());
+    corners_.clear();
     for (const VertexRef& r : refs) {
-        auto it = vertex_index_.find(r.name);
-        if (it == vertex_index_.end())
-            throw InputError(r.loc, "undefined vertex '" + r.name + "' in object '" + d.name + "'");
-        indices.push_back(it->second);
+        const std::optional<std::uint32_t> v = vertex_index_.find(r.name);
+        if (!v) throw InputError(r.loc, "undefined vertex '" + std::string(r.name) + "' in object '" + d.name + "'");
+        corners_.push_back(*v);
     }
-    add_polygon(color, indices.data(), indices.size(), loc);
+    add_polygon(color, corners_.data(), corners_.size(), loc);
 }
 
 void ObjectLibrary::add_polygon(const glm::vec3& color, const std::uint32_t* vertices, std::size_t count,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <span>
 
 #include "sr/file/lexer.h"
 #include "sr/util/limits.h"
@@ -50,7 +51,7 @@ bool is_object_name(std::string_view s) {
 
 namespace {
 
-bool is_vertex_name(const std::string& s) {
+bool is_vertex_name(std::string_view s) {
     return s.size() >= 2 && s[0] == 'V' && std::all_of(s.begin() + 1, s.end(), [](char c) {
                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
            });
@@ -60,8 +61,8 @@ std::string describe(const Token& t) {
     switch (t.kind) {
         case TokenKind::End: return "end of file";
         case TokenKind::Semicolon: return "';'";
-        case TokenKind::String: return "string \"" + t.text + "\"";
-        default: return "'" + t.text + "'";
+        case TokenKind::String: return "string \"" + std::string(t.text) + "\"";
+        default: return "'" + std::string(t.text) + "'";
     }
 }
 
@@ -96,13 +97,7 @@ private:
     void expect_semicolon(Lexer& lex, const char* after) {
         Token t = lex.next();
         if (t.kind != TokenKind::Semicolon)
-            lex.fail(t.loc, std::string("expected ';' after ") + after + ", found " + describe(t));
-    }
-
-    std::string word(Lexer& lex, const char* what) {
-        Token t = lex.next();
-        if (t.kind != TokenKind::Word) lex.fail(t.loc, std::string("expected ") + what + ", found " + describe(t));
-        return t.text;
+            lex.fail(t.pos, std::string("expected ';' after ") + after + ", found " + describe(t));
     }
 
     void top_level(Lexer& lex, const fs::path& folder) {
@@ -114,16 +109,16 @@ private:
             } else if (t.kind == TokenKind::Word && t.text == "include") {
                 Token f = lex.next();
                 if (f.kind != TokenKind::String)
-                    lex.fail(f.loc, "expected a quoted file name after 'include', found " + describe(f));
+                    lex.fail(f.pos, "expected a quoted file name after 'include', found " + describe(f));
                 expect_semicolon(lex, "include");
                 include(lex, f, folder);
             } else if (t.kind == TokenKind::Word &&
                        (t.text == "call" || t.text == "P" || t.text == "defend" || is_vertex_name(t.text))) {
-                lex.fail(t.loc, "'" + t.text + "' outside a define block");
+                lex.fail(t.pos, "'" + std::string(t.text) + "' outside a define block");
             } else if (t.kind == TokenKind::Word && t.text[0] == '#') {
-                lex.fail(t.loc, "comments start with '//'; '#' starts none");
+                lex.fail(t.pos, "comments start with '//'; '#' starts none");
             } else {
-                lex.fail(t.loc, "expected 'define' or 'include', found " + describe(t) +
+                lex.fail(t.pos, "expected 'define' or 'include', found " + describe(t) +
                                     (t.kind == TokenKind::Word ? did_you_mean(t.text, {"define", "include"}) : ""));
             }
         }
@@ -140,36 +135,37 @@ private:
             if (open != stack_.end()) {
                 std::string chain;
                 for (const Open& o : stack_) chain += fs::path(o.name).filename().string() + " -> ";
-                lex.fail(f.loc, "include cycle: " + chain + p.filename().string());
+                lex.fail(f.pos, "include cycle: " + chain + p.filename().string());
             }
             if (std::find(included_.begin(), included_.end(), id) != included_.end()) return;
         }
-        if (stack_.size() >= 64) lex.fail(f.loc, "includes nested more than 64 deep");
-        const NamedAt at{f.loc, "included file"};
+        if (stack_.size() >= 64) lex.fail(f.pos, "includes nested more than 64 deep");
+        const NamedAt at{lex.loc(f.pos), "included file"};
         parse_input(read_text_input(p.string(), max_file_bytes_, &at));
     }
 
     void define_block(Lexer& lex, const Token& define_tok) {
         Token name = lex.next();
         if (name.kind != TokenKind::Word || !is_object_name(name.text))
-            lex.fail(name.loc, "expected an object name after 'define', found " + describe(name));
+            lex.fail(name.pos, "expected an object name after 'define', found " + describe(name));
         if (lex.peek().kind == TokenKind::Semicolon) lex.next();  // tolerate "define NAME;"
-        builder_.define(name.text, define_tok.loc);
+        const std::string object(name.text);
+        builder_.define(object, lex.loc(define_tok.pos));
         defined_anything = true;
         for (;;) {
             Token t = lex.next();
             if (t.kind == TokenKind::End)
-                lex.fail(t.loc, "unterminated define '" + name.text + "' (opened at line " +
-                                    std::to_string(define_tok.loc.line) + ", column " +
-                                    std::to_string(define_tok.loc.column) + ")");
-            if (t.kind != TokenKind::Word) lex.fail(t.loc, "expected a statement, found " + describe(t));
+                lex.fail(t.pos, "unterminated define '" + object + "' (opened at line " +
+                                    std::to_string(define_tok.pos.line) + ", column " +
+                                    std::to_string(define_tok.pos.column) + ")");
+            if (t.kind != TokenKind::Word) lex.fail(t.pos, "expected a statement, found " + describe(t));
             if (t.text == "defend") {
                 expect_semicolon(lex, "defend");
-                builder_.defend(t.loc);
+                builder_.defend(lex.here(t.pos));
                 return;
             }
-            if (t.text == "define") lex.fail(t.loc, "'define' inside define '" + name.text + "' (missing 'defend;'?)");
-            if (t.text == "include") lex.fail(t.loc, "'include' is allowed at top level only");
+            if (t.text == "define") lex.fail(t.pos, "'define' inside define '" + object + "' (missing 'defend;'?)");
+            if (t.text == "include") lex.fail(t.pos, "'include' is allowed at top level only");
             if (t.text == "P") {
                 polygon(lex, t);
             } else if (t.text == "call") {
@@ -179,19 +175,21 @@ private:
                 for (int i = 0; i < 3; ++i) {
                     Token n = lex.next();
                     if (n.kind == TokenKind::Semicolon)
-                        lex.fail(n.loc, "vertex '" + t.text + "' needs 3 coordinates, found " + std::to_string(i));
+                        lex.fail(n.pos, "vertex '" + std::string(t.text) + "' needs 3 coordinates, found " +
+                                            std::to_string(i));
                     p[i] = lex.number(n);
                 }
                 expect_semicolon(lex, "the vertex's 3 coordinates");
-                builder_.vertex(t.text, p, t.loc);
+                builder_.vertex(t.text, p, lex.here(t.pos));
             } else if (t.text[0] == '#') {
-                lex.fail(t.loc, "comments start with '//'; '#' starts none");
-            } else if (t.text[0] == 'v' && is_vertex_name(std::string(1, 'V').append(t.text, 1))) {
-                lex.fail(t.loc, "unknown statement '" + t.text + "' (vertex names start with an upper-case 'V')");
+                lex.fail(t.pos, "comments start with '//'; '#' starts none");
+            } else if (t.text[0] == 'v' && is_vertex_name(std::string(1, 'V').append(t.text.substr(1)))) {
+                lex.fail(t.pos, "unknown statement '" + std::string(t.text) +
+                                    "' (vertex names start with an upper-case 'V')");
             } else if (t.text == "p") {
-                lex.fail(t.loc, "unknown statement 'p' (the polygon statement is an upper-case 'P')");
+                lex.fail(t.pos, "unknown statement 'p' (the polygon statement is an upper-case 'P')");
             } else {
-                lex.fail(t.loc, "unknown statement '" + t.text + "'" +
+                lex.fail(t.pos, "unknown statement '" + std::string(t.text) + "'" +
                                     did_you_mean(t.text, {"call", "defend", "define", "include"}));
             }
         }
@@ -201,39 +199,49 @@ private:
         Token c = lex.next();
         glm::vec3 color;
         if (c.kind != TokenKind::Word || !parse_color(c.text, color))
-            lex.fail(c.loc, "expected a colour (a name or #RRGGBB), found " + describe(c));
-        std::vector<VertexRef> refs;
+            lex.fail(c.pos, "expected a colour (a name or #RRGGBB), found " + describe(c));
+        std::size_t count = 0;
         for (;;) {
             Token v = lex.next();
             if (v.kind == TokenKind::Semicolon) break;
             if (v.kind != TokenKind::Word)
-                lex.fail(v.loc, "expected a vertex name or ';', found " + describe(v));
+                lex.fail(v.pos, "expected a vertex name or ';', found " + describe(v));
             if (!is_vertex_name(v.text))
-                lex.fail(v.loc, "expected a vertex name (V...) or ';', found '" + v.text + "'");
-            refs.push_back({v.text, v.loc});
+                lex.fail(v.pos, "expected a vertex name (V...) or ';', found '" + std::string(v.text) + "'");
+            VertexRef& r = ref_slot(count++, lex);
+            r.name = v.text;
+            r.loc.line = v.pos.line;
+            r.loc.column = v.pos.column;
         }
-        if (refs.size() < 3)
-            lex.fail(p_tok.loc, "polygon needs at least 3 vertices, found " + std::to_string(refs.size()));
-        builder_.polygon(color, refs, p_tok.loc);
+        if (count < 3) lex.fail(p_tok.pos, "polygon needs at least 3 vertices, found " + std::to_string(count));
+        builder_.polygon(color, std::span<const VertexRef>(refs_.data(), count), lex.here(p_tok.pos));
+    }
+
+    /// The polygon's n-th vertex reference, to be filled in: the references are kept from
+    /// one polygon to the next, each with its FileLoc, so that none is allocated again.
+    VertexRef& ref_slot(std::size_t n, const Lexer& lex) {
+        if (n == refs_.size()) refs_.push_back({{}, lex.loc({})});
+        if (refs_[n].loc.file != lex.file_name()) refs_[n].loc.file = lex.file_name();  // another file's
+        return refs_[n];
     }
 
     void call(Lexer& lex, const Token& call_tok) {
         Token name = lex.next();
         if (name.kind != TokenKind::Word || !is_object_name(name.text))
-            lex.fail(name.loc, "expected an object name after 'call', found " + describe(name));
+            lex.fail(name.pos, "expected an object name after 'call', found " + describe(name));
         std::vector<Transform> ts;
         for (;;) {
             Token t = lex.next();
             if (t.kind == TokenKind::Semicolon) break;
-            if (t.kind != TokenKind::Word) lex.fail(t.loc, "expected a transform or ';', found " + describe(t));
-            Transform tr{Transform::Kind::Translate, glm::dvec3(0.0), 0, t.loc};
+            if (t.kind != TokenKind::Word) lex.fail(t.pos, "expected a transform or ';', found " + describe(t));
+            Transform tr{Transform::Kind::Translate, glm::dvec3(0.0), 0, lex.loc(t.pos)};
             if (t.text == "translate") {
                 for (int i = 0; i < 3; ++i) tr.value[i] = lex.number(lex.next());
             } else if (t.text == "rotate" || t.text == "mirror") {
                 tr.kind = t.text == "rotate" ? Transform::Kind::Rotate : Transform::Kind::Mirror;
                 Token a = lex.next();
                 if (a.kind != TokenKind::Word || (a.text != "x" && a.text != "y" && a.text != "z"))
-                    lex.fail(a.loc, "expected axis x, y or z after '" + t.text + "', found " + describe(a));
+                    lex.fail(a.pos, "expected axis x, y or z after '" + std::string(t.text) + "', found " + describe(a));
                 tr.axis = a.text[0] - 'x';
                 if (tr.kind == Transform::Kind::Rotate) tr.value.x = lex.number(lex.next());
             } else if (t.text == "scale") {
@@ -249,15 +257,15 @@ private:
                     tr.value.z = lex.number(factor[2]);
                 }
                 for (int i = 0; i < 3; ++i)  // point at the factor that is zero
-                    if (tr.value[i] == 0) lex.fail(factor[i].loc, "scale factor must be non-zero");
+                    if (tr.value[i] == 0) lex.fail(factor[i].pos, "scale factor must be non-zero");
             } else {
                 const std::string hint = did_you_mean(t.text, {"translate", "rotate", "scale", "mirror"});
-                lex.fail(t.loc, "unknown transform '" + t.text + "'" +
+                lex.fail(t.pos, "unknown transform '" + std::string(t.text) + "'" +
                                     (hint.empty() ? " (translate, rotate, scale or mirror)" : hint));
             }
             ts.push_back(tr);
         }
-        builder_.call(name.text, name.loc, ts, call_tok.loc);
+        builder_.call(std::string(name.text), lex.loc(name.pos), ts, lex.loc(call_tok.pos));
     }
 
     struct Open {
@@ -268,6 +276,7 @@ private:
     std::uint64_t max_file_bytes_;
     std::vector<Open> stack_;         // files being read, outermost first
     std::vector<FileId> included_;    // every file read so far
+    std::vector<VertexRef> refs_;     // the vertex references of the polygon being read
 };
 
 }  // namespace

@@ -32,7 +32,7 @@ struct LineReader {
     Token value(const char* what) {
         Token t = lex.next();
         if (t.kind == TokenKind::Newline || t.kind == TokenKind::End)
-            lex.fail(t.loc, "'" + key.text + "' needs " + what);
+            lex.fail(t.pos, "'" + std::string(key.text) + "' needs " + what);
         return t;
     }
     double number(const char* what) { return lex.number(value(what)); }
@@ -51,7 +51,7 @@ struct LineReader {
             if (std::abs(v[i]) > numerics::kMaxCoordinate) {
                 char limit[32];
                 std::snprintf(limit, sizeof limit, "%g", numerics::kMaxCoordinate);
-                lex.fail(t.loc, "'" + key.text + "' coordinate " + t.text + " is beyond " + limit +
+                lex.fail(t.pos, "'" + std::string(key.text) + "' coordinate " + std::string(t.text) + " is beyond " + limit +
                                     ", the largest the renderers compute with");
             }
         }
@@ -60,14 +60,14 @@ struct LineReader {
     double at_least_zero(const char* what) {
         Token t = value(what);
         double v = lex.number(t);
-        if (v < 0) lex.fail(t.loc, "'" + key.text + "' must not be negative, found " + t.text);
+        if (v < 0) lex.fail(t.pos, "'" + std::string(key.text) + "' must not be negative, found " + std::string(t.text));
         return v;
     }
     glm::vec3 color() {
         Token t = value("a colour");
         glm::vec3 c;
         if (t.kind != TokenKind::Word || !parse_color(t.text, c))
-            lex.fail(t.loc, "expected a colour (a name or #RRGGBB), found '" + t.text + "'");
+            lex.fail(t.pos, "expected a colour (a name or #RRGGBB), found '" + std::string(t.text) + "'");
         return c;
     }
     bool at_line_end() {
@@ -77,7 +77,7 @@ struct LineReader {
     void end_of_line() {
         Token t = lex.next();
         if (t.kind != TokenKind::Newline && t.kind != TokenKind::End)
-            lex.fail(t.loc, "too many values for '" + key.text + "': unexpected '" + t.text + "'");
+            lex.fail(t.pos, "too many values for '" + std::string(key.text) + "': unexpected '" + std::string(t.text) + "'");
     }
 };
 
@@ -111,30 +111,30 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         Token key = lex.next();
         if (key.kind == TokenKind::End) break;
         if (key.kind == TokenKind::Newline) continue;
-        if (key.kind != TokenKind::Word) lex.fail(key.loc, "expected a key, found '" + key.text + "'");
+        if (key.kind != TokenKind::Word) lex.fail(key.pos, "expected a key, found '" + std::string(key.text) + "'");
         LineReader r{lex, key};
-        const std::string& k = key.text;
+        const std::string k(key.text);
         if (k != "light") {
-            auto [it, fresh] = seen.emplace(k, key.loc);
+            auto [it, fresh] = seen.emplace(k, lex.loc(key.pos));
             if (!fresh)
-                lex.fail(key.loc, "'" + k + "' given twice (first on line " + std::to_string(it->second.line) + ")");
+                lex.fail(key.pos, "'" + k + "' given twice (first on line " + std::to_string(it->second.line) + ")");
         }
         if (k == "eye") {
             u.eye = r.position();
             have_eye = true;
         } else if (k == "look" || k == "dir") {
-            if (seen.count(k == "look" ? "dir" : "look")) lex.fail(key.loc, "give either 'look' or 'dir', not both");
+            if (seen.count(k == "look" ? "dir" : "look")) lex.fail(key.pos, "give either 'look' or 'dir', not both");
             (k == "look" ? look : dir) = k == "look" ? r.position() : r.vec3();
-            look_loc = key.loc;
+            look_loc = lex.loc(key.pos);
         } else if (k == "up") {
             u.up = r.vec3();
-            up_loc = key.loc;
+            up_loc = lex.loc(key.pos);
         } else if (k == "fov") {
             Token t = r.value("an angle in degrees");
             u.fov = lex.number(t);
-            if (!(u.fov > 0 && u.fov < 180)) lex.fail(t.loc, "fov must lie strictly between 0 and 180 degrees, found " + t.text);
+            if (!(u.fov > 0 && u.fov < 180)) lex.fail(t.pos, "fov must lie strictly between 0 and 180 degrees, found " + std::string(t.text));
         } else if (k == "size") {
-            u.size_loc = key.loc;
+            u.size_loc = lex.loc(key.pos);
             u.width = static_cast<int>(lex.integer(r.value("a width and a height"), 1, 1 << 20));
             u.height = static_cast<int>(lex.integer(r.value("a width and a height"), 1, 1 << 20));
         } else if (k == "light") {
@@ -154,16 +154,16 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         } else if (k == "shadow") {
             Token t = r.value("a factor");
             u.shadow = lex.number(t);
-            if (!(u.shadow >= 0 && u.shadow < 1)) lex.fail(t.loc, "shadow factor must lie in [0, 1), found " + t.text);
+            if (!(u.shadow >= 0 && u.shadow < 1)) lex.fail(t.pos, "shadow factor must lie in [0, 1), found " + std::string(t.text));
         } else if (k == "background") {
             u.background = r.color();
         } else if (k == "crease") {
             Token t = r.value("an angle in degrees");
             u.crease = lex.number(t);
             if (!(*u.crease >= 0 && *u.crease <= 180))
-                lex.fail(t.loc, "crease angle must lie in [0, 180] degrees, found " + t.text);
+                lex.fail(t.pos, "crease angle must lie in [0, 180] degrees, found " + std::string(t.text));
         } else {
-            lex.fail(key.loc, "unknown key '" + k + "'" + key_hint(k));
+            lex.fail(key.pos, "unknown key '" + k + "'" + key_hint(k));
         }
         r.end_of_line();
     }

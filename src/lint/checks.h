@@ -49,8 +49,8 @@ public:
     // The builder statements: each goes to the library first (which throws InputError on
     // bad input, as for the renderers), then is recorded.
     void define(const std::string& name, const FileLoc& loc) override;
-    void vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) override;
-    void polygon(const glm::vec3& color, const std::vector<VertexRef>& vertices, const FileLoc& loc) override;
+    void vertex(std::string_view name, const glm::dvec3& p, const FileLoc& loc) override;
+    void polygon(const glm::vec3& color, std::span<const VertexRef> vertices, const FileLoc& loc) override;
     void call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& transforms,
               const FileLoc& loc) override;
     void defend(const FileLoc& loc) override;

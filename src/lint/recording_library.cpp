@@ -19,17 +19,17 @@ void RecordingLibrary::define(const std::string& name, const FileLoc& loc) {
     names_.clear();
 }
 
-void RecordingLibrary::vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) {
+void RecordingLibrary::vertex(std::string_view name, const glm::dvec3& p, const FileLoc& loc) {
     library_.vertex(name, p, loc);  // throws on a duplicate name
-    names_[name] = static_cast<std::uint32_t>(library_.definitions().back().positions.size() - 1);
+    names_[std::string(name)] = static_cast<std::uint32_t>(library_.definitions().back().positions.size() - 1);
 }
 
-void RecordingLibrary::polygon(const glm::vec3& color, const std::vector<VertexRef>& refs, const FileLoc& loc) {
+void RecordingLibrary::polygon(const glm::vec3& color, std::span<const VertexRef> refs, const FileLoc& loc) {
     library_.polygon(color, refs, loc);  // throws on an undefined vertex
     saw(loc);
     std::vector<std::uint32_t> as_written;
     as_written.reserve(refs.size());
-    for (const VertexRef& r : refs) as_written.push_back(names_.at(r.name));
+    for (const VertexRef& r : refs) as_written.push_back(names_.at(std::string(r.name)));
     raw_.back().push_back(std::move(as_written));
 }
 

@@ -19,12 +19,12 @@ void check_gloss(std::string_view text, const std::string& file_name, const Thre
         const Token value = lex.next();
         const double n = lex.number(value);  // the parser has accepted this file
         if (n == 0)
-            warn(out, tok.loc,
+            warn(out, lex.loc(tok.pos),
                  "gloss 0: the specular term is ks wherever R.V > 0, a flat brightening of half of each lit "
                  "surface instead of a highlight");
         else if (n > t.gloss_max)
-            warn(out, tok.loc,
-                 "gloss " + value.text + " is above 10^4: the highlight is a spot " +
+            warn(out, lex.loc(tok.pos),
+                 "gloss " + std::string(value.text) + " is above 10^4: the highlight is a spot " +
                      num(std::acos(std::pow(0.5, 1.0 / n)) * 2 * 180 / std::numbers::pi) +
                      " degrees wide at half height, easily missed between vertices and samples");
     }

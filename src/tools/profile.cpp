@@ -14,11 +14,11 @@ std::vector<ProfilePoint> parse_profile(std::string_view text, const std::string
         if (t.kind == TokenKind::Newline) continue;
         ProfilePoint p;
         p.r = lex.number(t);
-        if (p.r < 0) lex.fail(t.loc, "radius must be >= 0, found '" + t.text + "'");
+        if (p.r < 0) lex.fail(t.pos, "radius must be >= 0, found '" + std::string(t.text) + "'");
         p.y = lex.number(lex.next());
         Token end = lex.next();
         if (end.kind != TokenKind::Newline && end.kind != TokenKind::End)
-            lex.fail(end.loc, "expected the end of the line after 'radius height', found '" + end.text + "'");
+            lex.fail(end.pos, "expected the end of the line after 'radius height', found '" + std::string(end.text) + "'");
         if (!points.empty() && !(p == points.front())) distinct = true;
         points.push_back(p);
         if (end.kind == TokenKind::End) break;

@@ -186,7 +186,7 @@ TEST(ObjReader, AMeshTakenWholeIsStoredAsItsStatementsWouldBe) {
     EXPECT_EQ(a.total_polygons, b.total_polygons);
     EXPECT_EQ(a.total_corners, b.total_corners);
     EXPECT_TRUE(a.vertex_names.empty());
-    for (std::uint32_t v = 0; v < 5; ++v) EXPECT_EQ(a.vertex_name(v), b.vertex_names[v]);
+    for (std::uint32_t v = 0; v < 5; ++v) EXPECT_EQ(a.vertex_name(v), b.vertex_name(v));
     EXPECT_EQ(a.vertex_name(4), "V5");
 }
 

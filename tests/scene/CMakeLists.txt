@@ -3,6 +3,7 @@
 sr_test(scene_lexer_test lexer_test.cpp)
 sr_test(scene_parser_errors_test parser_errors_test.cpp)
 sr_test(scene_parser_test parser_test.cpp)
+sr_test(scene_vertex_index_test vertex_index_test.cpp)
 sr_test(scene_transforms_test transforms_test.cpp)
 sr_test(scene_flatten_test flatten_test.cpp)
 # The crease angle: softgra's and raca's smooth normals, image against image.

@@ -33,10 +33,23 @@ TEST(Lexer, WordsSemicolonsAndPositions) {
     for (std::size_t i = 0; i < t.size(); ++i) {
         EXPECT_EQ(t[i].kind, want[i].kind) << i;
         EXPECT_EQ(t[i].text, want[i].text) << i;
-        EXPECT_EQ(t[i].loc.line, want[i].line) << i;
-        EXPECT_EQ(t[i].loc.column, want[i].column) << i;
-        EXPECT_EQ(t[i].loc.file, "t.obj");
+        EXPECT_EQ(t[i].pos.line, want[i].line) << i;
+        EXPECT_EQ(t[i].pos.column, want[i].column) << i;
     }
+}
+
+TEST(Lexer, LocationsAreInItsFile) {
+    Lexer lex("a\n  b", "t.obj");
+    lex.next();
+    const Token b = lex.next();
+    const sr::FileLoc loc = lex.loc(b.pos);
+    EXPECT_EQ(loc.file, "t.obj");
+    EXPECT_EQ(loc.line, 2);
+    EXPECT_EQ(loc.column, 3);
+    const sr::FileLoc& here = lex.here(b.pos);
+    EXPECT_EQ(here.file, "t.obj");
+    EXPECT_EQ(here.line, 2);
+    EXPECT_EQ(here.column, 3);
 }
 
 TEST(Lexer, CommentRunsToEndOfLine) {
@@ -45,8 +58,8 @@ TEST(Lexer, CommentRunsToEndOfLine) {
     EXPECT_EQ(t[0].text, "a");
     EXPECT_EQ(t[1].text, "d");  // a comment may follow a word without a space
     EXPECT_EQ(t[2].text, "f");
-    EXPECT_EQ(t[2].loc.line, 4);
-    EXPECT_EQ(t[2].loc.column, 1);
+    EXPECT_EQ(t[2].pos.line, 4);
+    EXPECT_EQ(t[2].pos.column, 1);
 }
 
 TEST(Lexer, SingleSlashIsPartOfAWord) {
@@ -59,19 +72,19 @@ TEST(Lexer, CrlfCountsLinesOnceAndColumnsIgnoreCr) {
     auto t = all_tokens("a;\r\n  b;\r\n\r\nc\r\n");
     ASSERT_EQ(t.size(), 6u);
     EXPECT_EQ(t[2].text, "b");
-    EXPECT_EQ(t[2].loc.line, 2);
-    EXPECT_EQ(t[2].loc.column, 3);
+    EXPECT_EQ(t[2].pos.line, 2);
+    EXPECT_EQ(t[2].pos.column, 3);
     EXPECT_EQ(t[4].text, "c");
-    EXPECT_EQ(t[4].loc.line, 4);
-    EXPECT_EQ(t[4].loc.column, 1);
+    EXPECT_EQ(t[4].pos.line, 4);
+    EXPECT_EQ(t[4].pos.column, 1);
 }
 
 TEST(Lexer, ByteOrderMarkIsSkipped) {
     auto t = all_tokens("\xEF\xBB\xBF" "define x");
     ASSERT_EQ(t.size(), 3u);
     EXPECT_EQ(t[0].text, "define");  // not "\xEF\xBB\xBF" "define"
-    EXPECT_EQ(t[0].loc.column, 1);   // columns count from the first byte after the mark
-    EXPECT_EQ(t[1].loc.column, 8);
+    EXPECT_EQ(t[0].pos.column, 1);   // columns count from the first byte after the mark
+    EXPECT_EQ(t[1].pos.column, 8);
 }
 
 TEST(Lexer, ByteOrderMarkOnlyAtTheStart) {
@@ -85,9 +98,9 @@ TEST(Lexer, StringsKeepTheirContents) {
     ASSERT_EQ(t.size(), 4u);
     EXPECT_EQ(t[1].kind, TokenKind::String);
     EXPECT_EQ(t[1].text, "sub dir/a.obj");
-    EXPECT_EQ(t[1].loc.column, 9);
+    EXPECT_EQ(t[1].pos.column, 9);
     EXPECT_EQ(t[2].kind, TokenKind::Semicolon);
-    EXPECT_EQ(t[2].loc.column, 24);
+    EXPECT_EQ(t[2].pos.column, 24);
 }
 
 TEST(Lexer, UnterminatedStringIsAnError) {
@@ -114,9 +127,9 @@ TEST(Lexer, NewlineTokensWhenAsked) {
     for (const Token& k : t) kinds.push_back(k.kind);
     EXPECT_EQ(kinds, (std::vector<TokenKind>{TokenKind::Word, TokenKind::Word, TokenKind::Newline, TokenKind::Newline,
                                              TokenKind::Word, TokenKind::Word, TokenKind::Newline, TokenKind::End}));
-    EXPECT_EQ(t[4].loc.line, 3);
-    EXPECT_EQ(t[6].loc.line, 3);
-    EXPECT_EQ(t[6].loc.column, 12);  // the '\n' after "fov 2 // c\r"
+    EXPECT_EQ(t[4].pos.line, 3);
+    EXPECT_EQ(t[6].pos.line, 3);
+    EXPECT_EQ(t[6].pos.column, 12);  // the '\n' after "fov 2 // c\r"
 }
 
 TEST(Lexer, PeekDoesNotConsume) {

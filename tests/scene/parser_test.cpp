@@ -43,7 +43,8 @@ defend;
     ASSERT_EQ(names(lib), (std::vector<std::string>{"square", "scene"}));
     const sr::Definition& sq = lib.definitions()[0];
     EXPECT_EQ(sq.positions.size(), 4u);
-    EXPECT_EQ(sq.vertex_names, (std::vector<std::string>{"V1", "V2", "V3", "V4"}));
+    EXPECT_TRUE(sq.vertex_names.empty());  // V1, V2, ... in order are not stored
+    for (std::uint32_t v = 0; v < 4; ++v) EXPECT_EQ(sq.vertex_name(v), "V" + std::to_string(v + 1));
     ASSERT_EQ(sq.polygons.size(), 1u);
     EXPECT_EQ(sq.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
     EXPECT_EQ(sq.polygons[0].loc.line, 7);
@@ -96,6 +97,15 @@ TEST(Parser, NamesWithDotsDashesAndVertexNameForms) {
               "define _x call my-part.v2_; defend;\n");
     EXPECT_EQ(names(lib), (std::vector<std::string>{"my-part.v2_", "_x"}));
     EXPECT_EQ(lib.definitions()[0].vertex_names, (std::vector<std::string>{"V1", "Vtop", "V3_7", "V_"}));
+}
+
+TEST(Parser, VertexNamesKeptFromTheFirstUnusualOne) {
+    // V1 V2 in order are not stored; from V05 (not V3, and not of the usual form) they are.
+    sr::ObjectLibrary lib = parse("define a\n  V1 0 0 0; V2 1 0 0; V05 0 1 0; V4 1 1 0;\n"
+                                  "  P red V1 V2 V05 V4;\ndefend;\n");
+    const sr::Definition& a = lib.definitions()[0];
+    EXPECT_EQ(a.vertex_names, (std::vector<std::string>{"V1", "V2", "V05", "V4"}));
+    EXPECT_EQ(a.polygons[0].vertices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
 }
 
 TEST(Parser, ColourNamesAndHex) {

@@ -2,7 +2,9 @@
 /// What the object-file parser drives, statement by statement: the ObjectBuilder interface
 /// and the values it passes. The grammar (parser.h) and the storage (library.h) meet here.
 #include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -28,21 +30,22 @@ struct Transform {
     FileLoc loc;            ///< where the transform's keyword stands
 };
 
-/// A vertex name as written in a `P` statement.
+/// A vertex name as written in a `P` statement (a view into the text: valid during the
+/// builder call it is passed to).
 struct VertexRef {
-    std::string name;
+    std::string_view name;
     FileLoc loc;
 };
 
 /// What the parser calls, statement by statement. Implementations throw InputError on
-/// semantic errors (undefined names, duplicates); the parser adds the source line.
+/// semantic errors (undefined names, duplicates); the parser adds the source line. Names
+/// passed as views are valid during the call only.
 class ObjectBuilder {
 public:
     virtual ~ObjectBuilder() = default;
     virtual void define(const std::string& name, const FileLoc& loc) = 0;
-    virtual void vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) = 0;
-    virtual void polygon(const glm::vec3& color, const std::vector<VertexRef>& vertices,
-                         const FileLoc& loc) = 0;
+    virtual void vertex(std::string_view name, const glm::dvec3& p, const FileLoc& loc) = 0;
+    virtual void polygon(const glm::vec3& color, std::span<const VertexRef> vertices, const FileLoc& loc) = 0;
     virtual void call(const std::string& name, const FileLoc& name_loc,
                       const std::vector<Transform>& transforms, const FileLoc& loc) = 0;
     virtual void defend(const FileLoc& loc) = 0;

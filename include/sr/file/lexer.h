@@ -10,17 +10,23 @@ namespace sr {
 
 enum class TokenKind { Word, String, Semicolon, Newline, End };
 
+/// A place in the lexer's text: line and byte column, from 1 (the file is the lexer's).
+struct TextPos {
+    int line = 1;
+    int column = 1;
+};
+
 /// One token and where it starts. A Word is any run of characters other than white space,
 /// `;` and `"`; numbers are Words too, converted on demand by Lexer::number().
 struct Token {
     TokenKind kind = TokenKind::End;
-    std::string text;  ///< the word, or a string's contents without quotes
-    FileLoc loc;
+    std::string_view text;  ///< the word, or a string's contents without quotes: a view into the lexer's text
+    TextPos pos;
 };
 
 class Lexer {
 public:
-    /// `text` must outlive the lexer. With `newlines` true, each line end is a Newline token.
+    /// `text` must outlive the lexer and its tokens. With `newlines` true, each line end is a Newline token.
     Lexer(std::string_view text, std::string file_name, bool newlines = false);
 
     /// The next token (End forever at the end of the text).
@@ -33,8 +39,19 @@ public:
     /// The token read as an integer in [lo, hi], or an InputError.
     long long integer(const Token& t, long long lo, long long hi) const;
 
+    /// `pos` in this lexer's file.
+    FileLoc loc(TextPos pos) const { return FileLoc{file_, pos.line, pos.column}; }
+    /// The same, in a FileLoc the lexer keeps and rewrites: valid until the next call, for
+    /// the builder calls made for every statement (no copy of the file name each time).
+    const FileLoc& here(TextPos pos) {
+        here_.line = pos.line;
+        here_.column = pos.column;
+        return here_;
+    }
+
     /// An InputError at `loc` carrying that line of this text for a caret display.
     [[noreturn]] void fail(const FileLoc& loc, const std::string& what) const;
+    [[noreturn]] void fail(TextPos pos, const std::string& what) const { fail(loc(pos), what); }
     const std::string& file_name() const { return file_; }
 
 private:
@@ -44,6 +61,7 @@ private:
 
     std::string_view text_;
     std::string file_;
+    FileLoc here_;
     bool newlines_;
     size_t pos_ = 0;
     int line_ = 1;

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "sr/file/builder.h"
+#include "sr/file/vertex_index.h"
 #include "sr/util/limits.h"
 
 namespace sr {
@@ -29,7 +30,7 @@ struct Definition {
     std::string name;
     FileLoc loc;
     std::vector<glm::dvec3> positions;  ///< vertex positions, in order of definition
-    std::vector<std::string> vertex_names;  ///< as written; empty for a mesh (V1, V2, ...)
+    std::vector<std::string> vertex_names;  ///< as written; empty while they are V1, V2, ... in order (a mesh's)
     std::vector<Polygon> polygons;
     std::vector<Call> calls;
     std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
@@ -51,8 +52,8 @@ public:
     explicit ObjectLibrary(Limits limits = {}) : limits_(limits) {}
 
     void define(const std::string& name, const FileLoc& loc) override;
-    void vertex(const std::string& name, const glm::dvec3& p, const FileLoc& loc) override;
-    void polygon(const glm::vec3& color, const std::vector<VertexRef>& vertices, const FileLoc& loc) override;
+    void vertex(std::string_view name, const glm::dvec3& p, const FileLoc& loc) override;
+    void polygon(const glm::vec3& color, std::span<const VertexRef> vertices, const FileLoc& loc) override;
     void call(const std::string& name, const FileLoc& name_loc, const std::vector<Transform>& transforms,
               const FileLoc& loc) override;
     void defend(const FileLoc& loc) override;
@@ -74,7 +75,8 @@ private:
     Limits limits_;
     std::vector<Definition> defs_;
     std::unordered_map<std::string, std::uint32_t> by_name_;
-    std::unordered_map<std::string, std::uint32_t> vertex_index_;  // of the open definition
+    VertexIndex vertex_index_;            // of the open definition
+    std::vector<std::uint32_t> corners_;  // the polygon being added, as indices
     bool open_ = false;
 };
 
