@@ -14,6 +14,23 @@
 namespace sr {
 namespace fs = std::filesystem;
 
+namespace {
+
+/// ASCII letters and digits, as std::isalnum and std::isxdigit in the "C" locale, inline.
+bool is_alnum(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return static_cast<unsigned char>((u | 0x20) - 'a') < 26 || static_cast<unsigned char>(u - '0') < 10;
+}
+/// The value of a hexadecimal digit, or -1.
+int hex_digit(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    if (static_cast<unsigned char>(u - '0') < 10) return u - '0';
+    if (static_cast<unsigned char>((u | 0x20) - 'a') < 6) return (u | 0x20) - 'a' + 10;
+    return -1;
+}
+
+}  // namespace
+
 bool parse_color(std::string_view w, glm::vec3& out) {
     struct Named {
         const char* name;
@@ -26,10 +43,13 @@ bool parse_color(std::string_view w, glm::vec3& out) {
         {"pink", 0xFFC0CB},  {"purple", 0x800080}};
     unsigned rgb = 0;
     bool found = false;
-    if (w.size() == 7 && w[0] == '#' &&
-        std::all_of(w.begin() + 1, w.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); })) {
-        rgb = static_cast<unsigned>(std::stoul(std::string(w.substr(1)), nullptr, 16));
+    if (w.size() == 7 && w[0] == '#') {
         found = true;
+        for (char c : w.substr(1)) {
+            const int d = hex_digit(c);
+            found = found && d >= 0;
+            rgb = rgb * 16 + static_cast<unsigned>(d);
+        }
     }
     for (const Named& n : names)
         if (!found && w == n.name) {
@@ -44,17 +64,13 @@ bool parse_color(std::string_view w, glm::vec3& out) {
 
 bool is_object_name(std::string_view s) {
     if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
-    });
+    return std::all_of(s.begin(), s.end(), [](char c) { return is_alnum(c) || c == '_' || c == '.' || c == '-'; });
 }
 
 namespace {
 
 bool is_vertex_name(std::string_view s) {
-    return s.size() >= 2 && s[0] == 'V' && std::all_of(s.begin() + 1, s.end(), [](char c) {
-               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-           });
+    return s.size() >= 2 && s[0] == 'V' && std::all_of(s.begin() + 1, s.end(), [](char c) { return is_alnum(c) || c == '_'; });
 }
 
 std::string describe(const Token& t) {
@@ -200,6 +216,10 @@ private:
         glm::vec3 color;
         if (c.kind != TokenKind::Word || !parse_color(c.text, color))
             lex.fail(c.pos, "expected a colour (a name or #RRGGBB), found " + describe(c));
+        if (refs_file_ != lex.file_name()) {  // the first polygon, or one of an included file
+            refs_file_ = lex.file_name();
+            for (VertexRef& r : refs_) r.loc.file = refs_file_;
+        }
         std::size_t count = 0;
         for (;;) {
             Token v = lex.next();
@@ -208,21 +228,14 @@ private:
                 lex.fail(v.pos, "expected a vertex name or ';', found " + describe(v));
             if (!is_vertex_name(v.text))
                 lex.fail(v.pos, "expected a vertex name (V...) or ';', found '" + std::string(v.text) + "'");
-            VertexRef& r = ref_slot(count++, lex);
+            if (count == refs_.size()) refs_.push_back({{}, lex.loc({})});
+            VertexRef& r = refs_[count++];  // kept from one polygon to the next, none allocated again
             r.name = v.text;
             r.loc.line = v.pos.line;
             r.loc.column = v.pos.column;
         }
         if (count < 3) lex.fail(p_tok.pos, "polygon needs at least 3 vertices, found " + std::to_string(count));
         builder_.polygon(color, std::span<const VertexRef>(refs_.data(), count), lex.here(p_tok.pos));
-    }
-
-    /// The polygon's n-th vertex reference, to be filled in: the references are kept from
-    /// one polygon to the next, each with its FileLoc, so that none is allocated again.
-    VertexRef& ref_slot(std::size_t n, const Lexer& lex) {
-        if (n == refs_.size()) refs_.push_back({{}, lex.loc({})});
-        if (refs_[n].loc.file != lex.file_name()) refs_[n].loc.file = lex.file_name();  // another file's
-        return refs_[n];
     }
 
     void call(Lexer& lex, const Token& call_tok) {
@@ -277,6 +290,7 @@ private:
     std::vector<Open> stack_;         // files being read, outermost first
     std::vector<FileId> included_;    // every file read so far
     std::vector<VertexRef> refs_;     // the vertex references of the polygon being read
+    std::string refs_file_;           // the file their FileLocs name
 };
 
 }  // namespace
