@@ -27,6 +27,12 @@ bool parse_decimal(std::string_view s, double& out) {
     return true;
 }
 
+std::string quoted(std::string_view word) {
+    std::string q;
+    q.reserve(word.size() + 2);
+    return q.append(1, '\'').append(word).append(1, '\'');
+}
+
 std::string_view first_word(std::string_view text, std::string_view comment) {
     std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
     for (;;) {

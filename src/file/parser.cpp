@@ -78,7 +78,7 @@ std::string describe(const Token& t) {
         case TokenKind::End: return "end of file";
         case TokenKind::Semicolon: return "';'";
         case TokenKind::String: return "string \"" + std::string(t.text) + "\"";
-        default: return "'" + std::string(t.text) + "'";
+        default: return quoted(t.text);
     }
 }
 
@@ -130,7 +130,7 @@ private:
                 include(lex, f, folder);
             } else if (t.kind == TokenKind::Word &&
                        (t.text == "call" || t.text == "P" || t.text == "defend" || is_vertex_name(t.text))) {
-                lex.fail(t.pos, "'" + std::string(t.text) + "' outside a define block");
+                lex.fail(t.pos, quoted(t.text) + " outside a define block");
             } else if (t.kind == TokenKind::Word && t.text[0] == '#') {
                 lex.fail(t.pos, "comments start with '//'; '#' starts none");
             } else {

@@ -32,7 +32,7 @@ struct LineReader {
     Token value(const char* what) {
         Token t = lex.next();
         if (t.kind == TokenKind::Newline || t.kind == TokenKind::End)
-            lex.fail(t.pos, "'" + std::string(key.text) + "' needs " + what);
+            lex.fail(t.pos, quoted(key.text) + " needs " + what);
         return t;
     }
     double number(const char* what) { return lex.number(value(what)); }
@@ -51,7 +51,7 @@ struct LineReader {
             if (std::abs(v[i]) > numerics::kMaxCoordinate) {
                 char limit[32];
                 std::snprintf(limit, sizeof limit, "%g", numerics::kMaxCoordinate);
-                lex.fail(t.pos, "'" + std::string(key.text) + "' coordinate " + std::string(t.text) + " is beyond " + limit +
+                lex.fail(t.pos, quoted(key.text) + " coordinate " + std::string(t.text) + " is beyond " + limit +
                                     ", the largest the renderers compute with");
             }
         }
@@ -60,7 +60,7 @@ struct LineReader {
     double at_least_zero(const char* what) {
         Token t = value(what);
         double v = lex.number(t);
-        if (v < 0) lex.fail(t.pos, "'" + std::string(key.text) + "' must not be negative, found " + std::string(t.text));
+        if (v < 0) lex.fail(t.pos, quoted(key.text) + " must not be negative, found " + std::string(t.text));
         return v;
     }
     glm::vec3 color() {

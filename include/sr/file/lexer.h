@@ -75,6 +75,9 @@ private:
 /// formats, "#" in OBJ) and run to the line's end. For telling formats apart by content.
 std::string_view first_word(std::string_view text, std::string_view comment = "//");
 
+/// `'word'`, a word as the messages quote it.
+std::string quoted(std::string_view word);
+
 /// Parses a whole string as a finite decimal number (sign, fraction, exponent); false otherwise.
 bool parse_decimal(std::string_view s, double& out);
 
