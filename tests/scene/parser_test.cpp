@@ -44,7 +44,7 @@ defend;
     const sr::Definition& sq = lib.definitions()[0];
     EXPECT_EQ(sq.positions.size(), 4u);
     EXPECT_TRUE(sq.vertex_names.empty());  // V1, V2, ... in order are not stored
-    for (std::uint32_t v = 0; v < 4; ++v) EXPECT_EQ(sq.vertex_name(v), "V" + std::to_string(v + 1));
+    for (std::uint32_t v = 0; v < 4; ++v) EXPECT_EQ(sq.vertex_name(v), std::string("V").append(std::to_string(v + 1)));
     ASSERT_EQ(sq.polygon_count(), 1u);
     EXPECT_EQ(sq.corners, (std::vector<std::uint32_t>{0, 1, 2, 3}));
     EXPECT_EQ(sq.starts, (std::vector<std::uint32_t>{0, 4}));

@@ -41,7 +41,7 @@ TEST(VertexIndex, UsualAndOtherNamesApart) {
 TEST(VertexIndex, LargeNumberAmongFewNamesStillFoundOnceTheTableGrows) {
     VertexIndex ix;
     EXPECT_TRUE(ix.add("V900000", 0));  // beyond the table for one name: in the map
-    for (std::uint32_t v = 1; v <= 500000; ++v) ASSERT_TRUE(ix.add("V" + std::to_string(v), v));
+    for (std::uint32_t v = 1; v <= 500000; ++v) ASSERT_TRUE(ix.add(std::string("V").append(std::to_string(v)), v));
     EXPECT_EQ(ix.find("V900000"), 0u);
     EXPECT_FALSE(ix.add("V900000", 7));
     EXPECT_EQ(ix.find("V1"), 1u);
