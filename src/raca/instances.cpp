@@ -83,15 +83,13 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         else small.push_back(oi);
     }
     parallel_for(static_cast<int>(small.size()), threads, [&](int k, int) { build(small[k], 1); });
-    BigArray<glm::dvec3> lo, hi;
     // The copies, by their objects' boxes placed. Rounding moves a placed corner by at most
     // a few ulps of |matrix| · |corner|: the world box and the object-space ray allow for it
     // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
     constexpr double kUlps = numerics::kInstanceUlps * numerics::kEpsilon;
     const std::vector<Placement>& placements = scene.placements();
     BigArray<std::uint32_t> tops;
-    lo.clear();
-    hi.clear();
+    BigArray<glm::dvec3> lo, hi;
     for (std::uint32_t pi = 0; pi < placements.size(); ++pi) {
         const Placement& pl = placements[pi];
         const Bvh& bvh = objects_[pl.object];
@@ -146,11 +144,11 @@ const PlacedPolygons::Polygon& InstanceTracer::placed(std::uint32_t placement, s
     const bool wide = n > std::size(memory.wide_.own);
     PlacedPolygons::Polygon& p =
         wide ? memory.wide_ : memory.slots_[(key * 0x9E3779B97F4A7C15ull) >> (64 - PlacedPolygons::kSlotBits)];
-    if (wide || p.key != key) {
+    if (p.key != key) {  // a wide polygon has the one slot, its corners in wide_corners_
         glm::dvec3* corners = wide ? memory.wide_corners_.reserve(n) : p.own;
         p.count = place_into(placement, local, corners);
         p.corners = corners;
-        p.key = wide ? PlacedPolygons::kNone : key;
+        p.key = key;
         p.planed = false;
     }
     if (plane && !p.planed) {

@@ -275,16 +275,16 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     check_options(width, height, opt);
     if (opt.accel == Accel::Spheres) {
         // The paper's tree of spheres is over the world-space copy of the scene.
-        const auto t0 = std::chrono::steady_clock::now();
+        const Clock::time_point t0 = Clock::now();
         const Scene flat = flatten(scene, opt.smooth ? Crease(user.crease) : Crease());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double seconds = since(t0);
         Image img = render(flat, user, width, height, opt, counts, depth_map);
         if (counts) counts->flatten_seconds = seconds;
         return img;
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const Clock::time_point t0 = Clock::now();
     const PlacedView view(scene, Crease(user.crease), opt.threads);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = since(t0);
     Caster<PlacedView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);
     if (counts) {

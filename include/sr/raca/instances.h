@@ -38,8 +38,8 @@ private:
 /// A worker's memory of the placed polygons it tested last — a ray next to the last one
 /// mostly meets the same ones: their world corners, and their plane once made, by copy and
 /// polygon in a direct-mapped table. It holds what placing them again would give, so the
-/// hits are the same bits with it or without. A polygon of more than 8 corners is placed
-/// each time.
+/// hits are the same bits with it or without. Polygons of more than 8 corners share one
+/// slot, their corners kept apart.
 class PlacedPolygons {
 public:
     struct Polygon {
