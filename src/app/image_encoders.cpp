@@ -70,6 +70,10 @@ bool encode_png(int width, int height, int channels, RowSource rows, void* conte
         bytes.resize(row.size());
         for (const auto& [k, v] : attributes) keys.push_back(k == "ImageDescription" ? "Description" : k.substr(0, 79));
         texts.resize(attributes.size());
+        // Room for the whole file at once: the deflated rows are smaller than the raw ones,
+        // and room reserved but not written costs no memory, where growing by doubling
+        // would copy the file several times into fresh pages.
+        out.reserve(out.size() + 4096 + static_cast<std::size_t>(height) * (row.size() + 1));
     } catch (const std::bad_alloc&) {
         error = "out of memory";
         return false;

@@ -173,7 +173,7 @@ Box PlacedScene::world_box(std::size_t i) const {
     return place_box(p.matrix, objects_[p.object].box);
 }
 
-void PlacedScene::place_vertices(std::size_t i, std::vector<glm::dvec3>& out) const {
+void PlacedScene::place_vertices(std::size_t i, BigArray<glm::dvec3>& out) const {
     const Placement& p = placements_[i];
     const StoredObject& o = objects_[p.object];
     out.resize(o.positions.size());

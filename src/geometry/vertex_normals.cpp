@@ -19,7 +19,7 @@ VertexPolygons::VertexPolygons(const StoredObject& o) {
     for (std::uint32_t v : o.corners) ++first[v + 1];
     for (std::size_t v = 0; v < o.positions.size(); ++v) first[v + 1] += first[v];
     around.resize(o.corners.size());
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    BigArray<std::uint32_t> fill(first.begin(), first.end() - 1);
     for (std::uint32_t k = 0; k < o.polygon_count(); ++k)
         for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) around[fill[o.corners[c]]++] = k;
 }

@@ -103,6 +103,7 @@ PlacedView::PlacedView(const PlacedScene& scene, const Crease& crease, int threa
         const StoredObject& o = objects[oi];
         Adjacency& a = adjacency_[oi];
         a.polygons = VertexPolygons(o);
+        a.used.reserve(o.positions.size());
         for (std::uint32_t v = 0; v < o.positions.size(); ++v)
             if (a.polygons.count(v) > 0) a.used.push_back(v);
     }
@@ -183,7 +184,7 @@ bool PlacedView::convex_scene(double tol) const {
     if (scene_.placed_vertices() > kPlaceAgainLimit) return false;
     const std::vector<Placement>& pls = scene_.placements();
     CornerBuffer buf;
-    std::vector<glm::dvec3> placed;
+    BigArray<glm::dvec3> placed;
     return convex(
         scene_.placed_polygons(), scene_.placed_vertices(),
         [&](auto&& f) {
@@ -211,12 +212,18 @@ Sphere PlacedView::own_sphere(std::size_t k) const {
     // (the order of the corners does not matter to either). A scene too large to place its
     // corners once more takes the sphere about the copy's placed box.
     if (scene_.placed_vertices() > kPlaceAgainLimit) return sphere_of(scene_.world_box(k));
-    std::vector<glm::dvec3> placed;
-    for (std::uint32_t v : adjacency_[pl.object].used) placed.push_back(place_point(pl.matrix, o.positions[v]));
-    const Box b = box_of(placed);
+    // Two passes, each placing the corners again (the same bits), rather than an array of
+    // them: a copy can have millions.
+    Box b = box_of({});
+    for (std::uint32_t v : adjacency_[pl.object].used) {
+        const glm::dvec3 p = place_point(pl.matrix, o.positions[v]);
+        b.lo = glm::min(b.lo, p);
+        b.hi = glm::max(b.hi, p);
+    }
     Sphere s;
     s.center = 0.5 * (b.lo + b.hi);
-    for (const glm::dvec3& p : placed) s.radius = std::max(s.radius, glm::length(p - s.center));
+    for (std::uint32_t v : adjacency_[pl.object].used)
+        s.radius = std::max(s.radius, glm::length(place_point(pl.matrix, o.positions[v]) - s.center));
     s.radius *= 1 + numerics::kSphereMargin;  // the rounding of the lengths
     return s;
 }
@@ -225,7 +232,7 @@ bool PlacedView::own_polygons_convex(std::size_t k, double tol) const {
     const Placement& pl = scene_.placements()[k];
     const StoredObject& o = scene_.objects()[pl.object];
     // The vertices are placed once: the check may visit each for every plane.
-    std::vector<glm::dvec3> verts;
+    BigArray<glm::dvec3> verts;
     verts.reserve(adjacency_[pl.object].used.size());
     for (std::uint32_t v : adjacency_[pl.object].used) verts.push_back(place_point(pl.matrix, o.positions[v]));
     CornerBuffer buf;

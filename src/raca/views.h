@@ -142,7 +142,7 @@ private:
     /// Per object, the polygons at each vertex (in their order).
     struct Adjacency {
         VertexPolygons polygons;
-        std::vector<std::uint32_t> used;  ///< the vertices some polygon has, in order
+        BigArray<std::uint32_t> used;  ///< the vertices some polygon has, in order
     };
     std::vector<Adjacency> adjacency_;
     Crease crease_;

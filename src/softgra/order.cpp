@@ -14,23 +14,31 @@ void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     const int threads = f.opt.threads;
     const std::size_t rows = static_cast<std::size_t>(g.sh) + 1, np = drawn.size();
 
-    // at[k · rows + r]: where range k's first polygon of top row r goes in `order`.
-    std::vector<std::uint64_t> at(np * rows, 0);
-    parallel_for(static_cast<int>(np), threads, [&](int k, int) {
-        for (std::uint32_t i = drawn[k].begin; i < drawn[k].begin + drawn[k].count; ++i)
-            ++at[k * rows + static_cast<std::size_t>(f.screen[i].top)];
+    // The ranges in a few groups of consecutive ones (a few per thread, for balance): a
+    // stable counting sort gives the same order for any grouping, and a histogram per group
+    // rather than per range keeps the counts small (a range per copy would be 400 rows of
+    // 2,305 counters at 1M polygons: megabytes zeroed for nothing).
+    const std::size_t groups = std::min<std::size_t>(np, 4 * static_cast<std::size_t>(threads));
+    auto each_drawn = [&](std::size_t k, auto&& fn) {
+        for (std::size_t j = k * np / groups; j < (k + 1) * np / groups; ++j)
+            for (std::uint32_t i = drawn[j].begin; i < drawn[j].begin + drawn[j].count; ++i) fn(i);
+    };
+    // at[k · rows + r]: where group k's first polygon of top row r goes in `order` (fewer
+    // than 2^31 polygons are drawn).
+    std::vector<std::uint32_t> at(groups * rows, 0);
+    parallel_for(static_cast<int>(groups), threads, [&](int k, int) {
+        each_drawn(k, [&](std::uint32_t i) { ++at[k * rows + static_cast<std::size_t>(f.screen[i].top)]; });
     });
-    std::uint64_t total = 0;
+    std::uint32_t total = 0;
     for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t k = 0; k < np; ++k) {
-            const std::uint64_t n = at[k * rows + r];
+        for (std::size_t k = 0; k < groups; ++k) {
+            const std::uint32_t n = at[k * rows + r];
             at[k * rows + r] = total;
             total += n;
         }
     BigArray<std::uint32_t> order(total);
-    parallel_for(static_cast<int>(np), threads, [&](int k, int) {
-        for (std::uint32_t i = drawn[k].begin; i < drawn[k].begin + drawn[k].count; ++i)
-            order[at[k * rows + static_cast<std::size_t>(f.screen[i].top)]++] = i;
+    parallel_for(static_cast<int>(groups), threads, [&](int k, int) {
+        each_drawn(k, [&](std::uint32_t i) { order[at[k * rows + static_cast<std::size_t>(f.screen[i].top)]++] = i; });
     });
     at = {};
 

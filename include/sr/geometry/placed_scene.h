@@ -13,6 +13,7 @@
 
 #include "sr/file/library.h"
 #include "sr/geometry/scene.h"
+#include "sr/util/big_array.h"
 
 namespace sr {
 
@@ -71,7 +72,7 @@ public:
     /// transformed: it may be larger than the polygons' own).
     Box world_box(std::size_t i) const;
     /// The world positions of placement `i`'s vertices, into `out`.
-    void place_vertices(std::size_t i, std::vector<glm::dvec3>& out) const;
+    void place_vertices(std::size_t i, BigArray<glm::dvec3>& out) const;
     /// The box of every placed vertex, each copy's vertices placed as flatten places them
     /// (time in proportion to the placed vertices: for --stats and lint --bounds).
     Box bounds() const;

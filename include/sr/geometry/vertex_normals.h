@@ -61,8 +61,8 @@ glm::dvec3 corner_normal(const std::uint32_t* around, std::uint32_t count, std::
 /// The polygons at each vertex of an object, in polygon order (a polygon twice where it
 /// has the vertex twice).
 struct VertexPolygons {
-    std::vector<std::uint32_t> first;   ///< vertex v's polygons are around[first[v] .. first[v + 1])
-    std::vector<std::uint32_t> around;
+    BigArray<std::uint32_t> first;   ///< vertex v's polygons are around[first[v] .. first[v + 1])
+    BigArray<std::uint32_t> around;
     explicit VertexPolygons(const StoredObject& o);
     VertexPolygons() = default;
     const std::uint32_t* at(std::uint32_t v) const { return around.data() + first[v]; }

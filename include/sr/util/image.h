@@ -1,15 +1,17 @@
 #pragma once
 /// The linear float RGB image both renderers fill, and the window of it a render covers.
 #include <cstddef>
-#include <vector>
-
 #include <glm/vec3.hpp>
+
+#include "sr/util/big_array.h"
 
 namespace sr {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<glm::vec3> pixels;  ///< row-major, row 0 at the top; clamped intensities 0..1
+    /// Row-major, row 0 at the top; clamped intensities 0..1. A BigArray: a 1024x768 image is
+    /// 9 MiB, touched first when it is filled.
+    BigArray<glm::vec3> pixels;
 
     Image() = default;
     Image(int w, int h, glm::vec3 fill = glm::vec3(0.0f))
