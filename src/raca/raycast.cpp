@@ -59,7 +59,7 @@ public:
         scene_size_ = radius + glm::length(centre - u.eye);
         // The whole scene one convex solid (or flat): nothing in it can shadow its outside.
         convex_ = view.convex_scene(numerics::kConvexTolerance * radius);
-        if (opt_.shadows && !convex_) unoccludable_ = find_unoccludable(view, lighting_.lights, radius);
+        if (opt_.shadows && !convex_) unoccludable_ = find_unoccludable(view, lighting_.lights, radius, opt_.threads);
     }
 
     /// The colour seen along the ray through image point (x, y).

@@ -1,6 +1,7 @@
 #pragma once
 /// Which (light, placed copy) pairs need no shadow rays: nothing can lie between them.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -11,6 +12,7 @@
 #include "sr/geometry/scene.h"
 #include "sr/geometry/shading.h"
 #include "sr/util/numerics.h"
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
@@ -52,54 +54,73 @@ struct Shadowed {
 /// meets that hull, no shadow ray from that group to that light can be blocked. Groups are
 /// walked down the tree (a subtree whose sphere misses the hull is skipped; a group whose
 /// sphere meets it has its polygons' spheres tested), with a budget of sphere tests so that
-/// it stays cheap. Returns [light · groups + group]: 1 where unoccludable; empty where the
-/// budget ran out.
+/// it stays cheap. Returns [light · groups + group]: 1 where unoccludable; empty where more
+/// than the budget's tests were needed in all. The groups are examined on `threads`
+/// threads, each (light, group) pair apart, so the result does not depend on their number.
 template <class View>
-std::vector<std::uint8_t> find_unoccludable(const View& view, const std::vector<Light>& lights, double radius) {
+std::vector<std::uint8_t> find_unoccludable(const View& view, const std::vector<Light>& lights, double radius,
+                                            int threads) {
     const std::size_t nn = view.groups(), nl = lights.size();
     if (nl == 0 || nn == 0) return {};
+    constexpr std::size_t kChunk = 64;  // groups per item of work
+    const int chunks = static_cast<int>((nn + kChunk - 1) / kChunk);
+    auto each_in = [&](int chunk, auto&& fn) {
+        for (std::size_t k = chunk * kChunk; k < std::min(nn, (chunk + 1) * kChunk); ++k) fn(k);
+    };
     std::vector<Sphere> own(nn);
-    std::vector<int> convex(nn, 0);
-    std::unordered_map<std::uint32_t, bool> convex_object;  // convexity is affine-invariant: once per definition
-    for (std::size_t k = 0; k < nn; ++k) {
-        own[k] = view.own_sphere(k);
-        if (own[k].radius == 0) continue;
-        auto it = convex_object.find(view.object_of(k));
-        if (it == convex_object.end())
-            it = convex_object.emplace(view.object_of(k), view.own_polygons_convex(k, numerics::kTie * radius)).first;
-        convex[k] = it->second;
-    }
-    std::uint64_t budget = 50'000'000;  // sphere tests in all (some 0.1 s at most)
+    parallel_for(chunks, threads, [&](int c, int) { each_in(c, [&](std::size_t k) { own[k] = view.own_sphere(k); }); });
+    // Convexity is affine-invariant: examined once per definition, on its first copy.
+    std::unordered_map<std::uint32_t, std::size_t> object_slot;
+    std::vector<std::size_t> first_copy;
+    for (std::size_t k = 0; k < nn; ++k)
+        if (own[k].radius != 0 && object_slot.emplace(view.object_of(k), first_copy.size()).second)
+            first_copy.push_back(k);
+    std::vector<int> object_convex(first_copy.size(), 0);
+    parallel_for(static_cast<int>(first_copy.size()), threads, [&](int i, int) {
+        object_convex[i] = view.own_polygons_convex(first_copy[i], numerics::kTie * radius);
+    });
+    constexpr std::uint64_t kBudget = 50'000'000;  // sphere tests in all (some 0.1 s at most)
+    std::atomic<std::uint64_t> spent{0};
     std::vector<std::uint8_t> result(nl * nn, 0);
-    std::vector<std::size_t> stack;
-    for (std::size_t li = 0; li < nl; ++li) {
-        for (std::size_t k = 0; k < nn; ++k) {
-            if (!convex[k]) continue;
-            const Shadowed hull(lights[li].position, own[k]);
-            auto meets = [&](const Sphere& q) { return hull.distance(q.center) <= q.radius * (1 + numerics::kTie) + hull.slack; };
-            bool clear = true;
-            stack.assign(1, 0);
-            while (clear && !stack.empty()) {
-                if (budget == 0) return {};  // too costly here: cast every shadow ray
-                --budget;
-                const std::size_t j = stack.back();
-                stack.pop_back();
-                if (!meets(view.tree_sphere(j))) continue;
-                if (j != k && own[j].radius > 0 && meets(own[j])) {
-                    // The paper's second level: the group's polygons' own spheres.
-                    view.polygon_spheres(j, [&](const Sphere& s) {
-                        if (budget == 0) return false;
-                        --budget;
-                        if (meets(s)) clear = false;
-                        return clear;
-                    });
-                    if (budget == 0) return {};
+    parallel_for(chunks, threads, [&](int c, int) {
+        std::vector<std::size_t> stack;
+        each_in(c, [&](std::size_t k) {
+            if (own[k].radius == 0 || !object_convex[object_slot.at(view.object_of(k))]) return;
+            for (std::size_t li = 0; li < nl; ++li) {
+                const Shadowed hull(lights[li].position, own[k]);
+                auto meets = [&](const Sphere& q) {
+                    return hull.distance(q.center) <= q.radius * (1 + numerics::kTie) + hull.slack;
+                };
+                // This pair's tests, added to the total as it goes; past the budget the whole
+                // result is dropped, so the pair may stop.
+                std::uint64_t tests = 0;
+                auto within_budget = [&] {
+                    if (++tests % 4096 == 0) spent.fetch_add(4096, std::memory_order_relaxed);
+                    return spent.load(std::memory_order_relaxed) + tests % 4096 <= kBudget;
+                };
+                bool clear = true;
+                stack.assign(1, 0);
+                while (clear && !stack.empty()) {
+                    if (!within_budget()) break;
+                    const std::size_t j = stack.back();
+                    stack.pop_back();
+                    if (!meets(view.tree_sphere(j))) continue;
+                    if (j != k && own[j].radius > 0 && meets(own[j])) {
+                        // The paper's second level: the group's polygons' own spheres.
+                        view.polygon_spheres(j, [&](const Sphere& s) {
+                            if (!within_budget()) return false;
+                            if (meets(s)) clear = false;
+                            return clear;
+                        });
+                    }
+                    view.children(j, [&](std::size_t ch) { stack.push_back(ch); });
                 }
-                view.children(j, [&](std::size_t c) { stack.push_back(c); });
+                spent.fetch_add(tests % 4096, std::memory_order_relaxed);
+                result[li * nn + k] = clear ? 1 : 0;
             }
-            result[li * nn + k] = clear ? 1 : 0;
-        }
-    }
+        });
+    });
+    if (spent.load() > kBudget) return {};  // too costly here: cast every shadow ray
     return result;
 }
 

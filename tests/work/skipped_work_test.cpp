@@ -87,6 +87,29 @@ TEST(SkippedWork, NoShadowRaysFromObjectsNothingCanOcclude) {
     EXPECT_GT(darker, 5);
 }
 
+// More copies than one item of the analysis' parallel work (64): 130 balls in a row, far
+// apart under a light high above, none in another's cone to it; a small ball over ball 100
+// makes that one occludable (and is unoccludable itself). Both kinds of scene, at any thread
+// count, find the same 130 pairs.
+TEST(SkippedWork, TheShadowAnalysisIsTheSameOnAnyThreadCount) {
+    srtest::RunResult ball = srtest::run_program("sphere", "1 6 12");
+    ASSERT_EQ(ball.status, 0);
+    std::string scene = ball.out + "define scene";
+    for (int i = 0; i < 130; ++i) scene += " call sphere translate " + std::to_string(3 * i) + " 0 0;";
+    scene += " call sphere scale 0.3 translate 300 3 0; defend;\n";
+    const sr::UserSettings u = srtest::user_from_text("eye 195 40 200\nlook 195 0 0\nlight 195 100000 0 1\n");
+    for (int threads : {1, 2, 5}) {
+        SCOPED_TRACE(threads);
+        sr::raca::Options o;
+        o.threads = threads;
+        sr::raca::Counts flat, placed;
+        sr::raca::render(srtest::scene_from_text(scene), u, 32, 24, o, &flat);
+        sr::raca::render(srtest::placed_from_text(scene), u, 32, 24, o, &placed);
+        EXPECT_EQ(flat.unoccludable_pairs, 130u);
+        EXPECT_EQ(placed.unoccludable_pairs, 130u);
+    }
+}
+
 TEST(SkippedWork, TheInsideOfAConvexObjectIsStillShadowed) {
     srtest::RunResult ball = srtest::run_program("sphere", "1 12 24");
     ASSERT_EQ(ball.status, 0);
