@@ -118,7 +118,7 @@ void ObjectLibrary::add_polygon(const glm::vec3& color, const std::uint32_t* ver
     d.total_corners = sat_add(d.total_corners, d.corners.size() - first);
     d.starts.push_back(static_cast<std::uint32_t>(d.corners.size()));
     d.colors.push_back(color);
-    d.polygon_locs.push_back(loc);
+    d.polygon_pos.push_back({loc.line, loc.column});
 }
 
 void ObjectLibrary::mesh(const std::string& name, MeshData m, const FileLoc& at) {

@@ -172,12 +172,6 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
     mesh.corners.reserve(room.corners);
     mesh.starts.reserve(room.faces + 1);
     mesh.colors.reserve(room.faces);
-    // Tens of MB each for a large mesh, written once here: in 2 MiB pages a first touch
-    // costs a fault per 2 MiB, not per 4 KiB (docs/architecture.md, "Huge pages").
-    advise_huge_pages(mesh.positions);
-    advise_huge_pages(mesh.corners);
-    advise_huge_pages(mesh.starts);
-    advise_huge_pages(mesh.colors);
     Lines lines(in.bytes, in.name);
     std::unordered_map<std::string, glm::vec3> materials;
     glm::vec3 color(1.0f);

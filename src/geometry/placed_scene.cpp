@@ -27,7 +27,7 @@ Box place_box(const glm::dmat4& m, const Box& b) {
     return out;
 }
 
-Box box_of(const std::vector<glm::dvec3>& points) {
+Box box_of(std::span<const glm::dvec3> points) {
     Box b{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
     for (const glm::dvec3& p : points) {
         b.lo = glm::min(b.lo, p);

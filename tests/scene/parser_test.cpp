@@ -46,8 +46,8 @@ defend;
     EXPECT_TRUE(sq.vertex_names.empty());  // V1, V2, ... in order are not stored
     for (std::uint32_t v = 0; v < 4; ++v) EXPECT_EQ(sq.vertex_name(v), std::string("V").append(std::to_string(v + 1)));
     ASSERT_EQ(sq.polygon_count(), 1u);
-    EXPECT_EQ(sq.corners, (std::vector<std::uint32_t>{0, 1, 2, 3}));
-    EXPECT_EQ(sq.starts, (std::vector<std::uint32_t>{0, 4}));
+    EXPECT_EQ(std::vector<std::uint32_t>(sq.corners.begin(), sq.corners.end()), (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(std::vector<std::uint32_t>(sq.starts.begin(), sq.starts.end()), (std::vector<std::uint32_t>{0, 4}));
     EXPECT_EQ(sq.polygon_loc(0).line, 7);
     EXPECT_EQ(sq.polygon_loc(0).column, 3);
     EXPECT_EQ(lib.definitions()[1].calls.size(), 3u);
@@ -106,7 +106,7 @@ TEST(Parser, VertexNamesKeptFromTheFirstUnusualOne) {
                                   "  P red V1 V2 V05 V4;\ndefend;\n");
     const sr::Definition& a = lib.definitions()[0];
     EXPECT_EQ(a.vertex_names, (std::vector<std::string>{"V1", "V2", "V05", "V4"}));
-    EXPECT_EQ(a.corners, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(std::vector<std::uint32_t>(a.corners.begin(), a.corners.end()), (std::vector<std::uint32_t>{0, 1, 2, 3}));
 }
 
 TEST(Parser, ColourNamesAndHex) {

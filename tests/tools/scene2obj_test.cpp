@@ -3,6 +3,7 @@
 // normal per vertex; bad input is a located error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -36,7 +37,7 @@ TEST(ToolSceneToObj, TheFlattenedSceneAsTriangles) {
     const sr::InputFile in = sr::read_text_input(out, sr::Limits{}.max_file_bytes);
     const sr::MeshData mesh = sr::read_obj(in, sr::Limits{}.max_file_bytes);
     const sr::Scene flat = sr::flatten(srtest::placed_from_text(kScene));
-    EXPECT_EQ(mesh.positions, flat.positions);  // 17 significant digits read back to the same doubles
+    EXPECT_TRUE(std::equal(mesh.positions.begin(), mesh.positions.end(), flat.positions.begin(), flat.positions.end()));  // 17 significant digits read back to the same doubles
     std::size_t triangle = 0;
     for (const sr::Polygon& p : flat.polygons) {
         for (std::uint32_t c = 1; c + 1 < p.count; ++c, ++triangle) {

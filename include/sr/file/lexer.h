@@ -11,11 +11,6 @@ namespace sr {
 enum class TokenKind { Word, String, Semicolon, Newline, End };
 
 /// A place in the lexer's text: line and byte column, from 1 (the file is the lexer's).
-struct TextPos {
-    int line = 1;
-    int column = 1;
-};
-
 /// One token and where it starts. A Word is any run of characters other than white space,
 /// `;` and `"`; numbers are Words too, converted on demand by Lexer::number().
 struct Token {

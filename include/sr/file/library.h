@@ -13,6 +13,7 @@
 
 #include "sr/file/builder.h"
 #include "sr/file/vertex_index.h"
+#include "sr/util/big_array.h"
 #include "sr/util/limits.h"
 
 namespace sr {
@@ -26,14 +27,18 @@ struct Definition {
     };
     std::string name;
     FileLoc loc;
-    std::vector<glm::dvec3> positions;  ///< vertex positions, in order of definition
+    // The arrays a large object fills grow in huge pages (BigArray): a fresh 4 KiB page costs
+    // a fault, and a definition of a million polygons fills some 100 MB.
+    BigArray<glm::dvec3> positions;  ///< vertex positions, in order of definition
     std::vector<std::string> vertex_names;  ///< as written; empty while they are V1, V2, ... in order (a mesh's)
     /// The polygons, compactly (as a mesh and the placed scene hold them): polygon k's
     /// local vertex indices, repeats removed, are corners[starts[k] .. starts[k + 1]).
-    std::vector<std::uint32_t> corners;
-    std::vector<std::uint32_t> starts{0};
-    std::vector<glm::vec3> colors;       ///< one per polygon
-    std::vector<FileLoc> polygon_locs;   ///< where each polygon is written; empty for a mesh (all at `loc`)
+    BigArray<std::uint32_t> corners;
+    BigArray<std::uint32_t> starts{0};
+    BigArray<glm::vec3> colors;       ///< one per polygon
+    /// Where each polygon is written, in the definition's file (a definition is in one
+    /// file); empty for a mesh (all at `loc`).
+    BigArray<TextPos> polygon_pos;
     std::vector<Call> calls;
     std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
     std::uint64_t total_corners = 0;   ///< polygon corners after flattening, saturating
@@ -45,7 +50,9 @@ struct Definition {
     std::span<const std::uint32_t> vertices(std::size_t k) const {
         return {corners.data() + starts[k], corners.data() + starts[k + 1]};
     }
-    const FileLoc& polygon_loc(std::size_t k) const { return polygon_locs.empty() ? loc : polygon_locs[k]; }
+    FileLoc polygon_loc(std::size_t k) const {
+        return polygon_pos.empty() ? loc : FileLoc{loc.file, polygon_pos[k].line, polygon_pos[k].column};
+    }
 
     /// The name vertex `v` was given: as written, or a mesh's V1, V2, ...
     std::string vertex_name(std::uint32_t v) const {

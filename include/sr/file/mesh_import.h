@@ -12,15 +12,17 @@
 
 #include "sr/file/builder.h"
 #include "sr/file/input.h"
+#include "sr/util/big_array.h"
 
 namespace sr {
 
 /// A polygon mesh as read, before it becomes an object.
 struct MeshData {
-    std::vector<glm::dvec3> positions;
-    std::vector<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
-    std::vector<std::uint32_t> starts{0};  ///< polygon k is corners[starts[k] .. starts[k + 1])
-    std::vector<glm::vec3> colors;       ///< one per polygon, 0..1
+    // BigArrays (huge pages): a large mesh's arrays are tens of MB, written once.
+    BigArray<glm::dvec3> positions;
+    BigArray<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
+    BigArray<std::uint32_t> starts{0};  ///< polygon k is corners[starts[k] .. starts[k + 1])
+    BigArray<glm::vec3> colors;       ///< one per polygon, 0..1
     std::size_t polygon_count() const { return colors.size(); }
 };
 

@@ -5,6 +5,7 @@
 /// need as they go, with the same arithmetic as flatten (polygon_shape.h), so a scene of a
 /// billion polygons placed from a few thousand takes memory for the few thousand.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,14 +25,14 @@ struct Box {
 };
 
 /// The box of `points` (empty for none).
-Box box_of(const std::vector<glm::dvec3>& points);
+Box box_of(std::span<const glm::dvec3> points);
 
 /// One object of the library, as the renderers read it.
 struct StoredObject {
-    std::vector<glm::dvec3> positions;   ///< its vertices, in its own coordinates
-    std::vector<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
-    std::vector<std::uint32_t> starts;   ///< polygon k is corners[starts[k] .. starts[k + 1])
-    std::vector<glm::vec3> colors;       ///< per polygon, 0..1
+    BigArray<glm::dvec3> positions;   ///< its vertices, in its own coordinates
+    BigArray<std::uint32_t> corners;  ///< every polygon's vertex indices, polygon after polygon
+    BigArray<std::uint32_t> starts;   ///< polygon k is corners[starts[k] .. starts[k + 1])
+    BigArray<glm::vec3> colors;       ///< per polygon, 0..1
     Box box;                             ///< of all its vertices (empty without any)
     std::uint32_t polygon_count() const { return static_cast<std::uint32_t>(colors.size()); }
 };

@@ -6,6 +6,12 @@
 
 namespace sr {
 
+/// A line and column in a text, from 1 (columns in bytes).
+struct TextPos {
+    int line = 1;
+    int column = 1;
+};
+
 /// A position in an input file; lines and columns count from 1, columns in bytes.
 struct FileLoc {
     std::string file;  ///< the file's name as given (or "<string>")
