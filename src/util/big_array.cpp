@@ -57,19 +57,3 @@ void big_free(void* p, std::size_t bytes) noexcept {
 }
 
 }  // namespace sr::detail
-
-namespace sr {
-
-void advise_huge_pages(const void* p, std::size_t bytes) noexcept {
-#if !defined(__SANITIZE_ADDRESS__)
-    const auto start = reinterpret_cast<std::uintptr_t>(p);
-    const std::uintptr_t from = (start + detail::kHugePage - 1) / detail::kHugePage * detail::kHugePage;
-    const std::uintptr_t to = (start + bytes) / detail::kHugePage * detail::kHugePage;
-    if (p && to > from) ::madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
-#else
-    (void)p;
-    (void)bytes;
-#endif
-}
-
-}  // namespace sr

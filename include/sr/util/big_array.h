@@ -50,16 +50,4 @@ struct BigAllocator {
 template <class T>
 using BigArray = std::vector<T, BigAllocator<T>>;
 
-/// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for an
-/// array that must stay a plain std::vector, reserved large and not yet written (so its
-/// first touch costs a fault per 2 MiB, as a BigArray's does). Advice only; nothing under
-/// the sanitizers.
-void advise_huge_pages(const void* p, std::size_t bytes) noexcept;
-
-/// The same for the room a vector has reserved.
-template <class T, class A>
-void advise_huge_pages(const std::vector<T, A>& v) noexcept {
-    advise_huge_pages(v.data(), v.capacity() * sizeof(T));
-}
-
 }  // namespace sr
