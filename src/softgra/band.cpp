@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "edges.h"
 #include "frame.h"
 #include "sr/util/numerics.h"
 
@@ -13,142 +14,123 @@ namespace sr::softgra {
 
 namespace {
 
-/// What the kernel is compiled for: the shading mode, or the wireframe.
-enum class Mode { Flat, Gouraud, Phong, Wire };
-
+/// Where a row crosses an edge.
 template <Mode M>
-constexpr bool kInterpolates = M == Mode::Gouraud || M == Mode::Phong;
-
-/// Appends polygon `sp`'s edges to `sc.edges`; returns how many. Perspective-correct
-/// interpolation (P) steps attribute × 1/depth, which is linear on the screen, and divides
-/// by the 1/depth of each sample (fill_spans).
-template <Mode M, bool P>
-std::uint32_t make_edges(const Frame& f, const ScreenPolygon& sp, BandScratch& sc) {
-    std::vector<SVtx>& sv = sc.sv;
-    sv.clear();
-    if (sp.extra != kNone) {
-        const SVtx* first = f.extra.data() + sp.extra;
-        sv.assign(first, first + sp.extra_count);
-    } else {
-        const Placement& pl = f.scene.placements()[sp.placement];
-        const StoredObject& o = f.scene.objects()[pl.object];
-        const std::uint32_t s0 = o.starts[sp.local], n = o.starts[sp.local + 1] - s0;
-        const std::uint64_t base = f.vertex_base[sp.placement];
-        for (std::uint32_t k = 0; k < n; ++k) {
-            // A reflection turns counter-clockwise into clockwise: the corners in reverse.
-            const std::uint64_t v = base + o.corners[pl.mirrored ? s0 + n - 1 - k : s0 + k];
-            const Projected& q = f.projected[v];
-            glm::dvec3 a(0.0);
-            if constexpr (M == Mode::Gouraud)
-                a = glm::dvec3(sp.corner_base != kNone ? f.corner_values[sp.corner_base + k] : f.vertex_value[v]);
-            else if constexpr (M == Mode::Phong)
-                a = f.corner_normal(sp, k);
-            sv.push_back({q.x, q.y, q.iz, a});
-        }
-    }
-    if constexpr (P)
-        for (SVtx& v : sv) v.a *= v.iz;
-    const Grid& g = f.grid;
-    const std::size_t first_edge = sc.edges.size();
-    for (std::size_t i = 0; i < sv.size(); ++i) {
-        const SVtx* a = &sv[i];
-        const SVtx* b = &sv[i + 1 == sv.size() ? 0 : i + 1];
-        if (a->y == b->y) continue;  // horizontal: crosses no row centre
-        if (a->y > b->y) std::swap(a, b);
-        // Rows whose centre yc satisfies a.y <= yc < b.y: the top-left fill rule.
-        const int r0 = g.row_of(a->y), r1 = g.row_of(b->y);
-        if (r0 >= r1) continue;
-        const double inv = 1.0 / (b->y - a->y);
-        Edge e{r0, r1, a->y, a->x, (b->x - a->x) * inv, a->iz, (b->iz - a->iz) * inv, glm::vec3(0.0f), glm::vec3(0.0f)};
-        if constexpr (kInterpolates<M>) {
-            e.a0 = glm::vec3(a->a);
-            e.da = glm::vec3((b->a - a->a) * inv);
-        }
-        sc.edges.push_back(e);
-    }
-    return static_cast<std::uint32_t>(sc.edges.size() - first_edge);
+Crossing cross(const Edge& ed, double yc) {
+    const double t = yc - ed.y0;
+    Crossing c{ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, glm::vec3(0.0f)};
+    if constexpr (kInterpolates<M>) c.a = ed.a0 + static_cast<float>(t) * ed.da;
+    return c;
 }
 
-/// The active edges of one polygon on this row, paired left to right into spans
-/// (even–odd, so concave polygons and notches are right), each span's samples depth-tested.
+/// The samples of polygon `si` between crossings l and r of one row depth-tested into the
+/// row. Perspective-correct interpolation (P) divides by the 1/depth of each sample. The
+/// crossings come by value: the row's stores cannot alias them, so they stay in registers.
 template <Mode M, bool P>
-void fill_spans(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32_t count, int row, BandScratch& sc) {
+void fill_span(const Frame& f, std::uint32_t si, const Crossing l, const Crossing r, BandScratch& sc) {
+    if (!(r.x > l.x)) return;
     const Grid& g = f.grid;
+    // Samples whose centre xc satisfies l.x <= xc < r.x.
+    const int c0 = ceil_within(l.x - 0.5, g.cbase, g.sx1), c1 = ceil_within(r.x - 0.5, g.cbase, g.sx1);
+    if (c0 >= c1) return;
+    ++sc.counts.work[Count::Spans];
+    const std::int32_t pid = static_cast<std::int32_t>(si);
+    const double inv = 1.0 / (r.x - l.x);
+    const double diz = (r.iz - l.iz) * inv;
+    [[maybe_unused]] const glm::vec3 da = (r.a - l.a) * static_cast<float>(inv);
+    const std::size_t k0 = static_cast<std::size_t>(c0 - g.cbase);
+    double* const depth = sc.iz.data() + k0;
+    std::int32_t* const id = sc.id.data() + k0;
+    [[maybe_unused]] glm::vec3* const attr = sc.attr.data() + k0;
+    double xc = c0 + 0.5;  // exact: stepping by 1 gives each (c + 0.5)
+    for (int k = 0; k < c1 - c0; ++k, xc += 1.0) {
+        const double t = xc - l.x;
+        const double iz = l.iz + t * diz;
+        const double cur = depth[k];
+        // 1/z larger is nearer; coplanar within rounding: the earlier polygon in the scene
+        // wins, the one of lower index in Frame::screen.
+        const double tol = numerics::kTie * cur;
+        if (iz > cur + tol || (iz >= cur - tol && id[k] > pid)) {
+            depth[k] = iz;
+            id[k] = pid;
+            if constexpr (P) attr[k] = (l.a + static_cast<float>(t) * da) * static_cast<float>(1.0 / iz);
+            else if constexpr (kInterpolates<M>) attr[k] = l.a + static_cast<float>(t) * da;
+        }
+    }
+    sc.counts.work[Count::SamplesTested] += static_cast<std::uint64_t>(c1 - c0);
+}
+
+/// A polygon that is not two chains: the edges crossing this row, paired left to right
+/// into spans (even–odd, so concave polygons and notches are right).
+template <Mode M, bool P>
+void fill_even_odd(const Frame& f, std::uint32_t si, const Edge* edges, std::uint32_t count, int row, BandScratch& sc) {
     const double yc = row + 0.5;
     sc.crossings.clear();
-    for (std::uint32_t e = 0; e < count; ++e) {
-        const Edge& ed = edges[e];
-        if (row < ed.row0 || row >= ed.row1) continue;
-        const double t = yc - ed.y0;
-        Crossing c{ed.x0 + t * ed.dx, ed.iz0 + t * ed.diz, glm::vec3(0.0f)};
-        if constexpr (kInterpolates<M>) c.a = ed.a0 + static_cast<float>(t) * ed.da;
-        sc.crossings.push_back(c);
-    }
-    // Most rows cross a polygon twice.
+    for (std::uint32_t e = 0; e < count; ++e)
+        if (row >= edges[e].row0 && row < edges[e].row1) sc.crossings.push_back(cross<M>(edges[e], yc));
     if (sc.crossings.size() == 2) {
         if (sc.crossings[1].x < sc.crossings[0].x) std::swap(sc.crossings[0], sc.crossings[1]);
     } else {
         std::sort(sc.crossings.begin(), sc.crossings.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
     }
-    const ScreenPolygon& self = f.screen[si];
-    const std::int32_t pid = static_cast<std::int32_t>(si);
-    for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2) {
-        const Crossing& l = sc.crossings[k];
-        const Crossing& r = sc.crossings[k + 1];
-        if (!(r.x > l.x)) continue;
-        // Samples whose centre xc satisfies l.x <= xc < r.x.
-        const int c0 = static_cast<int>(std::clamp(std::ceil(l.x - 0.5), double(g.cbase), double(g.sx1)));
-        const int c1 = static_cast<int>(std::clamp(std::ceil(r.x - 0.5), double(g.cbase), double(g.sx1)));
-        if (c0 >= c1) continue;
-        ++sc.counts.work[Count::Spans];
-        const double inv = 1.0 / (r.x - l.x);
-        const double diz = (r.iz - l.iz) * inv;
-        [[maybe_unused]] const glm::vec3 da = (r.a - l.a) * static_cast<float>(inv);
-        for (int c = c0; c < c1; ++c) {
-            const double t = (c + 0.5) - l.x;
-            const double iz = l.iz + t * diz;
-            const std::size_t k2 = static_cast<std::size_t>(c - g.cbase);
-            const double cur = sc.iz[k2];
-            // 1/z larger is nearer; coplanar within rounding: the earlier polygon wins.
-            const double tol = numerics::kTie * cur;
-            if (iz > cur + tol || (iz >= cur - tol && sc.id[k2] >= 0 && before(self, f.screen[sc.id[k2]]))) {
-                sc.iz[k2] = iz;
-                sc.id[k2] = pid;
-                if constexpr (P) sc.attr[k2] = (l.a + static_cast<float>(t) * da) * static_cast<float>(1.0 / iz);
-                else if constexpr (kInterpolates<M>) sc.attr[k2] = l.a + static_cast<float>(t) * da;
-            }
-        }
-        sc.counts.work[Count::SamplesTested] += static_cast<std::uint64_t>(c1 - c0);
-    }
+    for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2) fill_span<M, P>(f, si, sc.crossings[k], sc.crossings[k + 1], sc);
 }
 
-/// One sample row's colours added to the pixel row's sums.
+/// A polygon of two chains: one crossing on each, found by moving each chain's cursor down
+/// to this row (the down chain's forward, the up chain's back, through the outline's
+/// order). Ordered by x, as the even–odd pairing orders two crossings, so the same span
+/// comes out (none where they meet).
+template <Mode M, bool P>
+void fill_chains(const Frame& f, BandScratch::Active& act, int row, BandScratch& sc) {
+    const Edge* e = sc.edges.data() + act.first_edge;
+    while (row >= e[act.left].row1) act.left = act.left + 1 == act.count ? 0 : act.left + 1;
+    while (row >= e[act.right].row1) act.right = act.right == 0 ? act.count - 1 : act.right - 1;
+    const double yc = row + 0.5;
+    Crossing l = cross<M>(e[act.left], yc), r = cross<M>(e[act.right], yc);
+    if (r.x < l.x) std::swap(l, r);
+    fill_span<M, P>(f, act.polygon, l, r, sc);
+}
+
+/// One sample row's colours added to the pixel row's sums, each pixel's samples in turn;
+/// the row is left cleared for the next (1/depth 0: infinitely far; no polygon).
 template <Mode M>
 void resolve(const Frame& f, int row, BandScratch& sc) {
     const Grid& g = f.grid;
     const double yc = row + 0.5;
-    for (int c = g.sx0; c < g.sx1; ++c) {
-        const std::size_t k = static_cast<std::size_t>(c - g.cbase);
-        glm::vec3 color = f.user.background;
-        const std::int32_t id = sc.id[k];
-        if (id >= 0) {
-            const ScreenPolygon& sp = f.screen[id];
-            if constexpr (M == Mode::Flat) {
-                color = sp.flat;
-            } else if constexpr (M == Mode::Gouraud) {
-                color = sc.attr[k];
-            } else {
-                // The world point on this sample's ray at the interpolated depth.
-                Ray ray = f.cam.ray((c + 0.5) / g.ss, yc / g.ss);
-                glm::dvec3 pos = ray.origin + ray.direction / sc.iz[k];
-                const glm::dvec3 a(sc.attr[k]);
-                const double len = glm::length(a);
-                glm::dvec3 n = len > 0 ? a / len : f.plane(sp).normal;
-                color = f.shade_point(pos, n, sp.flat, sc.counts.shade);
-                ++sc.counts.work[Count::SamplesShaded];
+    const std::size_t k0 = static_cast<std::size_t>(g.sx0 - g.cbase);
+    double* const depth = sc.iz.data() + k0;
+    std::int32_t* const ids = sc.id.data() + k0;
+    [[maybe_unused]] const glm::vec3* const attr = sc.attr.data() + k0;
+    const glm::vec3 background = f.user.background;
+    const int ss = g.ss;
+    int k = 0;
+    for (glm::vec3& pixel : sc.sum) {
+        glm::vec3 sum = pixel;
+        for (int j = 0; j < ss; ++j, ++k) {
+            glm::vec3 color = background;
+            const std::int32_t id = ids[k];
+            if (id >= 0) {
+                if constexpr (M == Mode::Flat) {
+                    color = f.screen[id].flat;
+                } else if constexpr (M == Mode::Gouraud) {
+                    color = attr[k];
+                } else {
+                    // The world point on this sample's ray at the interpolated depth.
+                    const ScreenPolygon& sp = f.screen[id];
+                    Ray ray = f.cam.ray((g.sx0 + k + 0.5) / g.ss, yc / g.ss);
+                    glm::dvec3 pos = ray.origin + ray.direction / depth[k];
+                    const glm::dvec3 a(attr[k]);
+                    const double len = glm::length(a);
+                    glm::dvec3 n = len > 0 ? a / len : f.plane(sp).normal;
+                    color = f.shade_point(pos, n, sp.flat, sc.counts.shade);
+                    ++sc.counts.work[Count::SamplesShaded];
+                }
             }
+            sum += color;
+            depth[k] = 0.0;
+            ids[k] = -1;
         }
-        sc.sum[static_cast<std::size_t>((c - g.sx0) / g.ss)] += color;
+        pixel = sum;
     }
 }
 
@@ -171,6 +153,8 @@ void resolve_wireframe(const Frame& f, int row, BandScratch& sc) {
     }
 }
 
+constexpr std::size_t kFetchPolygon = 16, kFetchCorners = 8;  // entries ahead (measured)
+
 // Rows and columns are those of the full image's sample grid; the scratch rows hold
 // columns [cbase, sx1), the image the window's pixels.
 template <Mode M, bool P = false>
@@ -181,8 +165,9 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
     // Wireframe compares each sample with the ss rows above: scan those first.
     const int pre = M == Mode::Wire ? std::min(g.ss, row_begin) : 0;
     const std::size_t cols = static_cast<std::size_t>(g.sx1 - g.cbase);
-    sc.iz.resize(cols);
-    sc.id.resize(cols);
+    // The rows start cleared; resolving a row clears it (and the wireframe's code here).
+    sc.iz.assign(cols, 0.0);
+    sc.id.assign(cols, -1);
     if constexpr (kInterpolates<M>) sc.attr.resize(cols);
     sc.sum.assign(static_cast<std::size_t>(g.win.width()), glm::vec3(0.0f));
     sc.active.clear();
@@ -196,25 +181,33 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
         // Active polygon list: enter at the top row (its edges are made then), leave
         // after the bottom row.
         while (next < size && f.screen[list[next]].top <= row) {
+            // Entering touches memory all over the frame: the polygons some entries on are
+            // asked for ahead, their corners' data nearer.
+            if (next + kFetchPolygon < size) __builtin_prefetch(&f.screen[list[next + kFetchPolygon]]);
+            if (next + kFetchCorners < size) Outline<M, P>(f, f.screen[list[next + kFetchCorners]]).prefetch();
             const std::uint32_t i = list[next++];
+            const ScreenPolygon& sp = f.screen[i];
             const std::uint32_t first = static_cast<std::uint32_t>(sc.edges.size());
-            sc.active.push_back({i, first, make_edges<M, P>(f, f.screen[i], sc), f.screen[i].bottom});
+            const MadeEdges made = make_edges<M, P>(f, sp, sc.edges);
+            const Chains chains = find_chains(sc.edges.data() + first, made, sp.top, sp.bottom);
+            sc.active.push_back({i, first, made.count, chains.left, chains.right, sp.bottom});
         }
-        std::fill(sc.iz.begin(), sc.iz.end(), 0.0);  // 1/depth 0: infinitely far
-        std::fill(sc.id.begin(), sc.id.end(), -1);
         // Each active polygon's spans; those whose last row is past leave, in one pass
         // that keeps the list's order.
         std::size_t kept = 0;
         for (std::size_t a = 0; a < sc.active.size(); ++a) {
-            const BandScratch::Active act = sc.active[a];
+            BandScratch::Active act = sc.active[a];
             if (act.bottom <= row) continue;
-            fill_spans<M, P>(f, act.polygon, sc.edges.data() + act.first_edge, act.count, row, sc);
+            if (act.left != kNone) fill_chains<M, P>(f, act, row, sc);
+            else fill_even_odd<M, P>(f, act.polygon, sc.edges.data() + act.first_edge, act.count, row, sc);
             sc.active[kept++] = act;
         }
         sc.active.resize(kept);
         if constexpr (M == Mode::Wire) {
             if (row >= row_begin) resolve_wireframe(f, row, sc);
             std::copy(sc.id.begin(), sc.id.end(), sc.history.begin() + static_cast<std::ptrdiff_t>((row % g.ss) * cols));
+            std::fill(sc.iz.begin(), sc.iz.end(), 0.0);
+            std::fill(sc.id.begin(), sc.id.end(), -1);
         } else {
             resolve<M>(f, row, sc);
         }

@@ -51,10 +51,12 @@ struct ScreenPolygon {
     float facing;                ///< +1 if the eye sees the front, -1 the back
 };
 
-/// Whether `a` comes before `b` in the scene (flatten's order): copies are in that order,
-/// and each copy's polygons are its object's, in order. The lower wins a depth tie.
-inline bool before(const ScreenPolygon& a, const ScreenPolygon& b) {
-    return a.placement < b.placement || (a.placement == b.placement && a.local < b.local);
+/// ceil(v) clamped to [lo, hi] (0 <= lo <= hi), as clamping after std::ceil gives it —
+/// clamped first, so that an integer conversion rounds (SSE2 has no rounding instruction).
+inline int ceil_within(double v, int lo, int hi) {
+    const double c = std::clamp(v, static_cast<double>(lo), static_cast<double>(hi));
+    const int i = static_cast<int>(c);  // c >= 0: truncation is floor
+    return i + (i < c ? 1 : 0);
 }
 
 /// The sample grid of the image (or of its --crop window).
@@ -67,9 +69,7 @@ struct Grid {
     int cbase = 0;                  ///< the first sample column scanned (wireframe scans a margin)
     Grid(int width, int height, const Options& opt);
     /// The first sample row whose centre is at or below y (the top-left fill rule), in [0, sh].
-    int row_of(double y) const {
-        return static_cast<int>(std::clamp(std::ceil(y - 0.5), 0.0, static_cast<double>(sh)));
-    }
+    int row_of(double y) const { return ceil_within(y - 0.5, 0, sh); }
 };
 
 struct Frame {
@@ -98,7 +98,9 @@ struct Frame {
     BigArray<std::int8_t> vertex_facing;
     BigArray<glm::vec3> corner_values;       ///< Gouraud: the corners of polygons whose vertices' values do not serve
     /// The drawn polygons, in scene order (with the unused slots of those culled between:
-    /// each range of the set-up writes its own).
+    /// each range of the set-up writes its own). Scene order is flatten's: copies in order,
+    /// each copy's polygons its object's, in order; of two polygons the one of lower index
+    /// here comes first, and wins a depth tie.
     BigArray<ScreenPolygon> screen;
     BigArray<SVtx> extra;                    ///< the outlines of clipped polygons
     /// Per band b: the polygons reaching into it, by top row, ties in scene order:
@@ -184,11 +186,13 @@ struct BandScratch {
     struct Active {
         std::uint32_t polygon;            ///< in Frame::screen
         std::uint32_t first_edge, count;  ///< in `edges`
+        /// Two chains (edges.h): each one's edge at the row, from first_edge; kNone: the
+        /// even–odd pairing.
+        std::uint32_t left, right;
         int bottom;                       ///< the polygon's last row + 1
     };
     std::vector<Active> active;        ///< the active polygon list
     std::vector<Edge> edges;           ///< the active polygons' edges (this band's)
-    std::vector<SVtx> sv;              ///< one polygon's corners while its edges are made
     std::vector<Crossing> crossings;   ///< the active edges of one polygon on this row
     Counts counts;
 };

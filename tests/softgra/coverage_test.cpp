@@ -1,6 +1,11 @@
 // softgra's scan conversion where it is easy to get wrong: which samples a polygon covers —
 // edge-on and sliver polygons, vertices and edges on sample centres, shared edges, fan
-// vertices, and the covered fraction under super sampling.
+// vertices, the covered fraction under super sampling, and concave and self-crossing
+// outlines, monotone in y or not.
+#include <algorithm>
+#include <vector>
+
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "support/image_checks.h"
@@ -223,6 +228,73 @@ TEST(SoftgraNumerics, FanVertexOnThePixelCentreIsNeverAHole) {
                 const glm::vec3 p = img.at(x, y);
                 EXPECT_TRUE(p == glm::vec3(1, 0, 0) || p == glm::vec3(0, 1, 0)) << x << "," << y;
             }
+    }
+}
+
+/// Whether image point (x, y) is inside `outline` (image points) by the even–odd rule: an
+/// odd number of its edges crossing the row at y at or left of x.
+bool inside(const std::vector<dvec2>& outline, double x, double y) {
+    bool in = false;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+        const dvec2 a = outline[i], b = outline[(i + 1) % outline.size()];
+        if ((a.y <= y) == (b.y <= y)) continue;
+        if (a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y) <= x) in = !in;
+    }
+    return in;
+}
+
+/// The distance from point p to the segment a b.
+double distance(dvec2 p, dvec2 a, dvec2 b) {
+    const dvec2 d = b - a;
+    const double t = std::clamp(glm::dot(p - a, d) / glm::dot(d, d), 0.0, 1.0);
+    return glm::length(p - (a + t * d));
+}
+
+TEST(SoftgraNumerics, ConcaveAndNonMonotoneOutlines) {
+    // The kernel finds a y-monotone outline's two crossings on each row by walking its two
+    // chains (src/softgra/edges.h) and pairs any other outline's crossings even–odd. Each
+    // outline here is taller than a band (8 pixel rows), so bands start inside its chains,
+    // and every sample must be covered exactly where the even–odd rule says.
+    const std::vector<std::vector<dvec2>> outlines = {
+        // A U opening upward: not monotone (four crossings on the rows of its prongs).
+        {{4.3, 40.7}, {20.2, 40.6}, {20.4, 5.2}, {15.3, 5.4}, {15.6, 30.1}, {9.2, 30.3}, {9.4, 5.3}, {4.1, 5.6}},
+        // A zigzag: monotone but not convex, both chains of four edges.
+        {{30.2, 3.3}, {52.6, 4.1}, {44.3, 14.7}, {55.2, 24.4}, {46.1, 42.6}, {31.7, 43.3}, {38.4, 25.1}, {27.6, 15.3},
+         {37.2, 9.1}},
+        // A T: monotone, not convex, with horizontal edges between its chains' edges.
+        {{5.3, 5.2}, {45.3, 5.2}, {45.3, 12.2}, {28.4, 12.2}, {28.4, 40.2}, {20.3, 40.2}, {20.3, 12.2}, {5.3, 12.2}},
+        // A pentagram: its edges cross; even–odd leaves the middle out.
+        {{40.0, 6.0}, {50.58, 38.56}, {22.88, 18.44}, {57.12, 18.44}, {29.42, 38.56}},
+    };
+    const int w = 64, h = 48;
+    Params s = unlit();
+    for (std::size_t k = 0; k < outlines.size(); ++k) {
+        // Moved off the tenths, on which sample centres at thirds can lie exactly.
+        std::vector<dvec2> outline = outlines[k];
+        for (dvec2& p : outline) p += dvec2(0.0123, 0.0057);
+        std::vector<dvec3> pts;
+        for (const dvec2& p : outline) pts.push_back(at_pixel(s, w, h, p.x, p.y));
+        Mesh m;
+        m.poly(kWhite, pts);
+        for (int ss : {1, 3}) {
+            const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, ss));
+            int covered = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    int in = 0;
+                    for (int j = 0; j < ss; ++j)
+                        for (int i = 0; i < ss; ++i) {
+                            const dvec2 c(x + (i + 0.5) / ss, y + (j + 0.5) / ss);
+                            // No sample centre so near an edge that rounding could decide.
+                            for (std::size_t e = 0; e < outline.size(); ++e)
+                                ASSERT_GT(distance(c, outline[e], outline[(e + 1) % outline.size()]), 1e-7) << "outline " << k << " ss " << ss << " at " << c.x << "," << c.y;
+                            in += inside(outline, c.x, c.y);
+                        }
+                    covered += in;
+                    EXPECT_NEAR(img.at(x, y).r, double(in) / (ss * ss), 1e-6) << "outline " << k << " ss " << ss << " at " << x << "," << y;
+                }
+            EXPECT_GT(covered, 150 * ss * ss) << "outline " << k;
+        }
     }
 }
 
