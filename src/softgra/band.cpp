@@ -26,8 +26,9 @@ Crossing cross(const Edge& ed, double yc) {
 /// The samples of polygon `si` between crossings l and r of one row depth-tested into the
 /// row. Perspective-correct interpolation (P) divides by the 1/depth of each sample. The
 /// crossings come by value: the row's stores cannot alias them, so they stay in registers.
+/// Inlined: most spans are a few samples, for which the call cost about as much.
 template <Mode M, bool P>
-void fill_span(const Frame& f, std::uint32_t si, const Crossing l, const Crossing r, BandScratch& sc) {
+[[gnu::always_inline]] inline void fill_span(const Frame& f, std::uint32_t si, const Crossing l, const Crossing r, BandScratch& sc) {
     if (!(r.x > l.x)) return;
     const Grid& g = f.grid;
     // Samples whose centre xc satisfies l.x <= xc < r.x.
