@@ -28,7 +28,8 @@ Crossing cross(const Edge& ed, double yc) {
 /// crossings come by value: the row's stores cannot alias them, so they stay in registers.
 /// Inlined: most spans are a few samples, for which the call cost about as much.
 template <Mode M, bool P>
-[[gnu::always_inline]] inline void fill_span(const Frame& f, std::uint32_t si, const Crossing l, const Crossing r, BandScratch& sc) {
+[[gnu::always_inline]] inline void fill_span(const Frame& f, std::uint32_t si, const Crossing l, const Crossing r,
+                                             BandScratch& sc) {
     if (!(r.x > l.x)) return;
     const Grid& g = f.grid;
     // Samples whose centre xc satisfies l.x <= xc < r.x.
@@ -42,7 +43,8 @@ template <Mode M, bool P>
     const std::size_t k0 = static_cast<std::size_t>(c0 - g.cbase);
     double* const depth = sc.iz.data() + k0;
     std::int32_t* const id = sc.id.data() + k0;
-    [[maybe_unused]] glm::vec3* const attr = sc.attr.data() + k0;
+    [[maybe_unused]] glm::vec3* attr = nullptr;  // kept only where interpolated
+    if constexpr (kInterpolates<M>) attr = sc.attr.data() + k0;
     double xc = c0 + 0.5;  // exact: stepping by 1 gives each (c + 0.5)
     for (int k = 0; k < c1 - c0; ++k, xc += 1.0) {
         const double t = xc - l.x;
@@ -74,7 +76,8 @@ void fill_even_odd(const Frame& f, std::uint32_t si, const Edge* edges, std::uin
     } else {
         std::sort(sc.crossings.begin(), sc.crossings.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
     }
-    for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2) fill_span<M, P>(f, si, sc.crossings[k], sc.crossings[k + 1], sc);
+    for (std::size_t k = 0; k + 1 < sc.crossings.size(); k += 2)
+        fill_span<M, P>(f, si, sc.crossings[k], sc.crossings[k + 1], sc);
 }
 
 /// A polygon of two chains: one crossing on each, found by moving each chain's cursor down
@@ -101,7 +104,8 @@ void resolve(const Frame& f, int row, BandScratch& sc) {
     const std::size_t k0 = static_cast<std::size_t>(g.sx0 - g.cbase);
     double* const depth = sc.iz.data() + k0;
     std::int32_t* const ids = sc.id.data() + k0;
-    [[maybe_unused]] const glm::vec3* const attr = sc.attr.data() + k0;
+    [[maybe_unused]] const glm::vec3* attr = nullptr;  // kept only where interpolated
+    if constexpr (kInterpolates<M>) attr = sc.attr.data() + k0;
     const glm::vec3 background = f.user.background;
     const int ss = g.ss;
     int k = 0;

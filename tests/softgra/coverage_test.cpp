@@ -287,11 +287,13 @@ TEST(SoftgraNumerics, ConcaveAndNonMonotoneOutlines) {
                             const dvec2 c(x + (i + 0.5) / ss, y + (j + 0.5) / ss);
                             // No sample centre so near an edge that rounding could decide.
                             for (std::size_t e = 0; e < outline.size(); ++e)
-                                ASSERT_GT(distance(c, outline[e], outline[(e + 1) % outline.size()]), 1e-7) << "outline " << k << " ss " << ss << " at " << c.x << "," << c.y;
+                                ASSERT_GT(distance(c, outline[e], outline[(e + 1) % outline.size()]), 1e-7)
+                                    << "outline " << k << " ss " << ss << " at " << c.x << "," << c.y;
                             in += inside(outline, c.x, c.y);
                         }
                     covered += in;
-                    EXPECT_NEAR(img.at(x, y).r, double(in) / (ss * ss), 1e-6) << "outline " << k << " ss " << ss << " at " << x << "," << y;
+                    EXPECT_NEAR(img.at(x, y).r, double(in) / (ss * ss), 1e-6)
+                        << "outline " << k << " ss " << ss << " at " << x << "," << y;
                 }
             EXPECT_GT(covered, 150 * ss * ss) << "outline " << k;
         }
