@@ -1,5 +1,6 @@
 #include "sr/softgra/scanline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -22,6 +23,14 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     const int bands = (f.grid.win.height() + kBandRows - 1) / kBandRows;
     Image img(f.grid.win.width(), f.grid.win.height(), user.background);
     std::vector<BandScratch> scratch(static_cast<std::size_t>(std::min(opt.threads, bands)));
+    // Room for the fullest band's edges (most polygons have at most four) and active list at
+    // once: growing them band by band would copy them into fresh pages several times over.
+    std::size_t fullest = 0;
+    for (int b = 0; b < bands; ++b) fullest = std::max(fullest, f.band_start[b + 1] - f.band_start[b]);
+    for (BandScratch& sc : scratch) {
+        sc.edges.reserve(4 * fullest);
+        sc.active.reserve(fullest);
+    }
     Progress progress("softgra", static_cast<std::uint64_t>(bands), opt.progress);
     parallel_for(bands, opt.threads, [&](int band, int worker) {
         scan_band(f, band, scratch[worker], img);
