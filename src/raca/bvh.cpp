@@ -7,6 +7,7 @@
 
 #include <glm/common.hpp>
 
+#include "sr/raca/bvh_box_double.h"
 #include "sr/util/parallel.h"
 
 namespace sr::raca {
@@ -233,22 +234,25 @@ private:
     std::vector<Task> tasks_;
 };
 
-/// Collapses the binary tree into nodes of up to four children: a node takes its binary
-/// node's two children and opens the largest inner one among them until it holds four.
+/// Collapses the binary tree into nodes of up to kWidth children: a node takes its binary
+/// node's two children and opens the largest inner one among them until it holds kWidth.
+/// `Node` is BvhNode (double boxes, copied) or WideNode (float boxes, rounded outward).
+template <class Node>
 class Collapser {
 public:
     using Ref = Forest::Ref;
-    Collapser(const Forest& forest, BigArray<BvhNode>& out) : f_(forest), out_(out) {}
+    static constexpr std::uint32_t kWidth = sizeof(Node::first) / sizeof(Node::first[0]);
+    Collapser(const Forest& forest, BigArray<Node>& out) : f_(forest), out_(out) {}
 
     std::uint32_t node(Ref b) {
-        Ref kids[4];
+        Ref kids[kWidth];
         std::uint32_t n = 0;
         if (f_.at(b).count > 0) {
             kids[n++] = b;  // a root that is a leaf
         } else {
             kids[n++] = f_.left(b);
             kids[n++] = f_.right(b);
-            while (n < 4) {
+            while (n < kWidth) {
                 int open = -1;
                 double widest = -1;
                 for (std::uint32_t k = 0; k < n; ++k)
@@ -266,12 +270,12 @@ public:
         }
         const std::uint32_t index = static_cast<std::uint32_t>(out_.size());
         out_.emplace_back();
-        BvhNode filled{};
+        Node filled{};
         filled.children = n;
-        for (std::uint32_t k = 0; k < 4; ++k)
+        for (std::uint32_t k = 0; k < kWidth; ++k)
             for (int a = 0; a < 3; ++a) {
-                filled.lo[a][k] = k < n ? f_.at(kids[k]).lo[a] : std::numeric_limits<double>::infinity();
-                filled.hi[a][k] = k < n ? f_.at(kids[k]).hi[a] : -std::numeric_limits<double>::infinity();
+                constexpr double inf = std::numeric_limits<double>::infinity();
+                set_box(filled, a, k, k < n ? f_.at(kids[k]).lo[a] : inf, k < n ? f_.at(kids[k]).hi[a] : -inf);
             }
         for (std::uint32_t k = 0; k < n; ++k) {
             const BinaryNode& c = f_.at(kids[k]);
@@ -283,13 +287,22 @@ public:
     }
 
 private:
+    static void set_box(BvhNode& n, int a, std::uint32_t k, double lo, double hi) {
+        n.lo[a][k] = lo;
+        n.hi[a][k] = hi;
+    }
+    static void set_box(WideNode& n, int a, std::uint32_t k, double lo, double hi) {
+        n.lo[a][k] = bvh_detail::float_down(lo);
+        n.hi[a][k] = bvh_detail::float_up(hi);
+    }
+
     double area(Ref b) const {
         const glm::dvec3 e = f_.at(b).hi - f_.at(b).lo;
         return e.x * e.y + e.y * e.z + e.z * e.x;
     }
 
     const Forest& f_;
-    BigArray<BvhNode>& out_;
+    BigArray<Node>& out_;
 };
 
 }  // namespace
@@ -299,8 +312,27 @@ Lanes4 native_lanes() {
     return lanes;
 }
 
+namespace bvh_detail {
+
+bool float_boxes_fit(const glm::dvec3& lo, const glm::dvec3& hi) {
+    const double norm = std::max(numerics::max_abs(lo), numerics::max_abs(hi));  // as Bvh::bound
+    const glm::dvec3 e = hi - lo;
+    const double extent = std::max({e.x, e.y, e.z});
+    return norm <= 0x1p100 && extent >= 0x1p-100 && extent >= norm * 0x1p-12;
+}
+
+void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes,
+                  VisitRef visit, Lanes4 lanes) {
+    const std::uint32_t* order = bvh.order.data();
+    if (!bvh.wide.empty()) walk_sse2(bvh.wide.data(), order, WideDoubleBoxes{r, pad}, tmax, boxes, visit);
+    else if (lanes == Lanes4::Avx2) walk_avx2(bvh.nodes.data(), order, DoubleBoxes{r, pad}, tmax, boxes, visit);
+    else walk_sse2(bvh.nodes.data(), order, DoubleBoxes{r, pad}, tmax, boxes, visit);
+}
+
+}  // namespace bvh_detail
+
 Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
-              int threads) {
+              int threads, BvhBoxes boxes) {
     Bvh out;
     out.order = std::move(items);
     if (out.order.empty()) return out;
@@ -308,10 +340,17 @@ Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, con
     const Forest::Ref root = ParallelBuild(out.order, lo, hi, threads).run(forest);
     out.lo = forest.at(root).lo;
     out.hi = forest.at(root).hi;
+    out.bound = std::max(numerics::max_abs(out.lo), numerics::max_abs(out.hi));
     std::size_t binary = 0;
     for (const BigArray<BinaryNode>& p : forest.pieces) binary += p.size();
-    out.nodes.reserve(binary / 2 + 1);
-    Collapser(forest, out.nodes).node(root);
+    const bool floats = boxes == BvhBoxes::Float || (boxes == BvhBoxes::Auto && bvh_detail::float_boxes_fit(out.lo, out.hi));
+    if (floats) {
+        out.wide.reserve(binary / 2 + 1);  // at most one per inner binary node
+        Collapser<WideNode>(forest, out.wide).node(root);
+    } else {
+        out.nodes.reserve(binary / 2 + 1);
+        Collapser<BvhNode>(forest, out.nodes).node(root);
+    }
     return out;
 }
 

@@ -93,7 +93,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     for (std::uint32_t pi = 0; pi < placements.size(); ++pi) {
         const Placement& pl = placements[pi];
         const Bvh& bvh = objects_[pl.object];
-        if (bvh.nodes.empty()) continue;
+        if (bvh.empty()) continue;
         const Box local{bvh.lo, bvh.hi};
         Box world = place_box(pl.matrix, local);
         const double placing = linear_norm(pl.matrix) * box_norm(local) + translation_norm(pl.matrix);

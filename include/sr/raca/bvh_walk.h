@@ -1,0 +1,94 @@
+#pragma once
+/// The traversal of raca's hierarchy, one body for every node kind and box test (see
+/// bvh_box_double.h and bvh_box_float.h), compiled into one entry point per instruction set.
+#include <cstdint>
+
+#include "sr/raca/bvh_types.h"
+
+namespace sr::raca::bvh_detail {
+
+/// The binary tree the nodes come from is at most 80 deep (bvh.cpp), and each node on the
+/// way down pushes at most its children but one.
+constexpr int kMaxBinaryDepth = 80;
+
+/// walk_bvh's body (see there): `nodes` are the hierarchy's, `test` the box test on them.
+template <class Test, class Visit>
+[[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, const std::uint32_t* order,
+                                        const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
+    using Dist = typename Test::Dist;
+    constexpr unsigned kWidth = Test::kWidth;
+    // A child the ray enters waits on the stack with its entry t (the nearest is taken at
+    // once), dropped if a hit has come nearer since.
+    struct Pending {
+        std::uint32_t first, count;  ///< count 0: inner node `first`; else a leaf's items
+        Dist t;
+    } stack[(kWidth - 1) * kMaxBinaryDepth + 1];
+    int top = 0;
+    std::uint32_t first = 0, count = 0;
+    // Counted in a register and added once: `boxes` in memory would cost a store per node.
+    std::uint64_t tested = 0;
+    for (;;) {
+        if (count > 0) {
+            for (std::uint32_t i = first; i < first + count; ++i)
+                if (!visit(order[i])) {
+                    boxes += tested;
+                    return;
+                }
+        } else {
+            const typename Test::Node& n = nodes[first];
+            tested += n.children;
+            Dist t[kWidth];
+            unsigned hits = test.enter(n, tmax, t);
+            if (hits != 0) {
+                unsigned k = static_cast<unsigned>(__builtin_ctz(hits));
+                hits &= hits - 1;
+                if (hits == 0) {  // one child entered: straight on
+                    first = n.first[k];
+                    count = n.count[k];
+                    continue;
+                }
+                // Several: pushed in order of entry, nearest on top (ties: the lower lane
+                // nearer), then the nearest taken.
+                const int base = top;
+                for (;;) {
+                    int j = top++;
+                    while (j > base && stack[j - 1].t < t[k]) {
+                        stack[j] = stack[j - 1];
+                        --j;
+                    }
+                    stack[j] = {n.first[k], n.count[k], t[k]};
+                    if (hits == 0) break;
+                    k = static_cast<unsigned>(__builtin_ctz(hits));
+                    hits &= hits - 1;
+                }
+                --top;
+                first = stack[top].first;
+                count = stack[top].count;
+                continue;
+            }
+        }
+        do {  // the next waiting child still in front of the nearest hit
+            if (top == 0) {
+                boxes += tested;
+                return;
+            }
+            --top;
+        } while (Test::beyond(stack[top].t, tmax));
+        first = stack[top].first;
+        count = stack[top].count;
+    }
+}
+
+template <class Test, class Visit>
+[[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, const std::uint32_t* order,
+                                       const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
+    walk(nodes, order, test, tmax, boxes, visit);
+}
+
+template <class Test, class Visit>
+void walk_sse2(const typename Test::Node* nodes, const std::uint32_t* order, const Test& test, const double& tmax,
+               std::uint64_t& boxes, Visit& visit) {
+    walk(nodes, order, test, tmax, boxes, visit);
+}
+
+}  // namespace sr::raca::bvh_detail
