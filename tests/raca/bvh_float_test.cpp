@@ -121,6 +121,27 @@ TEST(RacaBvhFloat, GrazingRaysNeverMissABox) {
     }
 }
 
+TEST(RacaBvhFloat, CornersSeenFromTheOriginOfBoxesFloatsHoldExactly) {
+    // Boxes whose corners are floats lose nothing to the outward rounding, and an origin at
+    // zero nothing to its margin: only the widening of the slab interval keeps the rays
+    // that end at, or graze, a corner.
+    std::mt19937 rng(13);
+    Boxes b = random_boxes(300, rng, 1, dvec3(0, 0, 25));
+    for (std::size_t i = 0; i < b.lo.size(); ++i)
+        for (int a = 0; a < 3; ++a) {
+            b.lo[i][a] = static_cast<float>(b.lo[i][a]);
+            b.hi[i][a] = static_cast<float>(b.hi[i][a]);
+        }
+    std::vector<TestRay> rays;
+    for (std::size_t i = 0; i < b.lo.size(); ++i)
+        for (int c = 0; c < 8; ++c) {
+            const dvec3 corner(c & 1 ? b.hi[i].x : b.lo[i].x, c & 2 ? b.hi[i].y : b.lo[i].y,
+                               c & 4 ? b.hi[i].z : b.lo[i].z);
+            rays.push_back({dvec3(0), corner, c % 2 ? 1.0 : std::numeric_limits<double>::infinity()});
+        }
+    expect_conservative(b, rays, "float corners from the origin");
+}
+
 TEST(RacaBvhFloat, RaysFloatsCannotHoldGoOnInDoubles) {
     std::mt19937 rng(5);
     const Boxes b = random_boxes(400, rng);
