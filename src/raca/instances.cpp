@@ -164,13 +164,13 @@ const PlacedPolygons::Polygon& InstanceTracer::placed(std::uint32_t placement, s
     return p;
 }
 
-template <class Visit>
+template <WalkOrder kOrder, class Visit>
 void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit,
                           TraceCounts& c) const {
     const RaySpace rs(ray);
     const double origin_norm = numerics::max_abs(ray.origin);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
-    walk_bvh(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) {
+    walk_bvh<kOrder>(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) {
         const Instance& in = instances_[i];
         const Placement& pl = scene_.placements()[in.placement];
         ++entries;
@@ -196,7 +196,7 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
         }
         const glm::dvec3 o = glm::dvec3(in.inverse * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 d = glm::dvec3(in.inverse * glm::dvec4(ray.direction, 0.0));
-        walk_bvh(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test);
+        walk_bvh<kOrder>(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test);
         return go_on;
     });
     c[TraceCount::BoxTests] += boxes;
@@ -207,7 +207,7 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
 Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory, TraceCounts& c) const {
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
-    walk(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+    walk<WalkOrder::NearestFirst>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
         const std::int64_t i = static_cast<std::int64_t>(index);
         if (t > tmin && nearer_hit(t, i, best.t, best.polygon)) {
             best = {t, i, placement, local};
@@ -221,7 +221,7 @@ Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory,
 bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
                              TraceCounts& c) const {
     bool found = false;
-    walk(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
+    walk<WalkOrder::Any>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
         found = static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
         return !found;
     }, c);

@@ -88,13 +88,13 @@ void Tracer::walk_spheres(const RaySpace& rs, double tmin, const double& tmax, V
     }
 }
 
-template <class Visit>
+template <WalkOrder kOrder, class Visit>
 void Tracer::walk(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const {
     if (accel_ == Accel::Spheres) return walk_spheres(rs, tmin, tmax, visit, c);
     // Counted here and added once at the end: a counter kept in memory through the loop
     // costs a store per box.
     std::uint64_t boxes = 0;
-    walk_bvh(bvh_, rs.slab, tmax, 0.0, boxes, visit);
+    walk_bvh<kOrder>(bvh_, rs.slab, tmax, 0.0, boxes, visit);
     c[TraceCount::BoxTests] += boxes;
 }
 
@@ -103,7 +103,7 @@ Hit Tracer::nearest(const Ray& ray, double tmin, TraceCounts& c) const {
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
     std::uint64_t tests = 0;  // in a register; added to c once
-    walk(rs, tmin, tmax, [&](std::uint32_t i) {
+    walk<WalkOrder::NearestFirst>(rs, tmin, tmax, [&](std::uint32_t i) {
         double t;
         if (hit_polygon(rs, i, tmin, t, tests) && nearer_hit(t, i, best.t, best.polygon)) {
             best.t = t;
@@ -120,7 +120,7 @@ bool Tracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip
     const RaySpace rs(ray);
     bool found = false;
     std::uint64_t tests = 0;
-    walk(rs, tmin, tmax, [&](std::uint32_t i) {
+    walk<WalkOrder::Any>(rs, tmin, tmax, [&](std::uint32_t i) {  // any blocker will do
         double t;
         if (static_cast<std::int64_t>(i) != skip && hit_polygon(rs, i, tmin, t, tests) && t < tmax) found = true;
         return !found;

@@ -134,6 +134,34 @@ TEST(RacaBvh, PaddingWidensEveryBox) {
     }
 }
 
+TEST(RacaBvh, AnyOrderVisitsTheSameItems) {
+    for (BvhBoxes kind : kKinds) {
+        std::mt19937 rng(17);
+        const Boxes b = random_boxes(2000, rng);
+        const Bvh bvh = build(b, kind);
+        std::uniform_real_distribution<double> pos(-14, 14), dir(-1, 1);
+        int differ = 0;
+        for (int r = 0; r < 500; ++r) {
+            const dvec3 o(pos(rng), pos(rng), pos(rng)), d(dir(rng), dir(rng), dir(rng));
+            const double tmax = r % 2 ? 8.0 : std::numeric_limits<double>::infinity();
+            std::uint64_t boxes = 0;
+            const auto nearest = visits(bvh, o, d, tmax, sr::raca::native_lanes(), boxes);
+            std::vector<std::uint32_t> any;
+            sr::raca::walk_bvh<sr::raca::WalkOrder::Any>(bvh, SlabRay(o, d), tmax, 0.0, boxes, [&](std::uint32_t i) {
+                any.push_back(i);
+                return true;
+            });
+            ASSERT_EQ(sorted(nearest), sorted(any)) << "ray " << r;
+            differ += nearest != any;
+        }
+        // The float walk does take them in another order (the double walks, rarely taken,
+        // always sort).
+        if (kind == BvhBoxes::Float) {
+            EXPECT_GT(differ, 0);
+        }
+    }
+}
+
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
     // Enough boxes for the top levels to be split first and the subtrees built at once.
     std::mt19937 rng(3);

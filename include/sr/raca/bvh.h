@@ -41,24 +41,26 @@ struct VisitRef {
     bool operator()(std::uint32_t i) const { return call(visit, i); }
 };
 
-/// walk_bvh in doubles: on the BvhNodes, or on the WideNodes for a ray floats cannot hold.
+/// walk_bvh in doubles (nearest first whatever the order asked: the same items): on the
+/// BvhNodes, or on the WideNodes for a ray floats cannot hold.
 void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes,
                   VisitRef visit, Lanes4 lanes);
 
 }  // namespace bvh_detail
 
 /// Visits the items of every leaf whose box the ray enters before `tmax` (read again at each
-/// step: a visit may lower it), nearer boxes first; stops when `visit(item)` returns false.
-/// Every box is widened by `pad`. Counts the box tests into `boxes`.
-template <class Visit>
+/// step: a visit may lower it), nearer boxes first (kOrder NearestFirst) or in any order;
+/// stops when `visit(item)` returns false. Every box is widened by `pad`. Counts the box
+/// tests into `boxes`.
+template <WalkOrder kOrder = WalkOrder::NearestFirst, class Visit>
 void walk_bvh(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes, Visit&& visit,
               Lanes4 lanes = native_lanes()) {
     using namespace bvh_detail;
     FloatRay fr;
     if (!bvh.wide.empty() && fr.set(r, pad, bvh.bound)) {
         const std::uint32_t* order = bvh.order.data();
-        if (lanes == Lanes4::Avx2) walk_avx2(bvh.wide.data(), order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
-        else walk_sse2(bvh.wide.data(), order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
+        if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(bvh.wide.data(), order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
+        else walk_sse2<kOrder>(bvh.wide.data(), order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
     } else if (!bvh.empty()) {
         using V = std::remove_reference_t<Visit>;
         auto call = [](void* v, std::uint32_t i) -> bool { return (*static_cast<V*>(v))(i); };

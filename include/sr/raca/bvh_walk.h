@@ -11,8 +11,20 @@ namespace sr::raca::bvh_detail {
 /// way down pushes at most its children but one.
 constexpr int kMaxBinaryDepth = 80;
 
+}  // namespace sr::raca::bvh_detail
+
+namespace sr::raca {
+
+/// The order in which a walk takes the children a ray enters: nearest first (for the nearest
+/// hit: a near hit lowers the bound early), or as they come (for any hit: a shadow ray).
+enum class WalkOrder { NearestFirst, Any };
+
+}  // namespace sr::raca
+
+namespace sr::raca::bvh_detail {
+
 /// walk_bvh's body (see there): `nodes` are the hierarchy's, `test` the box test on them.
-template <class Test, class Visit>
+template <WalkOrder kOrder, class Test, class Visit>
 [[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, const std::uint32_t* order,
                                         const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
     using Dist = typename Test::Dist;
@@ -47,6 +59,17 @@ template <class Test, class Visit>
                     count = n.count[k];
                     continue;
                 }
+                if constexpr (kOrder == WalkOrder::Any) {  // on into the first, the others wait
+                    const unsigned go = k;
+                    do {
+                        k = static_cast<unsigned>(__builtin_ctz(hits));
+                        hits &= hits - 1;
+                        stack[top++] = {n.first[k], n.count[k], t[k]};
+                    } while (hits != 0);
+                    first = n.first[go];
+                    count = n.count[go];
+                    continue;
+                }
                 // Several: pushed in order of entry, nearest on top (ties: the lower lane
                 // nearer), then the nearest taken.
                 const int base = top;
@@ -79,16 +102,16 @@ template <class Test, class Visit>
     }
 }
 
-template <class Test, class Visit>
+template <WalkOrder kOrder, class Test, class Visit>
 [[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, const std::uint32_t* order,
                                        const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
-    walk(nodes, order, test, tmax, boxes, visit);
+    walk<kOrder>(nodes, order, test, tmax, boxes, visit);
 }
 
-template <class Test, class Visit>
+template <WalkOrder kOrder, class Test, class Visit>
 void walk_sse2(const typename Test::Node* nodes, const std::uint32_t* order, const Test& test, const double& tmax,
                std::uint64_t& boxes, Visit& visit) {
-    walk(nodes, order, test, tmax, boxes, visit);
+    walk<kOrder>(nodes, order, test, tmax, boxes, visit);
 }
 
 }  // namespace sr::raca::bvh_detail

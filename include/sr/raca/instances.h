@@ -98,7 +98,7 @@ private:
         bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
     };
     std::uint32_t place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const;
-    template <class Visit>
+    template <WalkOrder kOrder, class Visit>
     void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
 
     const PlacedScene& scene_;

@@ -58,7 +58,7 @@ private:
     bool hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const;
     template <class Visit>
     void walk_spheres(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
-    template <class Visit>
+    template <WalkOrder kOrder, class Visit>
     void walk(const RaySpace& rs, double tmin, const double& tmax, Visit&& visit, TraceCounts& c) const;
 
     const Scene& scene_;
