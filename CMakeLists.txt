@@ -129,17 +129,20 @@ file(RELATIVE_PATH SR_IMAGE_IO_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INS
 set_source_files_properties(src/app/image_module.cpp PROPERTIES COMPILE_DEFINITIONS
   "SR_BUILD_ID=\"${SR_BUILD_ID}\";SR_IMAGE_IO_NAME=\"libsr_image_io.so\";SR_IMAGE_IO_RELATIVE=\"${SR_IMAGE_IO_RELATIVE}\";SR_IMAGE_IO_INSTALLED=\"${CMAKE_INSTALL_PREFIX}/${SR_IMAGE_IO_DIR}/libsr_image_io.so\"")
 
-# Loading both files of a scene, image files: PNG (libpng) and PNM encoded here, the other
-# formats through the module.
+# Loading both files of a scene, image files: PNG (deflated with zlib) and PNM encoded
+# here, the other formats through the module.
 add_library(srapp src/app/load.cpp src/app/image_file.cpp src/app/image_module.cpp src/app/image_encoders.cpp)
 target_link_libraries(srapp PUBLIC srgeometry PRIVATE ${CMAKE_DL_LIBS})
-find_package(PNG QUIET)
-if(PNG_FOUND)
-  target_link_libraries(srapp PRIVATE PNG::PNG)
-  target_compile_definitions(srapp PRIVATE SR_HAVE_PNG)
-  message(STATUS "PNG output: libpng ${PNG_VERSION_STRING}")
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  target_sources(srapp PRIVATE src/app/png_encoder.cpp)
+  target_link_libraries(srapp PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(srapp PRIVATE SR_HAVE_ZLIB)
+  message(STATUS "PNG output: our own encoder, zlib ${ZLIB_VERSION_STRING}")
+  set(SR_HAVE_ZLIB TRUE)
 else()
-  message(STATUS "PNG output: through OpenImageIO (no libpng)")
+  message(STATUS "PNG output: through OpenImageIO (no zlib)")
+  set(SR_HAVE_ZLIB FALSE)
 endif()
 add_dependencies(srapp sr_image_io)
 

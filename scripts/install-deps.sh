@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build and the tests need, plus any package names given
 # as arguments (run as root; a no-op when present).
 set -euo pipefail
-packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev openimageio-tools libcli11-dev libpng-dev parallel
+packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev openimageio-tools libcli11-dev zlib1g-dev parallel
           libgtest-dev googletest libassimp-dev assimp-testmodels "$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -222,6 +222,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         WriteOptions w;
         w.mono = opt.mono;
         w.gamma = opt.gamma;
+        w.threads = job.threads;
         std::ostringstream secs;
         secs << std::fixed << std::setprecision(3) << std::chrono::duration<double>(t2 - t0).count();
         // How the image was made, readable with `oiiotool --info -v`.

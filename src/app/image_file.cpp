@@ -19,9 +19,10 @@ namespace fs = std::filesystem;
 
 const std::vector<OutputFormat>& output_formats() {
     // Each encoder writes into memory (so that every write to the file is ours, checked);
-    // the sides are the limits of each format or of the library that writes it (libpng's
-    // default 1,000,000; libjpeg's 65,500; 16-bit sizes in Targa and GIF; libwebp's
-    // 16,383), the byte limits those of 32-bit file offsets (classic TIFF, BMP).
+    // the sides are the limits of each format or of the library that writes or reads it
+    // (for PNG libpng's default 1,000,000, which readers keep; libjpeg's 65,500; 16-bit
+    // sizes in Targa and GIF; libwebp's 16,383), the byte limits those of 32-bit file
+    // offsets (classic TIFF, BMP).
     constexpr int big = 1 << 30;
     constexpr std::uint64_t gib4 = std::uint64_t(1) << 32;
     using E = OutputFormat::Encoder;
@@ -159,7 +160,7 @@ void write_image(const std::string& path, const Image& img, const WriteOptions& 
         std::vector<std::uint8_t> bytes;
         const bool ok = f.encoder == OutputFormat::Encoder::Png
                             ? encoders::encode_png(img.width, img.height, rows.channels, Rows::fill, &rows,
-                                                   opt.attributes, bytes, why)
+                                                   opt.attributes, opt.threads, bytes, why)
                             : encoders::encode_pnm(img.width, img.height, rows.channels, Rows::fill, &rows, bytes, why);
         if (!ok) throw RuntimeFailure("cannot write '" + path + "': " + why);
         file.write(bytes.data(), bytes.size());

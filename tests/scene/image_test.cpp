@@ -235,6 +235,51 @@ TEST(ImageWriter, OwnEncodersStoreWhatOpenImageIODoes) {
     }
 }
 
+// PNG rows are deflated in bands, one per thread at a time, and joined into the one zlib
+// stream a PNG holds: a reader (OpenImageIO's libpng, which checks every CRC and the
+// stream's Adler-32) gets every row back, and the file is the same on any thread count.
+TEST(ImageWriter, PngInBandsIsOneStreamOnAnyThreadCount) {
+    srtest::TempDir dir;
+    // Colour rows of 901 bytes: 145 a band, 7 bands, the last of 31 rows; grey rows of 301
+    // bytes: 435 a band, 3 bands.
+    const int w = 300, h = 901;
+    sr::Image img(w, h);
+    std::vector<int> want;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int r = (x * 7 + y * 13) % 256, g = y % 256, b = (x * y) % 251;
+            img.at(x, y) = glm::vec3(r / 255.0f, g / 255.0f, b / 255.0f);
+            want.insert(want.end(), {r, g, b});
+        }
+    for (bool mono : {false, true}) {
+        std::string first;
+        for (int threads : {1, 2, 7}) {
+            sr::WriteOptions opt;
+            opt.mono = mono;
+            opt.threads = threads;
+            opt.attributes = {{"Software", "unit test"}};
+            sr::write_image(dir.file("b.png"), img, opt);
+            int channels = 0;
+            const std::vector<int> got = bytes_of(dir.file("b.png"), &channels);
+            ASSERT_EQ(channels, mono ? 1 : 3);
+            if (mono) {
+                sr::WriteOptions tif;
+                tif.mono = true;
+                sr::write_image(dir.file("ref.tif"), img, tif);  // through OpenImageIO
+                EXPECT_EQ(got, bytes_of(dir.file("ref.tif")));
+            } else {
+                EXPECT_EQ(got, want);
+            }
+            const std::string file = srtest::read_text(dir.file("b.png"));
+            std::size_t idat = 0;
+            for (std::size_t at = file.find("IDAT"); at != std::string::npos; at = file.find("IDAT", at + 4)) ++idat;
+            EXPECT_GE(idat, mono ? 3u : 7u);  // the rows really went in bands
+            if (first.empty()) first = file;
+            EXPECT_EQ(file, first) << threads << " threads";
+        }
+    }
+}
+
 // Grey output: one channel where the format has a grey form, else three equal ones.
 TEST(ImageWriter, MonoWritesOneChannelOrThreeEqualOnes) {
     srtest::TempDir dir;

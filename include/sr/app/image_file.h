@@ -15,7 +15,7 @@ namespace sr {
 /// What one output extension writes.
 struct OutputFormat {
     enum class Encoder {
-        Png,     ///< our own, through libpng (the image module where libpng was not found)
+        Png,     ///< our own, deflated with zlib (the image module where zlib was not found)
         Pnm,     ///< our own
         Module,  ///< OpenImageIO, in the image module
     };
@@ -40,6 +40,7 @@ struct WriteOptions {
     double gamma = 1.0;  ///< 8-bit output stores round(255 · I^(1/gamma))
     /// Extra image attributes (name, value), e.g. the renderer and its options.
     std::vector<std::pair<std::string, std::string>> attributes;
+    int threads = 1;  ///< threads the PNG encoder may use (the bytes are the same on any)
 };
 
 /// Whether writing `path` needs the image module (OpenImageIO): not for PNG and the PNM
