@@ -1,6 +1,8 @@
 #include "sr/raca/bvh.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -24,46 +26,93 @@ struct BinaryNode {
     std::uint16_t count;  ///< leaf: item count; inner: 0
 };
 
+/// Four doubles in two SSE2 registers: x and y, then z and a lane the build ignores (so the
+/// code is the same with or without AVX). min and max are written as glm writes them,
+/// (b < a ? b : a), so every box has the bits glm would give it.
+struct Lanes {
+    using Two = double __attribute__((vector_size(16)));
+    Two xy, zw;
+    double operator[](int i) const { return i < 2 ? xy[i] : zw[i - 2]; }
+    Lanes operator+(const Lanes& o) const { return {xy + o.xy, zw + o.zw}; }
+    Lanes operator-(const Lanes& o) const { return {xy - o.xy, zw - o.zw}; }
+    Lanes operator-() const { return {-xy, -zw}; }
+};
+inline Lanes lanes_min(const Lanes& a, const Lanes& b) {
+    return {b.xy < a.xy ? b.xy : a.xy, b.zw < a.zw ? b.zw : a.zw};
+}
+inline Lanes lanes_max(const Lanes& a, const Lanes& b) {
+    return {a.xy < b.xy ? b.xy : a.xy, a.zw < b.zw ? b.zw : a.zw};
+}
+inline Lanes lanes_of(double x, double y, double z, double w) { return {Lanes::Two{x, y}, Lanes::Two{z, w}}; }
+inline glm::dvec3 to_dvec3(const Lanes& v) { return {v.xy[0], v.xy[1], v.zw[0]}; }
+const Lanes kAllBig = lanes_of(kBig, kBig, kBig, kBig);
+
+/// An item's box as lanes (its fourth lanes its number and an unused zero), and twice its
+/// centre (the same bits each time it is made).
+static_assert(sizeof(BvhItem) == 64 && offsetof(BvhItem, index) == 24 && offsetof(BvhItem, hi) == 32);
+inline Lanes lo_of(const BvhItem& it) {
+    Lanes l;
+    std::memcpy(&l, &it.lo, sizeof l);
+    return l;
+}
+inline Lanes hi_of(const BvhItem& it) {
+    Lanes h;
+    std::memcpy(&h, &it.hi, sizeof h);
+    return h;
+}
+inline Lanes centre_of(const BvhItem& it) { return lo_of(it) + hi_of(it); }
+inline std::uint32_t index_of(const BvhItem& it) { return static_cast<std::uint32_t>(it.index); }
+
+/// The box of a range of items and the box of their centres.
+struct Bounds {
+    Lanes lo = kAllBig, hi = -kAllBig, clo = kAllBig, chi = -kAllBig;
+    void add(const BvhItem& it) {
+        const Lanes l = lo_of(it), h = hi_of(it);
+        lo = lanes_min(lo, l);
+        hi = lanes_max(hi, h);
+        const Lanes c = l + h;
+        clo = lanes_min(clo, c);
+        chi = lanes_max(chi, c);
+    }
+    static Bounds of(const BvhItem* first, const BvhItem* last) {
+        Bounds b;
+        for (const BvhItem* it = first; it != last; ++it) b.add(*it);
+        return b;
+    }
+};
+
 /// Builds a binary tree top-down over the items' boxes (binned SAH, see split()). Several
-/// builders may work at once on disjoint ranges of one `order`, each into its own nodes.
+/// builders may work at once on disjoint ranges of one item array, each into its own nodes.
 class Builder {
 public:
-    /// What split() decides for a range: its box, and where it is split (`end`: a leaf).
+    /// What split() decides for a range: where it is split (`end`: a leaf), and the bounds
+    /// of the two sides.
     struct Split {
-        glm::dvec3 lo, hi;
         std::uint32_t mid;
+        Bounds left, right;
     };
 
-    Builder(BigArray<BinaryNode>& nodes, BigArray<std::uint32_t>& order, const BigArray<glm::dvec3>& lo,
-            const BigArray<glm::dvec3>& hi, const BigArray<glm::dvec3>& centre)
-        : nodes_(nodes), order_(order), lo_(lo), hi_(hi), centre_(centre) {}
+    Builder(BigArray<BinaryNode>& nodes, BigArray<BvhItem>& items) : nodes_(nodes), items_(items) {}
 
-    /// The subtree over order[begin, end) into the nodes, in preorder; returns its root.
-    std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth) {
-        const Split s = split(begin, end, depth);
+    /// The subtree over items[begin, end), of bounds `b`, into the nodes, in preorder;
+    /// returns its root.
+    std::uint32_t node(std::uint32_t begin, std::uint32_t end, int depth, const Bounds& b) {
+        const Split s = split(begin, end, depth, b);
         const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
-        nodes_.push_back({s.lo, s.hi, begin, static_cast<std::uint16_t>(end - begin)});
-        if (s.mid == end) return index;  // a leaf
-        node(begin, s.mid, depth + 1);   // the left child follows its parent directly
-        const std::uint32_t right = node(s.mid, end, depth + 1);
+        nodes_.push_back({to_dvec3(b.lo), to_dvec3(b.hi), begin, static_cast<std::uint16_t>(end - begin)});
+        if (s.mid == end) return index;           // a leaf
+        node(begin, s.mid, depth + 1, s.left);    // the left child follows its parent directly
+        const std::uint32_t right = node(s.mid, end, depth + 1, s.right);
         nodes_[index].first = right;
         nodes_[index].count = 0;
         return index;
     }
 
-    /// The box of order[begin, end) and where to split it, the range partitioned there.
-    Split split(std::uint32_t begin, std::uint32_t end, int depth) {
-        std::uint32_t* order = order_.data();
-        glm::dvec3 blo(kBig), bhi(-kBig), clo(kBig), chi(-kBig);
-        for (std::uint32_t k = begin; k < end; ++k) {
-            const std::uint32_t i = order[k];
-            blo = glm::min(blo, lo_[i]);
-            bhi = glm::max(bhi, hi_[i]);
-            clo = glm::min(clo, centre_[i]);
-            chi = glm::max(chi, centre_[i]);
-        }
+    /// Where to split items[begin, end), of bounds `b`, the range partitioned there.
+    Split split(std::uint32_t begin, std::uint32_t end, int depth, const Bounds& b) {
+        BvhItem* items = items_.data();
         const std::uint32_t count = end - begin;
-        const Split leaf{blo, bhi, end};
+        const Split leaf{end, {}, {}};
         if (count <= 2) return leaf;
 
         // Binned surface-area heuristic: up to 16 bins along each axis of the centres' box, filled
@@ -72,88 +121,110 @@ public:
         // A node of fewer items than that has as many bins as items (a bin set up costs
         // more than the item it holds).
         const int bins_n = static_cast<int>(std::min<std::uint32_t>(kMaxBins, count));
-        auto area = [](const glm::dvec3& lo, const glm::dvec3& hi) {
-            const glm::dvec3 e = glm::max(hi - lo, glm::dvec3(0.0));
-            return e.x * e.y + e.y * e.z + e.z * e.x;
+        auto area = [](const Lanes& lo, const Lanes& hi) {
+            const Lanes e = lanes_max(hi - lo, lanes_of(0, 0, 0, 0));
+            return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
         };
         struct Bin {
-            glm::dvec3 lo, hi;
+            Lanes lo, hi;
             std::uint32_t n;
-        } bins[3][kMaxBins];
+        } bins[3][kMaxBins], odd[3][kMaxBins];
         double scale[3];
         for (int axis = 0; axis < 3; ++axis) {
-            const double extent = chi[axis] - clo[axis];
+            const double extent = b.chi[axis] - b.clo[axis];
             scale[axis] = extent > 0 ? bins_n / extent : 0.0;
-            for (int b = 0; b < bins_n; ++b) bins[axis][b] = {glm::dvec3(kBig), glm::dvec3(-kBig), 0};
+            for (int k = 0; k < bins_n; ++k) bins[axis][k] = odd[axis][k] = {kAllBig, -kAllBig, 0};
         }
-        auto bin_of = [&](std::uint32_t i, int axis) {
-            return std::min(bins_n - 1, static_cast<int>((centre_[i][axis] - clo[axis]) * scale[axis]));
+        auto bin_of = [&](const Lanes& centre, int axis) {
+            return std::min(bins_n - 1, static_cast<int>((centre[axis] - b.clo[axis]) * scale[axis]));
         };
-        for (std::uint32_t j = begin; j < end; ++j) {
-            const std::uint32_t i = order[j];
+        auto put = [&](Bin (&into)[3][kMaxBins], const BvhItem& it) {
+            const Lanes l = lo_of(it), h = hi_of(it), c = l + h;
             for (int axis = 0; axis < 3; ++axis) {
-                Bin& b = bins[axis][bin_of(i, axis)];
-                b.lo = glm::min(b.lo, lo_[i]);
-                b.hi = glm::max(b.hi, hi_[i]);
-                ++b.n;
+                Bin& bin = into[axis][bin_of(c, axis)];
+                bin.lo = lanes_min(bin.lo, l);
+                bin.hi = lanes_max(bin.hi, h);
+                ++bin.n;
             }
+        };
+        // Neighbouring items mostly fall in the same bins: the odd ones go to bins of their
+        // own, so that an item need not wait for its neighbour's update (min, max and
+        // counts merge exactly).
+        std::uint32_t j = begin;
+        for (; j + 1 < end; j += 2) {
+            put(bins, items[j]);
+            put(odd, items[j + 1]);
         }
+        if (j < end) put(bins, items[j]);
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < bins_n; ++k) {
+                Bin& bin = bins[axis][k];
+                bin.lo = lanes_min(bin.lo, odd[axis][k].lo);
+                bin.hi = lanes_max(bin.hi, odd[axis][k].hi);
+                bin.n += odd[axis][k].n;
+            }
         double best_cost = std::numeric_limits<double>::infinity();
         int best_axis = -1, best_split = 0;
         for (int axis = 0; axis < 3; ++axis) {
             if (!(scale[axis] > 0)) continue;
             double right_area[kMaxBins];
             std::uint32_t right_n[kMaxBins];
-            glm::dvec3 rlo(kBig), rhi(-kBig);
+            Lanes rlo = kAllBig, rhi = -kAllBig;
             std::uint32_t rn = 0;
-            for (int b = bins_n - 1; b > 0; --b) {
-                rlo = glm::min(rlo, bins[axis][b].lo);
-                rhi = glm::max(rhi, bins[axis][b].hi);
-                rn += bins[axis][b].n;
-                right_area[b] = rn ? area(rlo, rhi) : 0;
-                right_n[b] = rn;
+            for (int k = bins_n - 1; k > 0; --k) {
+                rlo = lanes_min(rlo, bins[axis][k].lo);
+                rhi = lanes_max(rhi, bins[axis][k].hi);
+                rn += bins[axis][k].n;
+                right_area[k] = rn ? area(rlo, rhi) : 0;
+                right_n[k] = rn;
             }
-            glm::dvec3 llo(kBig), lhi(-kBig);
+            Lanes llo = kAllBig, lhi = -kAllBig;
             std::uint32_t ln = 0;
-            for (int b = 0; b < bins_n - 1; ++b) {
-                llo = glm::min(llo, bins[axis][b].lo);
-                lhi = glm::max(lhi, bins[axis][b].hi);
-                ln += bins[axis][b].n;
-                if (ln == 0 || right_n[b + 1] == 0) continue;
-                const double cost = ln * area(llo, lhi) + right_n[b + 1] * right_area[b + 1];
+            for (int k = 0; k < bins_n - 1; ++k) {
+                llo = lanes_min(llo, bins[axis][k].lo);
+                lhi = lanes_max(lhi, bins[axis][k].hi);
+                ln += bins[axis][k].n;
+                if (ln == 0 || right_n[k + 1] == 0) continue;
+                const double cost = ln * area(llo, lhi) + right_n[k + 1] * right_area[k + 1];
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
-                    best_split = b + 1;
+                    best_split = k + 1;
                 }
             }
         }
         // A leaf costs about one polygon test per item; a split one box test more. Past
         // depth 48 (or when the centres coincide) split at the middle instead, which keeps
         // the depth, and so the traversal stack, bounded.
-        const double leaf_cost = count * area(blo, bhi);
-        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(blo, bhi) >= leaf_cost)) return leaf;
-        std::uint32_t mid = begin + count / 2;
+        const double leaf_cost = count * area(b.lo, b.hi);
+        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(b.lo, b.hi) >= leaf_cost)) return leaf;
+        Split s{begin + count / 2, {}, {}};
         const int axis = best_axis < 0 ? 0 : best_axis;
         if (best_axis >= 0 && depth < 48) {
-            mid = static_cast<std::uint32_t>(
-                std::partition(order + begin, order + end, [&](std::uint32_t i) { return bin_of(i, axis) < best_split; }) -
-                order);
-        } else if (best_axis >= 0) {
-            std::nth_element(order + begin, order + mid, order + end, [&](std::uint32_t a, std::uint32_t b) {
-                const double ca = centre_[a][axis], cb = centre_[b][axis];
-                return ca != cb ? ca < cb : a < b;
+            // The sides' bounds are gathered as the range is partitioned: std::partition
+            // applies its predicate exactly once to each item ([alg.partitions]).
+            s.mid = static_cast<std::uint32_t>(std::partition(items + begin, items + end, [&](const BvhItem& it) {
+                                                   const bool left = bin_of(centre_of(it), axis) < best_split;
+                                                   (left ? s.left : s.right).add(it);
+                                                   return left;
+                                               }) -
+                                               items);
+            return s;
+        }
+        if (best_axis >= 0) {
+            std::nth_element(items + begin, items + s.mid, items + end, [&](const BvhItem& p, const BvhItem& q) {
+                const double cp = centre_of(p)[axis], cq = centre_of(q)[axis];
+                return cp != cq ? cp < cq : p.index < q.index;
             });
         }
-        return {blo, bhi, mid};
+        s.left = Bounds::of(items + begin, items + s.mid);
+        s.right = Bounds::of(items + s.mid, items + end);
+        return s;
     }
 
 private:
     BigArray<BinaryNode>& nodes_;
-    BigArray<std::uint32_t>& order_;
-    const BigArray<glm::dvec3>& lo_;
-    const BigArray<glm::dvec3>& hi_;
-    const BigArray<glm::dvec3>& centre_;  ///< lo + hi of each item
+    BigArray<BvhItem>& items_;
 };
 
 /// The binary tree as built: the top few levels, split first on one thread (piece 0), and
@@ -177,26 +248,25 @@ struct Forest {
 /// same, node for node, at any thread count.
 class ParallelBuild {
 public:
-    ParallelBuild(BigArray<std::uint32_t>& order, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
-                  int threads)
-        : order_(order), lo_(lo), hi_(hi), centre_(lo.size()), threads_(threads) {
-        for (std::uint32_t i : order) centre_[i] = lo[i] + hi[i];  // twice the centre: no rounding
-    }
+    ParallelBuild(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, int threads)
+        : items_(items), order_(order), threads_(threads) {}
 
-    /// Returns the root.
+    /// Returns the root; `order` then holds the items in leaf order.
     Forest::Ref run(Forest& f) {
         // Subtrees enough for each thread to take four, none under kGrain items.
         int levels = 0;
         while (threads_ > 1 && (1 << levels) < 4 * threads_) ++levels;
         f.pieces.emplace_back();
         BigArray<BinaryNode> unused;
-        Builder splitter(unused, order_, lo_, hi_, centre_);
-        const Forest::Ref root = plan(f, splitter, 0, static_cast<std::uint32_t>(order_.size()), 0, levels);
+        Builder splitter(unused, items_);
+        const Bounds all = Bounds::of(items_.data(), items_.data() + items_.size());
+        const Forest::Ref root = plan(f, splitter, 0, static_cast<std::uint32_t>(items_.size()), 0, levels, all);
         parallel_for(static_cast<int>(tasks_.size()), threads_, [&](int t, int) {
             const Task& k = tasks_[t];
             BigArray<BinaryNode>& nodes = f.pieces[k.piece];
             nodes.reserve(2 * (k.end - k.begin));  // a binary tree of n leaves has 2n - 1 nodes
-            Builder(nodes, order_, lo_, hi_, centre_).node(k.begin, k.end, k.depth);
+            Builder(nodes, items_).node(k.begin, k.end, k.depth, k.bounds);
+            for (std::uint32_t i = k.begin; i < k.end; ++i) order_[i] = index_of(items_[i]);
         });
         return root;
     }
@@ -207,29 +277,33 @@ private:
         std::uint32_t begin, end;
         int depth;
         std::size_t piece;
+        Bounds bounds;
     };
 
-    Forest::Ref plan(Forest& f, Builder& b, std::uint32_t begin, std::uint32_t end, int depth, int levels) {
+    Forest::Ref plan(Forest& f, Builder& b, std::uint32_t begin, std::uint32_t end, int depth, int levels,
+                     const Bounds& bounds) {
         if (depth >= levels || end - begin < kGrain) {
-            tasks_.push_back({begin, end, depth, f.pieces.size()});
+            tasks_.push_back({begin, end, depth, f.pieces.size(), bounds});
             f.pieces.emplace_back();
             return Forest::ref(f.pieces.size() - 1, 0);
         }
-        const Builder::Split s = b.split(begin, end, depth);
+        const Builder::Split s = b.split(begin, end, depth, bounds);
         const std::uint32_t index = static_cast<std::uint32_t>(f.pieces[0].size());
-        f.pieces[0].push_back({s.lo, s.hi, begin, static_cast<std::uint16_t>(s.mid == end ? end - begin : 0)});
+        f.pieces[0].push_back({to_dvec3(bounds.lo), to_dvec3(bounds.hi), begin,
+                               static_cast<std::uint16_t>(s.mid == end ? end - begin : 0)});
         f.top_children.emplace_back();
-        if (s.mid == end) return index;  // a leaf (of at most 8)
-        const Forest::Ref left = plan(f, b, begin, s.mid, depth + 1, levels);
-        const Forest::Ref right = plan(f, b, s.mid, end, depth + 1, levels);
+        if (s.mid == end) {  // a leaf (of at most 8)
+            for (std::uint32_t i = begin; i < end; ++i) order_[i] = index_of(items_[i]);
+            return index;
+        }
+        const Forest::Ref left = plan(f, b, begin, s.mid, depth + 1, levels, s.left);
+        const Forest::Ref right = plan(f, b, s.mid, end, depth + 1, levels, s.right);
         f.top_children[index] = {left, right};
         return index;
     }
 
+    BigArray<BvhItem>& items_;
     BigArray<std::uint32_t>& order_;
-    const BigArray<glm::dvec3>& lo_;
-    const BigArray<glm::dvec3>& hi_;
-    BigArray<glm::dvec3> centre_;
     int threads_;
     std::vector<Task> tasks_;
 };
@@ -332,13 +406,13 @@ void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double p
 
 }  // namespace bvh_detail
 
-Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
-              int threads, BvhBoxes boxes) {
+Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes) {
     Bvh out;
-    out.order = std::move(items);
-    if (out.order.empty()) return out;
+    if (items.empty()) return out;
+    out.order.resize(items.size());  // each written once the build has placed its item
     Forest forest;
-    const Forest::Ref root = ParallelBuild(out.order, lo, hi, threads).run(forest);
+    const Forest::Ref root = ParallelBuild(items, out.order, threads).run(forest);
+    BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
     out.lo = forest.at(root).lo;
     out.hi = forest.at(root).hi;
     out.bound = std::max(numerics::max_abs(out.lo), numerics::max_abs(out.hi));

@@ -60,19 +60,18 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     objects_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
-        BigArray<std::uint32_t> items;
+        BigArray<BvhItem> items;
         items.reserve(o.polygon_count());
-        BigArray<glm::dvec3> lo(o.polygon_count()), hi(o.polygon_count());  // read only for the items
         for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
             if (o.starts[k + 1] - o.starts[k] < 3) continue;
-            items.push_back(k);
-            lo[k] = hi[k] = o.positions[o.corners[o.starts[k]]];
+            glm::dvec3 lo = o.positions[o.corners[o.starts[k]]], hi = lo;
             for (std::uint32_t c = o.starts[k] + 1; c < o.starts[k + 1]; ++c) {
-                lo[k] = glm::min(lo[k], o.positions[o.corners[c]]);
-                hi[k] = glm::max(hi[k], o.positions[o.corners[c]]);
+                lo = glm::min(lo, o.positions[o.corners[c]]);
+                hi = glm::max(hi, o.positions[o.corners[c]]);
             }
+            items.emplace_back(lo, hi, k);
         }
-        objects_[oi] = build_bvh(std::move(items), lo, hi, build_threads);
+        objects_[oi] = build_bvh(std::move(items), build_threads);
     };
     // A large object is built on every thread, one after another; the others at once, one
     // object a thread.
@@ -88,8 +87,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     // (8 ulps against the 4 a 4-term product can lose), so no hit is ever culled.
     constexpr double kUlps = numerics::kInstanceUlps * numerics::kEpsilon;
     const std::vector<Placement>& placements = scene.placements();
-    BigArray<std::uint32_t> tops;
-    BigArray<glm::dvec3> lo, hi;
+    BigArray<BvhItem> tops;
     for (std::uint32_t pi = 0; pi < placements.size(); ++pi) {
         const Placement& pl = placements[pi];
         const Bvh& bvh = objects_[pl.object];
@@ -112,12 +110,10 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         in.pad_fixed = kUlps * (inv * box_norm(world) + translation_norm(in.inverse) + inv * placing);
         in.pad_per_origin = kUlps * 2 * inv;
         in.invertible = in.invertible && std::isfinite(in.pad_fixed) && std::isfinite(in.pad_per_origin);
+        tops.emplace_back(world.lo, world.hi, static_cast<std::uint32_t>(instances_.size()));
         instances_.push_back(in);
-        tops.push_back(static_cast<std::uint32_t>(tops.size()));
-        lo.push_back(world.lo);
-        hi.push_back(world.hi);
     }
-    top_ = build_bvh(std::move(tops), lo, hi, threads);
+    top_ = build_bvh(std::move(tops), threads);
 }
 
 std::uint32_t InstanceTracer::place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const {

@@ -30,19 +30,18 @@ Tracer::Tracer(const Scene& scene, Accel accel, int threads) : scene_(scene), ac
     if (accel_ != Accel::Bvh) return;
     // The hierarchy over the polygons' boxes; a zero-area polygon is never hit.
     const std::size_t n = scene_.polygons.size();
-    BigArray<std::uint32_t> items;
-    BigArray<glm::dvec3> lo(n), hi(n);  // read only for the items
+    BigArray<BvhItem> items;
     for (std::uint32_t i = 0; i < n; ++i) {
         const Polygon& p = scene_.polygons[i];
         if (p.degenerate()) continue;
-        items.push_back(i);
-        lo[i] = hi[i] = scene_.corner_position(p, 0);
+        glm::dvec3 lo = scene_.corner_position(p, 0), hi = lo;
         for (std::uint32_t k = 1; k < p.count; ++k) {
-            lo[i] = glm::min(lo[i], scene_.corner_position(p, k));
-            hi[i] = glm::max(hi[i], scene_.corner_position(p, k));
+            lo = glm::min(lo, scene_.corner_position(p, k));
+            hi = glm::max(hi, scene_.corner_position(p, k));
         }
+        items.emplace_back(lo, hi, i);
     }
-    bvh_ = build_bvh(std::move(items), lo, hi, threads);
+    bvh_ = build_bvh(std::move(items), threads);
 }
 
 bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const {

@@ -37,9 +37,9 @@ inline Boxes random_boxes(int n, std::mt19937& rng, double scale = 1, const dvec
 
 /// The hierarchy over all of `b`.
 inline Bvh build(const Boxes& b, BvhBoxes kind = BvhBoxes::Auto, int threads = 1) {
-    sr::BigArray<std::uint32_t> items(b.lo.size());
-    for (std::uint32_t i = 0; i < items.size(); ++i) items[i] = i;
-    return sr::raca::build_bvh(std::move(items), b.lo, b.hi, threads, kind);
+    sr::BigArray<sr::raca::BvhItem> items;
+    for (std::uint32_t i = 0; i < b.lo.size(); ++i) items.emplace_back(b.lo[i], b.hi[i], i);
+    return sr::raca::build_bvh(std::move(items), threads, kind);
 }
 
 /// Whether the ray o + t d, t in [0, tmax], meets box [lo, hi]: in long double, by slabs.

@@ -21,10 +21,21 @@
 
 namespace sr::raca {
 
-/// The hierarchy over `items`, item i bounded by [lo[i], hi[i]], built on `threads` (the
-/// same hierarchy at any count), its nodes of the kind `boxes` asks for.
-Bvh build_bvh(BigArray<std::uint32_t> items, const BigArray<glm::dvec3>& lo, const BigArray<glm::dvec3>& hi,
-              int threads = 1, BvhBoxes boxes = BvhBoxes::Auto);
+/// An item of a hierarchy as the build takes it and moves it: its box and its number, a
+/// cache line (the build partitions these records themselves, so each of its passes reads
+/// memory in order).
+struct alignas(64) BvhItem {
+    glm::dvec3 lo;
+    double index = 0;  ///< the item's number (what its leaf holds), exact in a double
+    glm::dvec3 hi;
+    double unused = 0;
+    BvhItem() = default;
+    BvhItem(const glm::dvec3& l, const glm::dvec3& h, std::uint32_t i) : lo(l), index(i), hi(h) {}
+};
+
+/// The hierarchy over `items` (their numbers then in Bvh::order, in leaf order), built on
+/// `threads` (the same hierarchy at any count), its nodes of the kind `boxes` asks for.
+Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto);
 
 /// The box tests' instruction sets: AVX2 where the processor has it (decided once).
 enum class Lanes4 { Sse2, Avx2 };
