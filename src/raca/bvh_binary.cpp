@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "sr/util/parallel.h"
 
@@ -69,6 +70,66 @@ struct Bounds {
     }
 };
 
+struct Bin {
+    Lanes lo, hi;
+    std::uint32_t n;
+    void clear() { *this = {kAllBig, -kAllBig, 0}; }
+    void merge(const Bin& o) {
+        lo = lanes_min(lo, o.lo);
+        hi = lanes_max(hi, o.hi);
+        n += o.n;
+    }
+};
+
+/// The bins of one range along each axis: `count` bins across the centres' box [clo, chi].
+struct BinSet {
+    Bin bins[3][kMaxBins];
+    int count;
+    double scale[3];
+    Lanes clo;
+
+    BinSet(int n, const Bounds& b) : count(n), clo(b.clo) {
+        for (int axis = 0; axis < 3; ++axis) {
+            const double extent = b.chi[axis] - b.clo[axis];
+            scale[axis] = extent > 0 ? n / extent : 0.0;
+            for (int k = 0; k < count; ++k) bins[axis][k].clear();  // only those in use
+        }
+    }
+    int bin_of(const Lanes& centre, int axis) const {
+        return std::min(count - 1, static_cast<int>((centre[axis] - clo[axis]) * scale[axis]));
+    }
+    void merge(const BinSet& o) {
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < count; ++k) bins[axis][k].merge(o.bins[axis][k]);
+    }
+    /// Puts items [first, last): the odd ones into bins of their own, merged at the end —
+    /// neighbouring items mostly fall in the same bins, and each would wait on its
+    /// neighbour's update (min, max and counts merge exactly).
+    void put(const BvhItem* first, const BvhItem* last) {
+        Bin odd[3][kMaxBins];
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < count; ++k) odd[axis][k].clear();
+        for (; first + 1 < last; first += 2) {
+            put(first[0], bins);
+            put(first[1], odd);
+        }
+        if (first < last) put(*first, bins);
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < count; ++k) bins[axis][k].merge(odd[axis][k]);
+    }
+
+private:
+    void put(const BvhItem& it, Bin (&into)[3][kMaxBins]) const {
+        const Lanes l = lo_of(it), h = hi_of(it), c = l + h;
+        for (int axis = 0; axis < 3; ++axis) {
+            Bin& bin = into[axis][bin_of(c, axis)];
+            bin.lo = lanes_min(bin.lo, l);
+            bin.hi = lanes_max(bin.hi, h);
+            ++bin.n;
+        }
+    }
+};
+
 /// Builds a binary tree top-down over the items' boxes (binned SAH, see split()). Several
 /// builders may work at once on disjoint ranges of one item array, each into its own nodes.
 class Builder {
@@ -80,7 +141,9 @@ public:
         Bounds left, right;
     };
 
-    Builder(BigArray<BinaryNode>& nodes, BigArray<BvhItem>& items) : nodes_(nodes), items_(items) {}
+    /// `threads`: those a split of a range of kParallelBins items or more bins on.
+    Builder(BigArray<BinaryNode>& nodes, BigArray<BvhItem>& items, int threads = 1)
+        : nodes_(nodes), items_(items), threads_(threads) {}
 
     /// The subtree over items[begin, end), of bounds `b`, into the nodes, in preorder;
     /// returns its root.
@@ -113,44 +176,23 @@ public:
             const Lanes e = lanes_max(hi - lo, lanes_of(0, 0, 0, 0));
             return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
         };
-        struct Bin {
-            Lanes lo, hi;
-            std::uint32_t n;
-        } bins[3][kMaxBins], odd[3][kMaxBins];
-        double scale[3];
-        for (int axis = 0; axis < 3; ++axis) {
-            const double extent = b.chi[axis] - b.clo[axis];
-            scale[axis] = extent > 0 ? bins_n / extent : 0.0;
-            for (int k = 0; k < bins_n; ++k) bins[axis][k] = odd[axis][k] = {kAllBig, -kAllBig, 0};
+        BinSet set(bins_n, b);
+        if (threads_ > 1 && count >= kParallelBins) {
+            // A range of the top levels: binned in chunks on every thread, the chunks'
+            // bins merged in order (the same bins as one pass gives).
+            const int chunks = static_cast<int>((count + kParallelBins / 8 - 1) / (kParallelBins / 8));
+            std::vector<BinSet> part(static_cast<std::size_t>(chunks), set);
+            parallel_for(chunks, threads_, [&](int c, int) {
+                const std::uint32_t c0 = begin + static_cast<std::uint32_t>(c) * (kParallelBins / 8);
+                part[c].put(items + c0, items + std::min(end, c0 + kParallelBins / 8));
+            });
+            for (const BinSet& p : part) set.merge(p);
+        } else {
+            set.put(items + begin, items + end);
         }
-        auto bin_of = [&](const Lanes& centre, int axis) {
-            return std::min(bins_n - 1, static_cast<int>((centre[axis] - b.clo[axis]) * scale[axis]));
-        };
-        auto put = [&](Bin (&into)[3][kMaxBins], const BvhItem& it) {
-            const Lanes l = lo_of(it), h = hi_of(it), c = l + h;
-            for (int axis = 0; axis < 3; ++axis) {
-                Bin& bin = into[axis][bin_of(c, axis)];
-                bin.lo = lanes_min(bin.lo, l);
-                bin.hi = lanes_max(bin.hi, h);
-                ++bin.n;
-            }
-        };
-        // Neighbouring items mostly fall in the same bins: the odd ones go to bins of their
-        // own, so that an item need not wait for its neighbour's update (min, max and
-        // counts merge exactly).
-        std::uint32_t j = begin;
-        for (; j + 1 < end; j += 2) {
-            put(bins, items[j]);
-            put(odd, items[j + 1]);
-        }
-        if (j < end) put(bins, items[j]);
-        for (int axis = 0; axis < 3; ++axis)
-            for (int k = 0; k < bins_n; ++k) {
-                Bin& bin = bins[axis][k];
-                bin.lo = lanes_min(bin.lo, odd[axis][k].lo);
-                bin.hi = lanes_max(bin.hi, odd[axis][k].hi);
-                bin.n += odd[axis][k].n;
-            }
+        const auto& bins = set.bins;
+        const double* scale = set.scale;
+        auto bin_of = [&](const Lanes& centre, int axis) { return set.bin_of(centre, axis); };
         double best_cost = std::numeric_limits<double>::infinity();
         int best_axis = -1, best_split = 0;
         for (int axis = 0; axis < 3; ++axis) {
@@ -211,8 +253,10 @@ public:
     }
 
 private:
+    static constexpr std::uint32_t kParallelBins = 1u << 17;
     BigArray<BinaryNode>& nodes_;
     BigArray<BvhItem>& items_;
+    int threads_;
 };
 
 /// Builds the forest on `threads`. The splits depend on the ranges alone, so the tree is the
@@ -229,7 +273,7 @@ public:
         while (threads_ > 1 && (1 << levels) < 4 * threads_) ++levels;
         f.pieces.emplace_back();
         BigArray<BinaryNode> unused;
-        Builder splitter(unused, items_);
+        Builder splitter(unused, items_, threads_);
         const Bounds all = Bounds::of(items_.data(), items_.data() + items_.size());
         const Forest::Ref root = plan(f, splitter, 0, static_cast<std::uint32_t>(items_.size()), 0, levels, all);
         parallel_for(static_cast<int>(tasks_.size()), threads_, [&](int t, int) {

@@ -163,9 +163,16 @@ TEST(RacaBvh, AnyOrderVisitsTheSameItems) {
 }
 
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
-    // Enough boxes for the top levels to be split first and the subtrees built at once.
+    // Enough boxes for the top levels to be split first (the two largest ranges binned on
+    // every thread, in chunks) and the subtrees built at once.
+    // The first 10,000 (all in the first chunk) lie apart, far along x: a chunk's bins
+    // lost or counted twice would move the root's split.
     std::mt19937 rng(3);
-    const Boxes b = random_boxes(70000, rng);
+    Boxes b = random_boxes(300000, rng);
+    for (int i = 0; i < 10000; ++i) {
+        b.lo[i].x += 1000;
+        b.hi[i].x += 1000;
+    }
     auto same = [](const auto& x, const auto& y) {
         return std::memcmp(x.lo, y.lo, sizeof x.lo) == 0 && std::memcmp(x.hi, y.hi, sizeof x.hi) == 0 &&
                std::memcmp(x.first, y.first, sizeof x.first) == 0 &&
@@ -183,7 +190,7 @@ TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
             for (std::size_t k = 0; k < one.wide.size(); ++k)
                 ASSERT_TRUE(same(one.wide[k], many.wide[k])) << threads << " threads, wide node " << k;
         }
-        EXPECT_GT(one.nodes.size() + one.wide.size(), 70000u / 64);  // a tree, not a few big leaves
+        EXPECT_GT(one.nodes.size() + one.wide.size(), 300000u / 64);  // a tree, not a few big leaves
     }
 }
 
