@@ -11,7 +11,8 @@
 # --work: scenes, images and raw timings (default BUILD/bench-run; emptied first); --runs: timed runs of
 # each program (median; default 5), alternated with the peer's run by run; --threads:
 # for every program (default 2); --busy: keep one core busy with a spinning process
-# throughout (a shared machine, a CI runner); --f3d-only: measure and write only the table
+# throughout (a shared machine, a CI runner) and measure only --threads 1 against 2 (raw
+# data in BUILD/bench-run-busy); --f3d-only: measure and write only the table
 # of softgra against f3d (sizes 100k and 1m of --sizes); --no-install: skip bench/install-bench-deps.sh;
 # --no-doc: leave docs/performance.md alone (the tables stay in WORK/results);
 # --report-only: measure nothing, rebuild the tables (and the doc) from WORK's raw data.
@@ -45,7 +46,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ "$runs" -ge 1 ] 2>/dev/null || { echo "bench/run.sh: --runs must be a positive integer" >&2; exit 2; }
-work=${work:-$build/bench-run}
+# A --busy run keeps its raw data apart, so that the idle run's stays.
+if [ "$busy" = 1 ]; then work=${work:-$build/bench-run-busy}; else work=${work:-$build/bench-run}; fi
 started=$(date +%s)
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 say() { echo "[bench $(( $(date +%s) - started ))s] $*" >&2; }
@@ -201,7 +203,7 @@ if [ "$report_only" = 0 ] && [ "$busy" = 1 ]; then
   trap 'kill $spinner 2>/dev/null || true' EXIT
   echo "one core kept busy by a spinning process" > "$work/busy"
 fi
-if [ "$report_only" = 0 ]; then
+if [ "$report_only" = 0 ] && [ "$busy" = 0 ]; then
   for s in $sizes; do
     d=$work/scenes/$s
     data=$work/data/$s
@@ -234,7 +236,9 @@ if [ "$report_only" = 0 ]; then
     done
   done
 
-  # --- 1 thread against 2: each renderer's phases ----------------------------------------
+fi
+if [ "$report_only" = 0 ]; then
+  # --- 1 thread against 2: each renderer's phases (all that --busy measures) --------------
   for s in 100k 1m; do
     case " $sizes " in *" $s "*) ;; *) continue ;; esac
     d=$work/scenes/$s
@@ -247,6 +251,8 @@ if [ "$report_only" = 0 ]; then
     done
   done
 
+fi
+if [ "$report_only" = 0 ] && [ "$busy" = 0 ]; then
   # --- 10^9 placed polygons (raca keeps the copies) --------------------------------------
   if [ -d "$work/scenes/giga" ]; then
     mkdir -p "$work/data/giga"
@@ -283,12 +289,18 @@ if [ "$report_only" = 0 ]; then
     say "micro-benchmarks"
     "$bin/sr-micro" --benchmark_min_time=0.2 --benchmark_color=false > "$res/micro.txt" 2> "$res/micro.err"
   fi
+fi
+if [ "$report_only" = 0 ]; then
   echo "$runs $threads" > "$work/settings"
   echo "$load_start" > "$work/load-start"
   cut -d' ' -f1-3 /proc/loadavg > "$work/load-end"
   echo $(( $(date +%s) - started )) > "$work/seconds"
 fi
 
+# A --busy run measured the threads only: the other tables are not made from it.
+busy_run=0
+if [ "$busy" = 1 ] || [ -f "$work/busy" ]; then busy_run=1; fi
+if [ "$busy_run" = 0 ]; then
 {
   echo "| scene | polygons | mode | raca s | POV-Ray s | raca / POV | POV / raca | raca MiB | POV MiB |"
   echo "|---|---:|---|---:|---:|---:|---:|---:|---:|"
@@ -412,6 +424,7 @@ split_row() {  # split_row LABEL STATS-FILE
       END { printf "| %s | %d | %.0f | %.0f | %.1f | %.2f | %s |\n", s, n, ns, 1e9 * es * th / rays, bt, pt, pf }' "$e"
   done
 } > "$res/scaling.md"
+fi
 
 # --- threads table ---------------------------------------------------------------------
 {
@@ -434,6 +447,7 @@ split_row() {  # split_row LABEL STATS-FILE
 } > "$res/threads.md"
 
 # --- micro-benchmark table ---------------------------------------------------------
+if [ "$busy_run" = 0 ]; then
 if [ -s "$res/micro.txt" ]; then
   { echo '```'; grep -E "^(BM_|Benchmark|-)" "$res/micro.txt"; echo '```'; } > "$res/micro.md"
 else
@@ -495,6 +509,7 @@ fi
     awk -v m="$gm" 'BEGIN { v = m / 1024; printf "| peak memory, raca 10^9 placed polygons | giga | %.0f MiB | < 1024 MiB | %s |\n", v, (v < 1024 ? "met" : "short") }'
   fi
 } > "$res/targets.md"
+fi
 
 # --- environment ---------------------------------------------------------------------
 if [ -s "$work/settings" ]; then read -r runs threads < "$work/settings"; fi
