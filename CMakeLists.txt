@@ -46,7 +46,7 @@ add_library(srutil
   src/util/atomic_file.cpp
   src/util/big_array.cpp
   src/util/error.cpp
-  src/util/fnv.cpp
+  src/util/fingerprint.cpp
   src/util/memory.cpp
   src/util/parallel.cpp
   src/util/stats.cpp

@@ -1,17 +1,17 @@
 #include "sr/geometry/hash.h"
 
-#include "sr/util/fnv.h"
+#include "sr/util/fingerprint.h"
 
 namespace sr {
 
 std::uint64_t image_hash(const Image& img) {
-    Fnv1a f;
+    Fingerprint f;
     f.bytes(img.pixels.data(), img.pixels.size() * sizeof(glm::vec3));
     return f.h;
 }
 
 std::uint64_t scene_hash(const PlacedScene& s) {
-    Fnv1a f;
+    Fingerprint f;
     for (const StoredObject& o : s.objects()) {
         f.value(o.positions.size());
         f.bytes(o.positions.data(), o.positions.size() * sizeof(glm::dvec3));
@@ -29,7 +29,7 @@ std::uint64_t scene_hash(const PlacedScene& s) {
 }
 
 std::uint64_t settings_hash(const UserSettings& u, const std::string& extra) {
-    Fnv1a f;
+    Fingerprint f;
     f.value(u.eye);
     f.value(u.forward);
     f.value(u.up);

@@ -1,5 +1,5 @@
-// sr-image-hash IMAGE: the FNV-1a hash of an image file's float pixels (RGB, row after row),
-// the same number a renderer's --stats prints as hash.image. For recording the reference
+// sr-image-hash IMAGE: the 64-bit fingerprint (sr/util/fingerprint.h) of an image file's
+// float pixels (RGB, row after row), the same number a renderer's --stats prints as hash.image. For recording the reference
 // renders of tests/reference with any build (tests/reference/make.sh).
 #include <cstdio>
 #include <exception>

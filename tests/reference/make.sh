@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders the cases of tests/reference/cases.txt with the programs of BUILD_DIR and prints,
-# per case, the FNV-1a hash of its float image (what the test compares: the renderers'
+# per case, the 64-bit fingerprint of its float image (what the test compares: the renderers'
 # exact output, not its 8-bit rounding). Run it to record tests/reference/hashes.txt:
 #   tests/reference/make.sh BUILD_DIR HASHER > tests/reference/hashes.txt
 # where HASHER is a current build's bin/sr-image-hash (older builds lack it; the images

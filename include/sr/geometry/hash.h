@@ -1,12 +1,12 @@
 #pragma once
-/// Fingerprints that trace an image back to its input: a 64-bit FNV-1a hash of the
+/// Fingerprints that trace an image back to its input: a 64-bit hash (fingerprint.h) of the
 /// placed scene's bytes, of the viewing and lighting settings, and of the image.
 #include <cstdint>
 #include <string>
 
 #include "sr/geometry/placed_scene.h"
 #include "sr/file/user_file.h"
-#include "sr/util/fnv.h"
+#include "sr/util/fingerprint.h"
 #include "sr/util/image.h"
 
 namespace sr {

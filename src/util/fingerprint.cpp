@@ -1,4 +1,4 @@
-#include "sr/util/fnv.h"
+#include "sr/util/fingerprint.h"
 
 #include <cstdio>
 
