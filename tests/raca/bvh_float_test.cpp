@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "bvh_test_util.h"
 
 namespace {
@@ -197,6 +199,57 @@ TEST(RacaBvhFloat, ScenesFloatsCannotHoldGetDoubleNodes) {
                 }
         }
     }
+}
+
+TEST(RacaBvhFloat, RaysWithNoFlatAxisTakeTheirFacesAsTheGenericTestDoes) {
+    // The test for rays with no flat axis loads each face from where FloatRay says; every
+    // sign combination must give the generic test's walk, item by item and box by box, and
+    // miss no box the reference says the ray enters (swapped faces would miss most).
+    std::mt19937 rng(21);
+    const Boxes b = random_boxes(500, rng);
+    const Bvh bvh = build(b, BvhBoxes::Float);
+    std::uniform_real_distribution<double> unit(-1, 1), size(1e-3, 1);
+    const double inf = std::numeric_limits<double>::infinity();
+    using sr::raca::WalkOrder;
+    using sr::raca::bvh_detail::walk_floats;
+    for (int signs = 0; signs < 8; ++signs) {
+        int entered = 0;
+        for (int r = 0; r < 150; ++r) {
+            dvec3 d;
+            for (int a = 0; a < 3; ++a) d[a] = (signs >> a & 1 ? -1 : 1) * size(rng) * (r % 5 == 0 ? 1e-4 : 1);
+            const dvec3 o = dvec3(unit(rng), unit(rng), unit(rng)) * (r % 2 ? 4.0 : 15.0) - d * (r % 2 ? 0.0 : 12.0 / glm::length(d));
+            const double tmax = r % 3 ? inf : 20.0 / glm::length(d);
+            sr::raca::bvh_detail::FloatRay fr;
+            ASSERT_TRUE(fr.set(SlabRay(o, d), 0.0, bvh.bound));
+            ASSERT_FALSE(fr.any_flat);
+            for (Lanes4 lanes : {Lanes4::Sse2, Lanes4::Avx2}) {
+                if (lanes == Lanes4::Avx2 && sr::raca::native_lanes() != Lanes4::Avx2) continue;
+                std::uint64_t boxes[2] = {0, 0}, any_boxes[2] = {0, 0};
+                std::vector<std::uint32_t> seen[2], any_seen[2];
+                for (int g = 0; g < 2; ++g) {
+                    auto near = [&](std::uint32_t i) { seen[g].push_back(i); return true; };
+                    auto any = [&](std::uint32_t i) { any_seen[g].push_back(i); return true; };
+                    walk_floats<WalkOrder::NearestFirst>(bvh, fr, tmax, boxes[g], near, lanes, g == 1);
+                    walk_floats<WalkOrder::Any>(bvh, fr, tmax, any_boxes[g], any, lanes, g == 1);
+                }
+                ASSERT_EQ(seen[0], seen[1]) << signs << " ray " << r;
+                ASSERT_EQ(boxes[0], boxes[1]) << signs << " ray " << r;
+                ASSERT_EQ(any_seen[0], any_seen[1]) << signs << " ray " << r;
+                ASSERT_EQ(any_boxes[0], any_boxes[1]) << signs << " ray " << r;
+                const auto visited = sorted(seen[0]);
+                for (std::uint32_t k = 0; k < b.lo.size(); ++k)
+                    if (enters(o, d, tmax, b.lo[k], b.hi[k])) {
+                        ++entered;
+                        ASSERT_TRUE(std::binary_search(visited.begin(), visited.end(), k)) << signs << " ray " << r;
+                    }
+            }
+        }
+        EXPECT_GT(entered, 150) << signs;  // the rays do meet boxes
+    }
+    // A ray with a flat axis says so, and takes the generic test.
+    sr::raca::bvh_detail::FloatRay fr;
+    ASSERT_TRUE(fr.set(SlabRay(dvec3(0, 0, -30), dvec3(0.5, 0, 1)), 0.0, bvh.bound));
+    EXPECT_TRUE(fr.any_flat);
 }
 
 }  // namespace

@@ -46,6 +46,23 @@ struct VisitRef {
 void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes,
                   VisitRef visit, Lanes4 lanes);
 
+/// walk_bvh on the float nodes, for a ray `fr` holds: the test without per-axis checks
+/// where no axis is flat; `generic` takes the one with them whatever the ray (the tests).
+template <WalkOrder kOrder, class Visit>
+void walk_floats(const Bvh& bvh, const FloatRay& fr, const double& tmax, std::uint64_t& boxes, Visit& visit,
+                 Lanes4 lanes, bool generic = false) {
+    const WideNode* nodes = bvh.wide.data();
+    const std::uint32_t* order = bvh.order.data();
+    if (fr.any_flat || generic) {
+        if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(nodes, order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
+        else walk_sse2<kOrder>(nodes, order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
+    } else if (lanes == Lanes4::Avx2) {
+        walk_avx2<kOrder>(nodes, order, FloatBoxes<Avx2, false>{fr}, tmax, boxes, visit);
+    } else {
+        walk_sse2<kOrder>(nodes, order, FloatBoxes<Sse2, false>{fr}, tmax, boxes, visit);
+    }
+}
+
 }  // namespace bvh_detail
 
 /// Visits the items of every leaf whose box the ray enters before `tmax` (read again at each
@@ -58,9 +75,7 @@ void walk_bvh(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, 
     using namespace bvh_detail;
     FloatRay fr;
     if (!bvh.wide.empty() && fr.set(r, pad, bvh.bound)) {
-        const std::uint32_t* order = bvh.order.data();
-        if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(bvh.wide.data(), order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
-        else walk_sse2<kOrder>(bvh.wide.data(), order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
+        walk_floats<kOrder>(bvh, fr, tmax, boxes, visit, lanes);
     } else if (!bvh.empty()) {
         using V = std::remove_reference_t<Visit>;
         auto call = [](void* v, std::uint32_t i) -> bool { return (*static_cast<V*>(v))(i); };

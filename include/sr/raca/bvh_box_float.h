@@ -3,6 +3,7 @@
 /// at once, conservative (it never culls a box the ray enters, nor one the double test
 /// would have kept), so that the exact polygon test still decides every hit.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -65,6 +66,10 @@ struct FloatRay {
     float near_origin[3], far_origin[3];  ///< the origins against the entry and exit faces
     float inv[3];
     bool flat[3], negative[3];
+    bool any_flat;  ///< some axis flat: the walk then takes the test that checks each axis
+    /// Per axis, the byte offsets in a WideNode of the faces' lanes the ray enters and
+    /// leaves through (lo[a] or hi[a]): chosen once per walk, not per node.
+    std::uint32_t near_face[3], far_face[3];
 
     /// False where floats cannot hold the ray against boxes within `bound` (max |coordinate|).
     bool set(const SlabRay& r, double pad, double bound) {
@@ -82,7 +87,12 @@ struct FloatRay {
             near_origin[a] = negative[a] ? down : up;  // entering through hi going down, lo going up
             far_origin[a] = negative[a] ? up : down;
             inv[a] = static_cast<float>(r.inv[a]);
+            const std::uint32_t lo = offsetof(WideNode, lo) + a * sizeof(WideNode::lo[0]),
+                                hi = offsetof(WideNode, hi) + a * sizeof(WideNode::hi[0]);
+            near_face[a] = negative[a] ? hi : lo;
+            far_face[a] = negative[a] ? lo : hi;
         }
+        any_flat = flat[0] || flat[1] || flat[2];
         return true;
     }
 };
@@ -106,8 +116,10 @@ struct Sse2 {
     }
 };
 
-/// The box test walk() takes (see DoubleBoxes) on WideNodes, in floats.
-template <class Isa>
+/// The box test walk() takes (see DoubleBoxes) on WideNodes, in floats. kAnyFlat false:
+/// only for a ray with no flat axis, each face loaded from where FloatRay says, with no
+/// branch or select per axis (the same arithmetic on the same operands).
+template <class Isa, bool kAnyFlat = true>
 struct FloatBoxes {
     using Node = WideNode;
     using Dist = float;
@@ -119,16 +131,20 @@ struct FloatBoxes {
                                                                        : std::numeric_limits<float>::infinity();
         Floats8 t0 = Floats8{} + 0.0f, t1 = Floats8{} + tmax_f;
         Mask8 inside = Mask8{} - 1;
+        const char* node = reinterpret_cast<const char*>(&n);
         for (int a = 0; a < 3; ++a) {
-            Floats8 lo, hi;  // loaded by memcpy: no vector crosses a call
-            std::memcpy(&lo, n.lo[a], sizeof lo);
-            std::memcpy(&hi, n.hi[a], sizeof hi);
-            if (r.flat[a]) {  // parallel to the slabs: inside them (widened by the pad) or a miss
+            if (kAnyFlat && r.flat[a]) {  // parallel to the slabs: inside them (widened by the pad) or a miss
+                Floats8 lo, hi;           // loaded by memcpy: no vector crosses a call
+                std::memcpy(&lo, n.lo[a], sizeof lo);
+                std::memcpy(&hi, n.hi[a], sizeof hi);
                 inside &= (lo <= r.near_origin[a]) & (hi >= r.far_origin[a]);
                 continue;
             }
-            const Floats8 tn = ((r.negative[a] ? hi : lo) - r.near_origin[a]) * r.inv[a];
-            const Floats8 tf = ((r.negative[a] ? lo : hi) - r.far_origin[a]) * r.inv[a];
+            Floats8 near, far;  // hi and lo going down, lo and hi going up
+            std::memcpy(&near, node + r.near_face[a], sizeof near);
+            std::memcpy(&far, node + r.far_face[a], sizeof far);
+            const Floats8 tn = (near - r.near_origin[a]) * r.inv[a];
+            const Floats8 tf = (far - r.far_origin[a]) * r.inv[a];
             t0 = tn > t0 ? tn : t0;
             t1 = tf < t1 ? tf : t1;
         }
