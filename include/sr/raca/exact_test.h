@@ -36,6 +36,10 @@ struct RaySpace {
 /// Crossing number of the origin in ray space, half-open in v: an edge counts when it
 /// crosses v = 0 at u > 0. The sign is computed from the edge's two ends symmetrically
 /// (a×b and (b.v - a.v) both flip for the reversed edge), so neighbours agree exactly.
+/// Without a branch per edge (whether an edge crosses is the data's coin toss): the cross
+/// product is made for every edge, and stays finite: world coordinates and origins are
+/// within kMaxCoordinate = 1e150, so |au|, |bv| <= 2 sqrt(3) 1e150, each product is below
+/// 1.3e301 and their difference far from overflow.
 template <class Corner>
 bool passes_inside(const RaySpace& rs, std::uint32_t count, Corner&& corner) {
     bool inside = false;
@@ -44,10 +48,8 @@ bool passes_inside(const RaySpace& rs, std::uint32_t count, Corner&& corner) {
     for (std::uint32_t k = 0; k < count; ++k) {
         const glm::dvec3 q = corner(k) - rs.ray.origin;
         const double bu = glm::dot(q, rs.u), bv = glm::dot(q, rs.v);
-        if ((av > 0) != (bv > 0)) {
-            const double cross = au * bv - bu * av;
-            if ((cross > 0) == (bv > av) && cross != 0) inside = !inside;
-        }
+        const double cross = au * bv - bu * av;
+        inside ^= ((av > 0) != (bv > 0)) & ((cross > 0) == (bv > av)) & (cross != 0);
         au = bu;
         av = bv;
     }
