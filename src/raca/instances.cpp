@@ -136,14 +136,13 @@ std::uint32_t InstanceTracer::place_corners(std::uint32_t placement, std::uint32
     return place_into(placement, local, corners);
 }
 
-const PlacedPolygons::Polygon& InstanceTracer::placed(std::uint32_t placement, std::uint32_t local, bool plane,
-                                                      PlacedPolygons& memory) const {
+const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placement, std::uint32_t local, bool plane,
+                                                          PlacedPolygons& memory) const {
     const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
     const std::uint32_t n = o.starts[local + 1] - o.starts[local];
-    const std::uint64_t key = (static_cast<std::uint64_t>(placement) << 32) | local;
+    const std::uint64_t key = PlacedPolygons::key(placement, local);
     const bool wide = n > std::size(memory.wide_.own);
-    PlacedPolygons::Polygon& p =
-        wide ? memory.wide_ : memory.slots_[(key * 0x9E3779B97F4A7C15ull) >> (64 - PlacedPolygons::kSlotBits)];
+    PlacedPolygons::Polygon& p = wide ? memory.wide_ : memory.slot(key);
     if (p.key != key) {  // a wide polygon has the one slot, its corners in wide_corners_
         glm::dvec3* corners = wide ? memory.wide_corners_.reserve(n) : p.own;
         p.count = place_into(placement, local, corners);
@@ -196,9 +195,10 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
         }
         const glm::dvec3 o = glm::dvec3(in.inverse * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 d = glm::dvec3(in.inverse * glm::dvec4(ray.direction, 0.0));
-        walk_bvh<kOrder>(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test);
+        walk_bvh<kOrder>(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test,
+                         lanes_);
         return go_on;
-    });
+    }, lanes_);
     c[TraceCount::BoxTests] += boxes;
     c[TraceCount::InstanceEntries] += entries;
     c[TraceCount::PolygonTests] += tests;

@@ -3,10 +3,13 @@
 // copies' transforms, and memory for the stored polygons only.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <random>
 #include <initializer_list>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "sr/file/library.h"
 #include "sr/file/parser.h"
@@ -225,6 +228,50 @@ TEST(RacaInstances, AHundredMillionPlacedPolygonsTakeTheMemoryOfTheStoredOnes) {
     EXPECT_EQ(sheet, 16 * 12) << "the sheet fills the view";
     // The same scene counted as placed polygons is over the limit.
     EXPECT_THROW(sr::PlacedScene(lib, sr::PlacedScene::PolygonLimit::Placed), sr::InputError);
+}
+
+TEST(RacaInstances, TheWorkersMemoryHoldsWhatPlacingAnewGives) {
+    // A triangle, a quad and a 10-gon (too wide for a slot) placed 300 times, some copies
+    // mirrored: 900 polygons through 512 slots, asked in random order, with and without
+    // their plane. Every answer is what a fresh memory gives, corner for corner.
+    std::string text = "define shape\n  V1 0 0 0; V2 1 0 0; V3 1 1 0.2; V4 0 1 0.1;\n";
+    for (int k = 0; k < 10; ++k)
+        text += "  V" + std::to_string(10 + k) + " " + std::to_string(std::cos(k * 0.628) + 3) + " " +
+                std::to_string(std::sin(k * 0.628)) + " " + std::to_string(0.05 * k) + ";\n";
+    text += "  P red V1 V2 V3; P green V1 V2 V3 V4; P blue";
+    for (int k = 0; k < 10; ++k) text += " V" + std::to_string(10 + k);
+    text += ";\ndefend;\ndefine scene\n";
+    for (int i = 0; i < 300; ++i)
+        text += "  call shape" + std::string(i % 3 == 0 ? " mirror x" : "") + " rotate z " + std::to_string(i) +
+                " translate " + std::to_string(i % 17) + " " + std::to_string(i / 17) + " 0;\n";
+    text += "defend;\n";
+    sr::ObjectLibrary lib{sr::Limits{}};
+    sr::parse_object_text(text, "shapes.obj", lib);
+    const sr::PlacedScene scene(lib, sr::PlacedScene::PolygonLimit::Stored);
+    const sr::raca::InstanceTracer tracer(scene);
+    std::vector<std::uint32_t> copies;  // the placements of the shape (the scene's own has no polygon)
+    for (std::uint32_t i = 0; i < scene.placements().size(); ++i)
+        if (scene.objects()[scene.placements()[i].object].polygon_count() == 3) copies.push_back(i);
+    ASSERT_EQ(copies.size(), 300u);
+    sr::raca::PlacedPolygons memory;
+    std::mt19937 rng(17);
+    std::uniform_int_distribution<std::uint32_t> placement(0, 299), local(0, 2), coin(0, 1);
+    for (int q = 0; q < 20000; ++q) {
+        const std::uint32_t pl = copies[placement(rng)], k = local(rng);
+        const bool plane = coin(rng);
+        const sr::raca::PlacedPolygons::Polygon& got = tracer.placed(pl, k, plane, memory);
+        sr::raca::PlacedPolygons fresh;
+        const sr::raca::PlacedPolygons::Polygon& want = tracer.placed(pl, k, true, fresh);
+        ASSERT_EQ(got.count, want.count) << q;
+        ASSERT_EQ(got.count, k == 0 ? 3u : k == 1 ? 4u : 10u);
+        for (std::uint32_t c = 0; c < got.count; ++c) ASSERT_EQ(got.corners[c], want.corners[c]) << q << " corner " << c;
+        if (plane) {
+            ASSERT_TRUE(got.planed) << q;
+            ASSERT_EQ(got.normal, want.normal) << q;
+            ASSERT_EQ(got.offset, want.offset) << q;
+            ASSERT_NE(got.normal, glm::dvec3(0.0)) << q;
+        }
+    }
 }
 
 }  // namespace

@@ -56,6 +56,10 @@ private:
     friend class InstanceTracer;
     static constexpr std::uint64_t kNone = ~std::uint64_t(0);
     static constexpr int kSlotBits = 9;
+    static std::uint64_t key(std::uint32_t placement, std::uint32_t local) {
+        return (static_cast<std::uint64_t>(placement) << 32) | local;
+    }
+    Polygon& slot(std::uint64_t key) { return slots_[(key * 0x9E3779B97F4A7C15ull) >> (64 - kSlotBits)]; }
     std::vector<Polygon> slots_ = std::vector<Polygon>(std::size_t(1) << kSlotBits);
     Polygon wide_;
     CornerBuffer wide_corners_;
@@ -83,8 +87,15 @@ public:
                                 glm::dvec3*& corners) const;
     /// The same corners through the worker's `memory`, and with `plane` the polygon's plane
     /// as flatten makes it. Valid until the next call with the same `memory`.
+    /// Inline where the worker's slot holds it already (most tests): a wide polygon never
+    /// sits in a slot, so a slot that holds the key answers without the polygon's size.
     const PlacedPolygons::Polygon& placed(std::uint32_t placement, std::uint32_t local, bool plane,
-                                          PlacedPolygons& memory) const;
+                                          PlacedPolygons& memory) const {
+        const std::uint64_t key = PlacedPolygons::key(placement, local);
+        const PlacedPolygons::Polygon& p = memory.slot(key);
+        if (p.key == key && (p.planed || !plane)) return p;
+        return place_anew(placement, local, plane, memory);
+    }
 
     const PlacedScene& scene() const { return scene_; }
     /// The placed copies that hold polygons, with the box each was given.
@@ -98,6 +109,9 @@ private:
         bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
     };
     std::uint32_t place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const;
+    /// placed() where the slot does not hold the polygon, or not yet its plane.
+    const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, bool plane,
+                                              PlacedPolygons& memory) const;
     template <WalkOrder kOrder, class Visit>
     void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
 
@@ -105,6 +119,7 @@ private:
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
     std::vector<Instance> instances_;
     Bvh top_;                   ///< over instances_, by their world boxes
+    Lanes4 lanes_ = native_lanes();  ///< asked once, not per walk
 };
 
 }  // namespace sr::raca
