@@ -169,7 +169,7 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
     const RaySpace rs(ray);
     const double origin_norm = numerics::max_abs(ray.origin);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
-    walk_bvh<kOrder>(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) {
+    walk_bvh<kOrder>(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) __attribute__((always_inline)) {
         const Instance& in = instances_[i];
         const Placement& pl = scene_.placements()[in.placement];
         ++entries;
