@@ -242,6 +242,7 @@ if [ "$report_only" = 0 ]; then
   for s in 100k 1m; do
     case " $sizes " in *" $s "*) ;; *) continue ;; esac
     d=$work/scenes/$s
+    mkdir -p "$work/data/$s"
     say "$s: --threads 1 against --threads 2, $runs alternating runs"
     for ((r = 1; r <= runs; ++r)); do
       for t in 1 2; do
