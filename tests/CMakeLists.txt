@@ -43,7 +43,7 @@ endforeach()
 
 # cmake --install and find_package(softgra_raca) from another project. Not in a sanitizer
 # build: the consumer project would link sanitized static libraries without the runtime.
-if(NOT SR_SANITIZE)
+if(NOT SR_SANITIZE AND NOT SR_TSAN)
   add_test(NAME Install.FindPackageAndRun
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Install.FindPackageAndRun PROPERTIES TIMEOUT 300)

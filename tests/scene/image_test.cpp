@@ -320,8 +320,8 @@ TEST(ImageWriter, CheckOutputName) {
 // bytes): a RuntimeFailure saying so, no temporary, the old file as it was. In a child
 // process, where the limit cannot hurt the other tests.
 TEST(ImageWriter, OutOfMemoryWhileEncodingLeavesNothing) {
-#if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "AddressSanitizer reserves more address space than an address-space limit allows";
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "a sanitizer reserves more address space than an address-space limit allows";
 #else
     srtest::TempDir dir;
     dir.write("o.tif", "old");
