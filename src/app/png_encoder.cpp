@@ -52,7 +52,7 @@ struct Worker {
     z_stream z{};
     bool live = false;
     std::vector<float> values;
-    std::vector<std::uint8_t> above, row, raw;
+    std::vector<std::uint8_t> above, row, raw, deflated;
     ~Worker() {
         if (live) deflateEnd(&z);
     }
@@ -100,15 +100,17 @@ struct Encoding {
         }
         const bool last = y1 == height;
         // deflateBound covers a finished stream; a sync flush adds at most its 5 bytes and
-        // the bits of an unfinished block, so 64 more leave room for either.
-        out.bytes.resize(deflateBound(&w.z, static_cast<uLong>(w.raw.size())) + 64);
+        // the bits of an unfinished block, so 64 more leave room for either. The room is
+        // the worker's, kept from band to band; the band keeps only what was written.
+        const std::size_t room = deflateBound(&w.z, static_cast<uLong>(w.raw.size())) + 64;
+        if (w.deflated.size() < room) w.deflated.resize(room);
         w.z.next_in = w.raw.data();
         w.z.avail_in = static_cast<uInt>(w.raw.size());
-        w.z.next_out = out.bytes.data();
-        w.z.avail_out = static_cast<uInt>(out.bytes.size());
+        w.z.next_out = w.deflated.data();
+        w.z.avail_out = static_cast<uInt>(w.deflated.size());
         const int rc = deflate(&w.z, last ? Z_FINISH : Z_SYNC_FLUSH);
         if (rc != (last ? Z_STREAM_END : Z_OK) || w.z.avail_in != 0) throw DeflateFailed{};
-        out.bytes.resize(out.bytes.size() - w.z.avail_out);
+        out.bytes.assign(w.deflated.begin(), w.deflated.end() - w.z.avail_out);
         out.adler = adler32(adler32(0, nullptr, 0), w.raw.data(), static_cast<uInt>(w.raw.size()));
         out.raw_size = static_cast<uLong>(w.raw.size());
     }
