@@ -70,20 +70,22 @@ struct Bounds {
     }
 };
 
+/// A bin: the box of the items in it, and their count.
 struct Bin {
     Lanes lo, hi;
     std::uint32_t n;
-    void clear() { *this = {kAllBig, -kAllBig, 0}; }
+    static Bin empty() { return {kAllBig, -kAllBig, 0}; }
     void merge(const Bin& o) {
         lo = lanes_min(lo, o.lo);
         hi = lanes_max(hi, o.hi);
         n += o.n;
     }
 };
+using Bins = Bin[3][kMaxBins];
 
 /// The bins of one range along each axis: `count` bins across the centres' box [clo, chi].
 struct BinSet {
-    Bin bins[3][kMaxBins];
+    Bins bins;
     int count;
     double scale[3];
     Lanes clo;
@@ -92,34 +94,37 @@ struct BinSet {
         for (int axis = 0; axis < 3; ++axis) {
             const double extent = b.chi[axis] - b.clo[axis];
             scale[axis] = extent > 0 ? n / extent : 0.0;
-            for (int k = 0; k < count; ++k) bins[axis][k].clear();  // only those in use
         }
+        clear(bins);
     }
     int bin_of(const Lanes& centre, int axis) const {
         return std::min(count - 1, static_cast<int>((centre[axis] - clo[axis]) * scale[axis]));
     }
-    void merge(const BinSet& o) {
-        for (int axis = 0; axis < 3; ++axis)
-            for (int k = 0; k < count; ++k) bins[axis][k].merge(o.bins[axis][k]);
-    }
+    void merge(const BinSet& o) { merge(o.bins); }
     /// Puts items [first, last): the odd ones into bins of their own, merged at the end —
     /// neighbouring items mostly fall in the same bins, and each would wait on its
     /// neighbour's update (min, max and counts merge exactly).
     void put(const BvhItem* first, const BvhItem* last) {
-        Bin odd[3][kMaxBins];
-        for (int axis = 0; axis < 3; ++axis)
-            for (int k = 0; k < count; ++k) odd[axis][k].clear();
+        Bins odd;
+        clear(odd);
         for (; first + 1 < last; first += 2) {
             put(first[0], bins);
             put(first[1], odd);
         }
         if (first < last) put(*first, bins);
-        for (int axis = 0; axis < 3; ++axis)
-            for (int k = 0; k < count; ++k) bins[axis][k].merge(odd[axis][k]);
+        merge(odd);
     }
 
 private:
-    void put(const BvhItem& it, Bin (&into)[3][kMaxBins]) const {
+    void clear(Bins& b) const {  // only the bins in use
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < count; ++k) b[axis][k] = Bin::empty();
+    }
+    void merge(const Bins& o) {
+        for (int axis = 0; axis < 3; ++axis)
+            for (int k = 0; k < count; ++k) bins[axis][k].merge(o[axis][k]);
+    }
+    void put(const BvhItem& it, Bins& into) const {
         const Lanes l = lo_of(it), h = hi_of(it), c = l + h;
         for (int axis = 0; axis < 3; ++axis) {
             Bin& bin = into[axis][bin_of(c, axis)];
@@ -180,11 +185,11 @@ public:
         if (threads_ > 1 && count >= kParallelBins) {
             // A range of the top levels: binned in chunks on every thread, the chunks'
             // bins merged in order (the same bins as one pass gives).
-            const int chunks = static_cast<int>((count + kParallelBins / 8 - 1) / (kParallelBins / 8));
+            const int chunks = static_cast<int>((count + kBinChunk - 1) / kBinChunk);
             std::vector<BinSet> part(static_cast<std::size_t>(chunks), set);
             parallel_for(chunks, threads_, [&](int c, int) {
-                const std::uint32_t c0 = begin + static_cast<std::uint32_t>(c) * (kParallelBins / 8);
-                part[c].put(items + c0, items + std::min(end, c0 + kParallelBins / 8));
+                const std::uint32_t c0 = begin + static_cast<std::uint32_t>(c) * kBinChunk;
+                part[c].put(items + c0, items + std::min(end, c0 + kBinChunk));
             });
             for (const BinSet& p : part) set.merge(p);
         } else {
@@ -199,23 +204,17 @@ public:
             if (!(scale[axis] > 0)) continue;
             double right_area[kMaxBins];
             std::uint32_t right_n[kMaxBins];
-            Lanes rlo = kAllBig, rhi = -kAllBig;
-            std::uint32_t rn = 0;
+            Bin right = Bin::empty();
             for (int k = bins_n - 1; k > 0; --k) {
-                rlo = lanes_min(rlo, bins[axis][k].lo);
-                rhi = lanes_max(rhi, bins[axis][k].hi);
-                rn += bins[axis][k].n;
-                right_area[k] = rn ? area(rlo, rhi) : 0;
-                right_n[k] = rn;
+                right.merge(bins[axis][k]);
+                right_area[k] = right.n ? area(right.lo, right.hi) : 0;
+                right_n[k] = right.n;
             }
-            Lanes llo = kAllBig, lhi = -kAllBig;
-            std::uint32_t ln = 0;
+            Bin left = Bin::empty();
             for (int k = 0; k < bins_n - 1; ++k) {
-                llo = lanes_min(llo, bins[axis][k].lo);
-                lhi = lanes_max(lhi, bins[axis][k].hi);
-                ln += bins[axis][k].n;
-                if (ln == 0 || right_n[k + 1] == 0) continue;
-                const double cost = ln * area(llo, lhi) + right_n[k + 1] * right_area[k + 1];
+                left.merge(bins[axis][k]);
+                if (left.n == 0 || right_n[k + 1] == 0) continue;
+                const double cost = left.n * area(left.lo, left.hi) + right_n[k + 1] * right_area[k + 1];
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
@@ -253,7 +252,7 @@ public:
     }
 
 private:
-    static constexpr std::uint32_t kParallelBins = 1u << 17;
+    static constexpr std::uint32_t kParallelBins = 1u << 17, kBinChunk = kParallelBins / 8;
     BigArray<BinaryNode>& nodes_;
     BigArray<BvhItem>& items_;
     int threads_;
