@@ -4,9 +4,13 @@
 // their hits toward each light. Prints `key: value` lines (rays/s of both, their ratio, how
 // often the two agree) and, with --table, appends a markdown row.
 //
-// Embree gets the polygons fan-triangulated into one triangle geometry (single precision,
-// as Embree stores it) and is called through its single-ray API, rtcIntersect1 and
-// rtcOccluded1, from the same worker threads and the same work split as the Tracer.
+// raca's instance tracer takes them as raca casts them: in packets of up to 8 neighbours
+// of one row, and their shadow rays per light in packets from the hits of one primary
+// packet. Embree gets the polygons fan-triangulated into one triangle geometry (single
+// precision, as Embree stores it) and is called through its single-ray API, rtcIntersect1
+// and rtcOccluded1, on the same rays in the same order, from the same worker threads and
+// the same work split.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -33,10 +37,10 @@ struct ShadowRay {
     std::int64_t skip;      ///< the polygon it starts on
 };
 
-/// The shadow rays raca casts for a primary hit (raycast.cpp: for each light that can
-/// contribute, from point + offset·n, n turned toward the eye).
-void shadow_rays_for(const sr::Scene& scene, const sr::UserSettings& user, double scene_size, const sr::Ray& ray,
-                     const sr::raca::Hit& hit, std::vector<ShadowRay>& out) {
+/// The shadow ray raca casts for a primary hit toward light l, if it casts one (raycast.cpp:
+/// where the light can contribute, from point + offset·n, n turned toward the eye).
+void shadow_ray_for(const sr::Scene& scene, const sr::UserSettings& user, double scene_size, const sr::Ray& ray,
+                    const sr::raca::Hit& hit, std::size_t l, std::vector<ShadowRay>& out) {
     if (hit.polygon < 0) return;
     const sr::Polygon& p = scene.polygons[static_cast<std::size_t>(hit.polygon)];
     const glm::dvec3 point = ray.origin + hit.t * ray.direction;
@@ -44,13 +48,12 @@ void shadow_rays_for(const sr::Scene& scene, const sr::UserSettings& user, doubl
     const double mag = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z)});
     const double offset = 1e-9 * scene_size + 1024 * std::numeric_limits<double>::epsilon() * mag;
     const glm::dvec3 origin = point + offset * n;
-    for (const sr::Light& l : user.lights) {
-        if (l.intensity == 0) continue;
-        const glm::dvec3 to_light = l.position - point;
-        const double dist = glm::length(to_light);
-        if (!(dist > 0) || glm::dot(to_light / dist, n) <= 0) continue;
-        out.push_back({{origin, l.position - origin}, hit.polygon});
-    }
+    const sr::Light& light = user.lights[l];
+    if (light.intensity == 0) return;
+    const glm::dvec3 to_light = light.position - point;
+    const double dist = glm::length(to_light);
+    if (!(dist > 0) || glm::dot(to_light / dist, n) <= 0) return;
+    out.push_back({{origin, light.position - origin}, hit.polygon});
 }
 
 void embree_error(void*, RTCError code, const char* what) {
@@ -98,11 +101,19 @@ int main(int argc, char** argv) {
     const double our_build = bench::now_seconds() - t0;
     // Each worker's memory of the placed polygons it tested (the instance tracer's).
     std::vector<sr::raca::PlacedPolygons> memory(static_cast<std::size_t>(threads));
-    auto nearest = [&](const sr::Ray& r, int wk, sr::raca::TraceCounts& c) {
-        return instances ? instances->nearest(r, 0.0, memory[wk], c) : flat->nearest(r, 0.0, c);
+    // raca's corner rays go in packets of neighbours along a row (raycast.cpp), the instance
+    // tracer's packet walk; the flattened scene's tracers take them one by one.
+    auto nearest = [&](const sr::Ray* r, unsigned n, sr::raca::Hit* hits, int wk, sr::raca::TraceCounts& c) {
+        if (instances) instances->nearest(r, n, 0.0, hits, memory[wk], c);
+        else
+            for (unsigned k = 0; k < n; ++k) hits[k] = flat->nearest(r[k], 0.0, c);
     };
-    auto blocked = [&](const sr::Ray& r, double tmax, std::int64_t skip, int wk, sr::raca::TraceCounts& c) {
-        return instances ? instances->blocked(r, 0.0, tmax, skip, memory[wk], c) : flat->blocked(r, 0.0, tmax, skip, c);
+    // Their shadow rays likewise: a packet per light from the hits of one primary packet.
+    auto blocked = [&](const sr::Ray* r, unsigned n, const double* tmax, const std::int64_t* skip, bool* out, int wk,
+                       sr::raca::TraceCounts& c) {
+        if (instances) instances->blocked(r, n, 0.0, tmax, skip, out, memory[wk], c);
+        else
+            for (unsigned k = 0; k < n; ++k) out[k] = flat->blocked(r[k], 0.0, tmax[k], skip[k], c);
     };
 
     const std::vector<bench::FanTriangle> tris = bench::fan_triangles(scene);
@@ -154,8 +165,13 @@ int main(int argc, char** argv) {
     auto our_primary = [&] {
         sr::parallel_for(chunks, threads, [&](int c, int wk) {
             const std::size_t end = std::min(nprimary, static_cast<std::size_t>(c + 1) * kChunk);
-            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                ours[i] = nearest(rays[i], wk, counts[wk]);
+            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end;) {
+                // A packet of up to 8 neighbours, never across a row's end.
+                const std::size_t row_end = (i / cw + 1) * cw;
+                const unsigned n = static_cast<unsigned>(std::min({end, row_end, i + sr::raca::kPacketRays}) - i);
+                nearest(&rays[i], n, &ours[i], wk, counts[wk]);
+                i += n;
+            }
         });
     };
     auto embree_primary = [&] {
@@ -205,17 +221,43 @@ int main(int argc, char** argv) {
     for (const auto& c : counts) primary_counts += c;
 
     // --- shadow rays from our hits ------------------------------------------------------
+    // In raca's order: per primary packet (up to 8 neighbours of a row), per light.
     std::vector<ShadowRay> shadow;
-    for (std::size_t i = 0; i < nprimary; ++i) shadow_rays_for(scene, in.user, scene_size, rays[i], ours[i], shadow);
-    const std::size_t nshadow = shadow.size();
+    std::vector<std::size_t> packet_start;
+    for (std::size_t i = 0; i < nprimary;) {
+        const std::size_t row_end = (i / cw + 1) * cw;
+        const std::size_t end = std::min(row_end, i + sr::raca::kPacketRays);
+        for (std::size_t l = 0; l < in.user.lights.size(); ++l) {
+            const std::size_t start = shadow.size();
+            for (std::size_t k = i; k < end; ++k) shadow_ray_for(scene, in.user, scene_size, rays[k], ours[k], l, shadow);
+            if (shadow.size() > start) packet_start.push_back(start);
+        }
+        i = end;
+    }
+    const std::size_t nshadow = shadow.size(), npackets = packet_start.size();
+    packet_start.push_back(nshadow);
     std::vector<char> our_blocked(nshadow), emb_blocked(nshadow);
-    const int schunks = static_cast<int>((nshadow + kChunk - 1) / kChunk);
+    constexpr int kPacketChunk = kChunk / 8;  // shadow packets per unit of parallel work
+    const int schunks = static_cast<int>((npackets + kPacketChunk - 1) / kPacketChunk);
     for (auto& c : counts) c = {};
     auto our_shadow = [&] {
         sr::parallel_for(schunks, threads, [&](int c, int wk) {
-            const std::size_t end = std::min(nshadow, static_cast<std::size_t>(c + 1) * kChunk);
-            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i)
-                our_blocked[i] = blocked(shadow[i].ray, 1.0 - 1e-9, shadow[i].skip, wk, counts[wk]);
+            const std::size_t end = std::min(npackets, static_cast<std::size_t>(c + 1) * kPacketChunk);
+            for (std::size_t q = static_cast<std::size_t>(c) * kPacketChunk; q < end; ++q) {
+                sr::Ray r[sr::raca::kPacketRays];
+                double tmax[sr::raca::kPacketRays];
+                std::int64_t skip[sr::raca::kPacketRays];
+                bool out[sr::raca::kPacketRays];
+                const std::size_t b = packet_start[q];
+                const unsigned n = static_cast<unsigned>(packet_start[q + 1] - b);
+                for (unsigned k = 0; k < n; ++k) {
+                    r[k] = shadow[b + k].ray;
+                    tmax[k] = 1.0 - 1e-9;
+                    skip[k] = shadow[b + k].skip;
+                }
+                blocked(r, n, tmax, skip, out, wk, counts[wk]);
+                for (unsigned k = 0; k < n; ++k) our_blocked[b + k] = out[k];
+            }
         });
     };
     // Embree cannot skip one primitive without a filter callback; it starts the segment a
@@ -225,8 +267,9 @@ int main(int argc, char** argv) {
         sr::parallel_for(schunks, threads, [&](int c, int) {
             RTCIntersectContext ctx;
             rtcInitIntersectContext(&ctx);
-            const std::size_t end = std::min(nshadow, static_cast<std::size_t>(c + 1) * kChunk);
-            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i) {
+            const std::size_t first = packet_start[static_cast<std::size_t>(c) * kPacketChunk];
+            const std::size_t end = packet_start[std::min(npackets, static_cast<std::size_t>(c + 1) * kPacketChunk)];
+            for (std::size_t i = first; i < end; ++i) {
                 const sr::Ray& s = shadow[i].ray;
                 RTCRay r;
                 r.org_x = static_cast<float>(s.origin.x);
@@ -288,6 +331,11 @@ int main(int argc, char** argv) {
     std::printf("shadow.ours_mrays_s: %.3f\nshadow.embree_mrays_s: %.3f\nshadow.ratio_ours_embree: %.3f\n",
                 our_srate / 1e6, emb_srate / 1e6, our_srate / emb_srate);
     std::printf("shadow.agree_percent: %.4f\n", sagree);
+    std::printf("shadow.ours_box_tests_per_ray: %.2f\nshadow.ours_polygon_tests_per_ray: %.2f\n"
+                "shadow.ours_instance_entries_per_ray: %.2f\n",
+                static_cast<double>(shadow_counts[sr::raca::TraceCount::BoxTests]) / (runs * nshadow),
+                static_cast<double>(shadow_counts[sr::raca::TraceCount::PolygonTests]) / (runs * nshadow),
+                static_cast<double>(shadow_counts[sr::raca::TraceCount::InstanceEntries]) / (runs * nshadow));
     if (!table.empty()) {
         std::ofstream t(table, std::ios::app);
         char row[512];

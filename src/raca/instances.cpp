@@ -159,6 +159,48 @@ const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placemen
     return p;
 }
 
+[[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement,
+                                                        std::uint32_t local, PlacedPolygons& memory, double& t) const {
+    // The exact test, on the corners placed as flatten places them: inside first (it needs
+    // no plane), then the plane of those corners.
+    const PlacedPolygons::Polygon& p = placed(placement, local, false, memory);
+    if (!passes_inside(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }))
+        return false;
+    placed(placement, local, true, memory);
+    return p.normal != glm::dvec3(0.0) && meets_plane(rs, p.normal, p.offset, 0.0, t);
+}
+
+[[gnu::always_inline]] inline SlabRay InstanceTracer::object_ray(const Instance& in, const Ray& ray) const {
+    const glm::dvec3 o = glm::dvec3(in.inverse * glm::dvec4(ray.origin, 1.0));
+    const glm::dvec3 d = glm::dvec3(in.inverse * glm::dvec4(ray.direction, 0.0));
+    return SlabRay(o, d);
+}
+
+template <WalkOrder kOrder, class Visit>
+[[gnu::always_inline]] inline bool InstanceTracer::walk_copy(const RayFrame& rs, double origin_norm,
+                                                             const Instance& in, const double& tmax,
+                                                             PlacedPolygons& memory, Visit& visit,
+                                                             std::uint64_t& boxes, std::uint64_t& tests) const {
+    const Placement& pl = scene_.placements()[in.placement];
+    bool go_on = true;
+    auto test = [&](std::uint32_t k) {
+        ++tests;
+        double t;
+        if (!meets(rs, in.placement, k, memory, t)) return true;
+        go_on = visit(pl.first_polygon + k, in.placement, k, t);
+        return go_on;
+    };
+    const Bvh& bvh = objects_[pl.object];
+    if (!in.invertible) {  // a copy flattened by a zero scale: every polygon is a candidate
+        for (std::uint32_t k : bvh.order)
+            if (!test(k)) break;
+        return go_on;
+    }
+    walk_bvh<kOrder>(bvh, object_ray(in, rs.ray), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes,
+                     test, lanes_);
+    return go_on;
+}
+
 template <WalkOrder kOrder, class Visit>
 void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit,
                           TraceCounts& c) const {
@@ -166,34 +208,8 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
     const double origin_norm = numerics::max_abs(ray.origin);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
     walk_bvh<kOrder>(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) __attribute__((always_inline)) {
-        const Instance& in = instances_[i];
-        const Placement& pl = scene_.placements()[in.placement];
         ++entries;
-        bool go_on = true;
-        auto test = [&](std::uint32_t k) {
-            // The exact test, on the corners placed as flatten places them: inside first
-            // (it needs no plane), then the plane of those corners.
-            ++tests;
-            const PlacedPolygons::Polygon& p = placed(in.placement, k, false, memory);
-            if (!passes_inside(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }))
-                return true;
-            placed(in.placement, k, true, memory);
-            double t;
-            if (p.normal == glm::dvec3(0.0) || !meets_plane(rs, p.normal, p.offset, 0.0, t)) return true;
-            go_on = visit(pl.first_polygon + k, in.placement, k, t);
-            return go_on;
-        };
-        const Bvh& bvh = objects_[pl.object];
-        if (!in.invertible) {  // a copy flattened by a zero scale: every polygon is a candidate
-            for (std::uint32_t k : bvh.order)
-                if (!test(k)) break;
-            return go_on;
-        }
-        const glm::dvec3 o = glm::dvec3(in.inverse * glm::dvec4(ray.origin, 1.0));
-        const glm::dvec3 d = glm::dvec3(in.inverse * glm::dvec4(ray.direction, 0.0));
-        walk_bvh<kOrder>(bvh, SlabRay(o, d), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes, test,
-                         lanes_);
-        return go_on;
+        return walk_copy<kOrder>(rs, origin_norm, instances_[i], tmax, memory, visit, boxes, tests);
     }, lanes_);
     c[TraceCount::BoxTests] += boxes;
     c[TraceCount::InstanceEntries] += entries;
@@ -212,6 +228,124 @@ Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory,
         return true;
     }, c);
     return best;
+}
+
+template <WalkOrder kOrder, class Offer>
+bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, PlacedPolygons& memory, Offer&& offer,
+                          TraceCounts& c) const {
+    PacketRays world;
+    double origin_norm[kPacketRays];
+    const double pads[kPacketRays] = {};
+    for (unsigned k = 0; k < kPacketRays; ++k) {  // the lanes left over repeat the first ray
+        const Ray& r = rays[k < n ? k : 0];
+        world.set(k, r.origin, r.direction);
+        origin_norm[k] = numerics::max_abs(r.origin);
+    }
+    bvh_detail::FloatPacket top;
+    if (!set_packet(top_, world, pads, top)) return false;
+    RayFrame rs[kPacketRays];
+    for (unsigned k = 0; k < n; ++k) rs[k] = RayFrame(rays[k]);
+    FramePacket frames;
+    frames.set(rs, n);
+    std::uint64_t boxes = 0, entries = 0, tests = 0;
+    walk_packet<kOrder>(top_, top, tmax, (1u << n) - 1, boxes, [&](std::uint32_t i, PacketMask lanes) {
+        const Instance& in = instances_[i];
+        const Placement& pl = scene_.placements()[in.placement];
+        const Bvh& bvh = objects_[pl.object];
+        entries += ray_count(lanes);
+        bvh_detail::FloatPacket p;
+        if (in.invertible) {
+            // The rays in the copy's own coordinates (as object_ray makes each).
+            PacketRays local;
+            double local_pads[kPacketRays];
+            const glm::dmat4& m = in.inverse;
+            for (unsigned k = 0; k < kPacketRays; ++k)
+                for (int r = 0; r < 3; ++r) {
+                    local.origin[r][k] = m[0][r] * world.origin[0][k] + m[1][r] * world.origin[1][k] +
+                                         m[2][r] * world.origin[2][k] + m[3][r];
+                    local.direction[r][k] = m[0][r] * world.direction[0][k] + m[1][r] * world.direction[1][k] +
+                                            m[2][r] * world.direction[2][k];
+                }
+            const unsigned f = static_cast<unsigned>(__builtin_ctz(lanes));
+            for (unsigned k = 0; k < kPacketRays; ++k) {
+                const unsigned j = lanes >> k & 1 ? k : f;
+                local_pads[k] = in.pad_fixed + in.pad_per_origin * origin_norm[j];
+            }
+            if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
+            if (set_packet(bvh, local, local_pads, p)) {
+                PacketMask left = lanes;  // the rays that still want hits
+                walk_packet<kOrder>(bvh, p, tmax, lanes, boxes, [&](std::uint32_t k, PacketMask m) {
+                    // meets() for the rays of m together: inside first, then the plane.
+                    tests += ray_count(m);
+                    const PlacedPolygons::Polygon& poly = placed(in.placement, k, false, memory);
+                    const PacketMask inside = passes_inside(frames, m, poly.count,
+                                                            [&](std::uint32_t j) -> const glm::dvec3& { return poly.corners[j]; });
+                    if (inside == 0) return m & left;
+                    placed(in.placement, k, true, memory);
+                    if (poly.normal == glm::dvec3(0.0)) return m & left;
+                    for (PacketMask r = inside; r != 0; r &= r - 1) {
+                        const unsigned ray = static_cast<unsigned>(__builtin_ctz(r));
+                        double t;
+                        if (meets_plane(rs[ray], poly.normal, poly.offset, 0.0, t) &&
+                            !offer(ray, pl.first_polygon + k, in.placement, k, t))
+                            left &= ~(1u << ray);
+                    }
+                    return m & left;
+                }, lanes_);
+                return left;
+            }
+        }
+        PacketMask left = lanes;
+        for (PacketMask m = lanes; m != 0; m &= m - 1) {  // the copy turns them apart: one by one
+            const unsigned ray = static_cast<unsigned>(__builtin_ctz(m));
+            auto visit = [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+                return offer(ray, index, placement, local, t);
+            };
+            if (!walk_copy<kOrder>(rs[ray], origin_norm[ray], in, tmax[ray], memory, visit, boxes, tests))
+                left &= ~(1u << ray);
+        }
+        return left;
+    }, lanes_);
+    c[TraceCount::BoxTests] += boxes;
+    c[TraceCount::InstanceEntries] += entries;
+    c[TraceCount::PolygonTests] += tests;
+    return true;
+}
+
+void InstanceTracer::nearest(const Ray* rays, unsigned n, double tmin, Hit* hits, PlacedPolygons& memory,
+                             TraceCounts& c) const {
+    double tmax[kPacketRays];
+    for (unsigned k = 0; k < kPacketRays; ++k) {
+        tmax[k] = std::numeric_limits<double>::infinity();
+        if (k < n) hits[k] = Hit{};
+    }
+    // Ray k's hit as nearest() keeps it.
+    auto offer = [&](unsigned k, std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+        const std::int64_t i = static_cast<std::int64_t>(index);
+        if (t > tmin && nearer_hit(t, i, hits[k].t, hits[k].polygon)) {
+            hits[k] = {t, i, placement, local};
+            tmax[k] = t * (1 + numerics::kTie);
+        }
+        return true;
+    };
+    if (!walk<WalkOrder::NearestFirst>(rays, tmax, n, memory, offer, c))
+        for (unsigned k = 0; k < n; ++k) hits[k] = nearest(rays[k], tmin, memory, c);
+}
+
+void InstanceTracer::blocked(const Ray* rays, unsigned n, double tmin, const double* tmax, const std::int64_t* skip,
+                             bool* out, PlacedPolygons& memory, TraceCounts& c) const {
+    double limit[kPacketRays] = {};  // every lane's (the walk reads them all)
+    for (unsigned k = 0; k < n; ++k) {
+        out[k] = false;
+        limit[k] = tmax[k];
+    }
+    // As blocked(): a hit on another polygon within the segment ends that ray's walk.
+    auto offer = [&](unsigned k, std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
+        out[k] = static_cast<std::int64_t>(index) != skip[k] && t > tmin && t < tmax[k];
+        return !out[k];
+    };
+    if (!walk<WalkOrder::Any>(rays, limit, n, memory, offer, c))
+        for (unsigned k = 0; k < n; ++k) out[k] = blocked(rays[k], tmin, tmax[k], skip[k], memory, c);
 }
 
 bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,

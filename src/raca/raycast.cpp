@@ -44,6 +44,7 @@ struct alignas(64) Worker {  // a cache line of its own: no false sharing of the
     Counts counts;
     std::unordered_map<std::uint64_t, glm::vec3> cache;  // sub-pixel samples of one row
     typename View::Scratch scratch;
+    std::vector<std::uint8_t> shadowed;  // a packet's corners: whether each light is blocked
 };
 
 template <class View>
@@ -75,55 +76,146 @@ public:
     /// The colour seen along the ray through image point (x, y); with `times`, the time its
     /// traces take added there.
     glm::vec3 shade(double x, double y, Worker& wr, SampleTimes* times) const {
-        Counts& c = wr.counts;
-        ++c.work[Count::PrimaryRays];
         const Ray ray = cam_.ray(x, y);
         const std::uint64_t t0 = times ? ticks() : 0;
-        const Hit hit = view_.nearest(ray, wr.scratch, c.trace);
+        const Hit hit = view_.nearest(ray, wr.scratch, wr.counts.trace);
         if (times) times->primary += ticks() - t0;
-        if (hit.polygon < 0) return user_.background;
-        const Surface p = view_.surface(hit, wr.scratch);
-        const glm::dvec3 point = ray.origin + hit.t * ray.direction;
+        return lit(ray, hit, wr, times);
+    }
+
+    /// The pixel corners (x, y) .. (x + n - 1, y) into out[0..n): their primary rays traced in
+    /// packets (neighbours meet mostly the same boxes), then their shadow rays toward each
+    /// light in packets, then each corner shaded. The same values as sample() gives each.
+    void corner_row(int x, int y, int n, glm::vec3* out, Worker& wr) const {
+        SampleTimes* times = opt_.timing ? &wr.counts.times : nullptr;
+        const std::size_t lights = lighting_.lights.size();
+        wr.shadowed.resize(kPacketRays * lights);
+        for (int i = 0; i < n; i += static_cast<int>(kPacketRays)) {
+            const unsigned m = static_cast<unsigned>(std::min(n - i, static_cast<int>(kPacketRays)));
+            Ray rays[kPacketRays];
+            Hit hits[kPacketRays];
+            Lit lit[kPacketRays];
+            for (unsigned k = 0; k < m; ++k) rays[k] = cam_.ray(x + i + static_cast<int>(k), y);
+            const std::uint64_t t0 = times ? ticks() : 0;
+            view_.nearest(rays, m, hits, wr.scratch, wr.counts.trace);
+            const std::uint64_t t1 = times ? ticks() : 0;
+            if (times) times->primary += t1 - t0;
+            for (unsigned k = 0; k < m; ++k) prepare(rays[k], hits[k], wr, lit[k]);
+            // Per light, the shadow rays of the corners it can light, as one packet.
+            for (std::size_t l = 0; l < lights; ++l) {
+                Ray srays[kPacketRays];
+                double tmax[kPacketRays];
+                std::int64_t skip[kPacketRays];
+                bool blocked[kPacketRays];
+                unsigned of[kPacketRays], count = 0;
+                for (unsigned k = 0; k < m; ++k) {
+                    wr.shadowed[k * lights + l] = 0;
+                    LightPath path;
+                    if (!lit[k].cast || !light_reaches(lighting_, l, lit[k].point, lit[k].n, path) ||
+                        !needs_ray(l, lit[k], wr))
+                        continue;
+                    srays[count] = shadow_ray(l, lit[k]);
+                    tmax[count] = 1.0 - numerics::kShadowSegmentEnd;
+                    skip[count] = lit[k].polygon;
+                    of[count++] = k;
+                }
+                if (count == 0) continue;
+                const std::uint64_t t2 = times ? ticks() : 0;
+                view_.blocked(srays, count, tmax, skip, blocked, wr.scratch, wr.counts.trace);
+                if (times) times->shadow += ticks() - t2;
+                for (unsigned q = 0; q < count; ++q) {
+                    wr.shadowed[of[q] * lights + l] = blocked[q];
+                    wr.counts.work[Count::ShadowRaysBlocked] += blocked[q];
+                }
+            }
+            for (unsigned k = 0; k < m; ++k) {
+                const std::uint8_t* shadowed = &wr.shadowed[k * lights];
+                out[i + static_cast<int>(k)] = shade_lit(lit[k], wr, [&](std::size_t l, const glm::dvec3&) {
+                    return shadowed[l] ? user_.shadow : 1.0;
+                });
+            }
+            if (times) times->sample += ticks() - t0;
+        }
+    }
+
+    /// A primary hit as shading takes it.
+    struct Lit {
+        bool hit = false;        ///< else the background
+        bool cast = false;       ///< whether shadow rays are cast at all
+        std::int64_t polygon = -1;
+        Surface surface;
+        glm::dvec3 point, n, v;  ///< the point, its normal toward the eye, the unit vector to the eye
+        glm::dvec3 origin;       ///< where its shadow rays start
+        double side = 1;         ///< 1: the polygon's front faces the eye
+    };
+
+    /// The shading of a primary hit, up to its shadow rays; counts the ray.
+    void prepare(const Ray& ray, const Hit& hit, Worker& wr, Lit& out) const {
+        ++wr.counts.work[Count::PrimaryRays];
+        out.hit = hit.polygon >= 0;
+        if (!out.hit) return;
+        out.polygon = hit.polygon;
+        out.surface = view_.surface(hit, wr.scratch);
+        out.point = ray.origin + hit.t * ray.direction;
         // Two-sided lighting: the normal turned toward the eye.
-        const double side = glm::dot(p.normal, ray.direction) < 0 ? 1.0 : -1.0;
+        out.side = glm::dot(out.surface.normal, ray.direction) < 0 ? 1.0 : -1.0;
         // Where shadow rays leave from: the hit point, or with smooth normals the point
         // lifted toward the smooth surface (Hanika's terminator fix, interpolate.h).
-        glm::dvec3 from = point;
-        const glm::dvec3 n =
-            side * (opt_.smooth ? view_.smooth_normal(hit, point, wr.scratch, opt_.shadows ? &from : nullptr, side)
-                                : p.normal);
-        const glm::dvec3 v = glm::normalize(-ray.direction);
+        glm::dvec3 from = out.point;
+        out.n = out.side * (opt_.smooth ? view_.smooth_normal(hit, out.point, wr.scratch,
+                                                              opt_.shadows ? &from : nullptr, out.side)
+                                        : out.surface.normal);
+        out.v = glm::normalize(-ray.direction);
         // A convex scene cannot shadow the outside of itself: a point on its front side,
         // lit from in front of its polygon's plane, sees the light past every other plane
         // too. (Its inside, seen from an eye within, can be shadowed: rays are cast there.)
-        if (!opt_.shadows || lighting_.lights.empty() || (convex_ && side > 0))
-            return illuminate(lighting_, point, n, v, p.color, NoShadows{}, c.shade);
+        out.cast = opt_.shadows && !lighting_.lights.empty() && !(convex_ && out.side > 0);
+        if (!out.cast) return;
         // Shadow rays start a little off the surface, on the lit side, by an amount that
         // grows with the point's magnitude (its rounding error) and the scene's size.
         const double mag = std::max({std::abs(from.x), std::abs(from.y), std::abs(from.z)});
         const double offset = numerics::kShadowOffsetScene * scene_size_ + numerics::kShadowOffsetUlps * numerics::kEpsilon * mag;
-        const glm::dvec3 origin = from + offset * n;
-        auto shadow = [&](std::size_t i, const glm::dvec3&) {
-            const Light& light = lighting_.lights[i];
-            if (side > 0 && !unoccludable_.empty() && unoccludable_[i * view_.groups() + p.group]) {
-                ++c.work[Count::ShadowRaysUnoccludable];
-                return 1.0;
-            }
-            ++c.work[Count::ShadowRays];
-            // The segment to the light, stopping just short of it (a light on a surface
-            // is not shadowed by that surface).
-            const Ray sray{origin, light.position - origin};
+        out.origin = from + offset * out.n;
+    }
+
+    /// Whether light l, which reaches the hit (light_reaches), needs a shadow ray there:
+    /// not where nothing can lie between them. Counts the rays cast and spared.
+    bool needs_ray(std::size_t l, const Lit& h, Worker& wr) const {
+        if (h.side > 0 && !unoccludable_.empty() && unoccludable_[l * view_.groups() + h.surface.group]) {
+            ++wr.counts.work[Count::ShadowRaysUnoccludable];
+            return false;
+        }
+        ++wr.counts.work[Count::ShadowRays];
+        return true;
+    }
+
+    /// The segment to light l, stopping just short of it (a light on a surface is not
+    /// shadowed by that surface): t in (0, 1 - kShadowSegmentEnd).
+    Ray shadow_ray(std::size_t l, const Lit& h) const { return {h.origin, lighting_.lights[l].position - h.origin}; }
+
+    /// The colour of a prepared hit, shadow(l, to_light) giving each light's factor.
+    template <class Shadow>
+    glm::vec3 shade_lit(const Lit& h, Worker& wr, Shadow&& shadow) const {
+        if (!h.hit) return user_.background;
+        if (!h.cast) return illuminate(lighting_, h.point, h.n, h.v, h.surface.color, NoShadows{}, wr.counts.shade);
+        return illuminate(lighting_, h.point, h.n, h.v, h.surface.color, shadow, wr.counts.shade);
+    }
+
+    /// The colour seen along `ray`, which meets `hit`; with `times`, the time its shadow
+    /// rays take added there.
+    glm::vec3 lit(const Ray& ray, const Hit& hit, Worker& wr, SampleTimes* times) const {
+        Lit h;
+        prepare(ray, hit, wr, h);
+        return shade_lit(h, wr, [&](std::size_t l, const glm::dvec3&) {
+            if (!needs_ray(l, h, wr)) return 1.0;
             const std::uint64_t t1 = times ? ticks() : 0;
-            const bool blocked = view_.blocked(sray, 1.0 - numerics::kShadowSegmentEnd, hit.polygon, wr.scratch, c.trace);
+            const bool blocked = view_.blocked(shadow_ray(l, h), 1.0 - numerics::kShadowSegmentEnd, h.polygon,
+                                               wr.scratch, wr.counts.trace);
             if (times) times->shadow += ticks() - t1;
-            if (blocked) {
-                ++c.work[Count::ShadowRaysBlocked];
-                return user_.shadow;
-            }
-            return 1.0;
-        };
-        glm::vec3 col = illuminate(lighting_, point, n, v, p.color, shadow, c.shade);
-        return col;
+            if (!blocked) return 1.0;
+            ++wr.counts.work[Count::ShadowRaysBlocked];
+            return user_.shadow;
+        });
     }
 
     Image run(Counts* out, std::vector<int>* depth_map) {
@@ -156,8 +248,7 @@ public:
             const int cw = w + 1;
             std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h + 1));
             parallel_for(h + 1, threads, [&](int j, int wk) {
-                for (int i = 0; i <= w; ++i)
-                    corners[static_cast<std::size_t>(j) * cw + i] = sample(x0 + i, y0 + j, workers[wk]);
+                corner_row(x0, y0 + j, cw, &corners[static_cast<std::size_t>(j) * cw], workers[wk]);
                 progress.advance();
             });
             parallel_for(h, threads, [&](int j, int wk) {

@@ -32,8 +32,17 @@ public:
     FlatView(const Scene& scene, Accel accel, int threads = 1) : scene_(scene), tracer_(scene, accel, threads) {}
 
     Hit nearest(const Ray& ray, Scratch&, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, c); }
+    /// nearest() for each of rays[0..n), n <= kPacketRays, into hits.
+    void nearest(const Ray* rays, unsigned n, Hit* hits, Scratch&, TraceCounts& c) const {
+        for (unsigned k = 0; k < n; ++k) hits[k] = tracer_.nearest(rays[k], 0.0, c);
+    }
     bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch&, TraceCounts& c) const {
         return tracer_.blocked(ray, 0.0, tmax, skip, c);
+    }
+    /// blocked() for each of rays[0..n), n <= kPacketRays, into out.
+    void blocked(const Ray* rays, unsigned n, const double* tmax, const std::int64_t* skip, bool* out, Scratch& s,
+                 TraceCounts& c) const {
+        for (unsigned k = 0; k < n; ++k) out[k] = blocked(rays[k], tmax[k], skip[k], s, c);
     }
     Surface surface(const Hit& hit, Scratch&) const {
         const Polygon& p = polygon(hit);
@@ -95,8 +104,17 @@ public:
     explicit PlacedView(const PlacedScene& scene, const Crease& crease = {}, int threads = 1);
 
     Hit nearest(const Ray& ray, Scratch& s, TraceCounts& c) const { return tracer_.nearest(ray, 0.0, s.placed, c); }
+    /// nearest() for each of rays[0..n), n <= kPacketRays, into hits: walked as a packet.
+    void nearest(const Ray* rays, unsigned n, Hit* hits, Scratch& s, TraceCounts& c) const {
+        tracer_.nearest(rays, n, 0.0, hits, s.placed, c);
+    }
     bool blocked(const Ray& ray, double tmax, std::int64_t skip, Scratch& s, TraceCounts& c) const {
         return tracer_.blocked(ray, 0.0, tmax, skip, s.placed, c);
+    }
+    /// blocked() for each of rays[0..n), n <= kPacketRays, into out: walked as a packet.
+    void blocked(const Ray* rays, unsigned n, const double* tmax, const std::int64_t* skip, bool* out, Scratch& s,
+                 TraceCounts& c) const {
+        tracer_.blocked(rays, n, 0.0, tmax, skip, out, s.placed, c);
     }
     Surface surface(const Hit& hit, Scratch& s) const;
     /// As FlatView's.

@@ -3,6 +3,7 @@
 // copies' transforms, and memory for the stored polygons only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -272,6 +273,86 @@ TEST(RacaInstances, TheWorkersMemoryHoldsWhatPlacingAnewGives) {
             ASSERT_NE(got.normal, glm::dvec3(0.0)) << q;
         }
     }
+}
+
+// Packets of neighbouring rays walk the hierarchies together (the corner grid's rows): each
+// ray must meet what it meets alone, polygon and t to the bit, whether its packet stays
+// together (coherent rows), splits in a copy whose rotation turns the rays apart, is
+// refused (random directions, a flat axis) or is short.
+TEST(RacaPackets, EveryRayOfAPacketHitsWhatItHitsAlone) {
+    const sr::PlacedScene scene = srtest::placed_from_text(std::string(kScene) + R"(
+define rows
+  call scene;
+  call cube scale 0.4 0.4 0.4 rotate z 45 rotate x 45 translate 0 0.5 4.2;
+defend;
+)");
+    const sr::raca::InstanceTracer tracer(scene);
+    sr::raca::PlacedPolygons alone, together;
+    sr::raca::TraceCounts c;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    int packets = 0, hits = 0, rays = 0, segments_blocked = 0;
+    auto check = [&](const sr::Ray* r, unsigned n) {
+        sr::raca::Hit got[sr::raca::kPacketRays];
+        tracer.nearest(r, n, 0.0, got, together, c);
+        double tmax[sr::raca::kPacketRays];
+        std::int64_t skip[sr::raca::kPacketRays];
+        bool blocked[sr::raca::kPacketRays];
+        for (unsigned k = 0; k < n; ++k) {
+            const sr::raca::Hit want = tracer.nearest(r[k], 0.0, alone, c);
+            ASSERT_EQ(want.polygon, got[k].polygon) << "packet " << packets << " ray " << k;
+            ASSERT_EQ(want.t, got[k].t) << "packet " << packets << " ray " << k;
+            hits += want.polygon >= 0;
+            // As segments: some end before their hit, some skip it (a shadow ray's own polygon).
+            tmax[k] = k % 2 == 0 ? 1.0 : want.t * 0.999;
+            skip[k] = k % 3 == 0 ? want.polygon : -1;
+        }
+        tracer.blocked(r, n, 0.0, tmax, skip, blocked, together, c);
+        for (unsigned k = 0; k < n; ++k) {
+            ASSERT_EQ(tracer.blocked(r[k], 0.0, tmax[k], skip[k], alone, c), blocked[k])
+                << "packet " << packets << " segment " << k << " of " << n << " tmax " << tmax[k] << " skip " << skip[k]
+                << " hit " << got[k].polygon << " t " << got[k].t << " o " << r[k].origin.x << " " << r[k].origin.y << " " << r[k].origin.z
+                << " d " << r[k].direction.x << " " << r[k].direction.y << " " << r[k].direction.z;
+            segments_blocked += blocked[k];
+        }
+        ++packets;
+        rays += static_cast<int>(n);
+    };
+    // Rows of a 400x300 view (as raca casts its corners), every packet length.
+    const sr::UserSettings user = srtest::user_from_text(kUser);
+    const sr::Camera cam(user, 400, 300);
+    for (int y = 0; y <= 300; y += 3)
+        for (int x = 0, n = 1 + y % 8; x <= 400; x += n) {
+            sr::Ray r[sr::raca::kPacketRays];
+            const unsigned m = static_cast<unsigned>(std::min(n, 401 - x));
+            for (unsigned k = 0; k < m; ++k) r[k] = cam.ray(x + static_cast<int>(k), y);
+            check(r, m);
+        }
+    EXPECT_GT(hits, rays / 3) << "the scene fills the view";
+    // Bundles aimed at the rotated cube from all around (some straddle an axis there), and
+    // packets of random rays, some with a flat axis.
+    for (int b = 0; b < 3000; ++b) {
+        const glm::dvec3 target(unit(rng) * 0.4, 0.5 + unit(rng) * 0.4, 4.2 + unit(rng) * 0.4);
+        const glm::dvec3 from = target + 5.0 * glm::dvec3(unit(rng), unit(rng), unit(rng));
+        const double spread = b % 3 == 0 ? 1.0 : 0.02;
+        sr::Ray r[sr::raca::kPacketRays];
+        for (auto& ray : r) {
+            ray = {from, target - from + spread * glm::dvec3(unit(rng), unit(rng), unit(rng))};
+            if (b % 7 == 0) ray.direction.y = 0;
+        }
+        check(r, sr::raca::kPacketRays);
+    }
+    // Shadow rays: from neighbouring points of the floor to one light, as raca casts them.
+    for (int b = 0; b < 2000; ++b) {
+        const glm::dvec3 light(unit(rng) * 4, 3 + unit(rng), unit(rng) * 4), corner(unit(rng) * 5, -1.59, unit(rng) * 5);
+        sr::Ray r[sr::raca::kPacketRays];
+        for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) {
+            const glm::dvec3 from = corner + glm::dvec3(0.01 * k, 0, 0.003 * k);
+            r[k] = {from, light - from};
+        }
+        check(r, 1 + static_cast<unsigned>(b) % sr::raca::kPacketRays);
+    }
+    EXPECT_GT(segments_blocked, 1000) << "blocked segments were tried";
 }
 
 }  // namespace

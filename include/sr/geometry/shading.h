@@ -40,6 +40,32 @@ struct NoShadows {
     double operator()(std::size_t, const glm::dvec3&) const { return 1.0; }
 };
 
+/// Light i as seen from point `p` with unit normal `n` (turned toward the eye): the vector
+/// to it, its unit direction and L·N.
+struct LightPath {
+    glm::dvec3 to_light, l;
+    double ln;
+};
+
+/// Whether light i can contribute at `p` (n as above), and its path there: it shines, has a
+/// direction, and stands in front of the surface. "In front" is beyond the plane by more
+/// than the rounding of L, whose direction is off by about the point's and the light's
+/// magnitudes in ulps over their distance (scale-safe, docs/numerics.md); without it a light
+/// lying in a plane lights speckles of full highlight on it.
+inline bool light_reaches(const Lighting& lt, std::size_t i, const glm::dvec3& p, const glm::dvec3& n,
+                          LightPath& path) {
+    const Light& light = lt.lights[i];
+    if (light.intensity == 0) return false;
+    path.to_light = light.position - p;
+    const double dist = glm::length(path.to_light);
+    if (!(dist > 0)) return false;  // a light exactly at the point has no direction
+    path.l = path.to_light / dist;
+    path.ln = glm::dot(path.l, n);
+    const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
+                                 std::abs(light.position.y), std::abs(light.position.z)});
+    return path.ln > numerics::kLightInPlaneUlps * numerics::kEpsilon * mag / dist;
+}
+
 /// Intensity at point `p` with unit normal `n` already turned toward the eye, unit
 /// vector `v` toward the eye, colour `c`. `shadow(i, p_to_light)` returns S_i; it is asked
 /// only where light i could contribute (L·N > 0). Channels are clamped to [0, 1].
@@ -50,20 +76,12 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
     const glm::dvec3 color(c);
     glm::dvec3 out = lt.ambient * color;
     for (std::size_t i = 0; i < lt.lights.size(); ++i) {
+        LightPath path;
+        if (!light_reaches(lt, i, p, n, path)) continue;
         const Light& light = lt.lights[i];
-        if (light.intensity == 0) continue;
-        const glm::dvec3 to_light = light.position - p;
-        const double dist = glm::length(to_light);
-        if (!(dist > 0)) continue;  // a light exactly at the point has no direction
-        const glm::dvec3 l = to_light / dist;
-        const double ln = glm::dot(l, n);
-        // The light behind the surface, or in its plane: no diffuse, no specular. "In its
-        // plane" within the rounding of L, whose direction is off by about the point's and
-        // the light's magnitudes in ulps over their distance (scale-safe, docs/numerics.md);
-        // without it a light lying in a plane lights speckles of full highlight on it.
-        const double mag = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(light.position.x),
-                                     std::abs(light.position.y), std::abs(light.position.z)});
-        if (ln <= numerics::kLightInPlaneUlps * numerics::kEpsilon * mag / dist) continue;
+        const glm::dvec3& to_light = path.to_light;
+        const glm::dvec3& l = path.l;
+        const double ln = path.ln;
         ++counts[ShadeCount::Diffuse];
         const double s = shadow(i, to_light);
         if (s == 0) continue;

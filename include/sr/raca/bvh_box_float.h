@@ -61,6 +61,11 @@ constexpr float kFloatWiden = 1 + 0x1p-20f;
 constexpr double kFloatWidenDouble = 1 + 0x1p-20;
 constexpr float kFloatTiny = 0x1p-126f;
 
+/// tmax as the float box tests compare with it: rounded to float, or +inf beyond floats.
+inline float tmax_float(double tmax) {
+    return tmax < std::numeric_limits<float>::max() ? static_cast<float>(tmax) : std::numeric_limits<float>::infinity();
+}
+
 /// The ray, rounded as above for one walk with one pad.
 struct FloatRay {
     float near_origin[3], far_origin[3];  ///< the origins against the entry and exit faces
@@ -127,8 +132,7 @@ struct FloatBoxes {
     const FloatRay& r;
 
     [[gnu::always_inline]] unsigned enter(const WideNode& n, double tmax, float (&t)[8]) const {
-        const float tmax_f = tmax < std::numeric_limits<float>::max() ? static_cast<float>(tmax)
-                                                                       : std::numeric_limits<float>::infinity();
+        const float tmax_f = tmax_float(tmax);
         Floats8 t0 = Floats8{} + 0.0f, t1 = Floats8{} + tmax_f;
         Mask8 inside = Mask8{} - 1;
         const char* node = reinterpret_cast<const char*>(&n);

@@ -10,6 +10,7 @@
 
 #include "sr/geometry/camera.h"
 #include "sr/raca/bvh.h"
+#include "sr/raca/bvh_packet.h"
 #include "sr/util/numerics.h"
 
 namespace sr::raca {
@@ -18,11 +19,11 @@ namespace sr::raca {
 /// origin lies inside the polygon's corners projected onto (u, v) — the same projection
 /// for every polygon, so two polygons that share an edge see exactly the same edge and no
 /// ray slips between them (a watertight test, after Woop, Benthin and Wald 2013).
-struct RaySpace {
+struct RayFrame {
     Ray ray;
     glm::dvec3 u, v;
-    SlabRay slab;
-    explicit RaySpace(const Ray& r) : ray(r), slab(r.origin, r.direction) {
+    RayFrame() = default;  ///< to be assigned (a packet's room for its rays)
+    explicit RayFrame(const Ray& r) : ray(r) {
         const glm::dvec3& d = r.direction;
         const glm::dvec3 a = std::abs(d.x) < std::abs(d.y)
                                  ? (std::abs(d.x) < std::abs(d.z) ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 0, 1))
@@ -30,6 +31,12 @@ struct RaySpace {
         u = glm::normalize(glm::cross(d, a));
         v = glm::normalize(glm::cross(d, u));
     }
+};
+
+/// The frame and the ray as the box tests see it: what a ray walked alone needs.
+struct RaySpace : RayFrame {
+    SlabRay slab;
+    explicit RaySpace(const Ray& r) : RayFrame(r), slab(r.origin, r.direction) {}
 };
 
 /// Whether the ray passes inside the polygon whose world corners are corner(0..count).
@@ -41,7 +48,7 @@ struct RaySpace {
 /// within kMaxCoordinate = 1e150, so |au|, |bv| <= 2 sqrt(3) 1e150, each product is below
 /// 1.3e301 and their difference far from overflow.
 template <class Corner>
-bool passes_inside(const RaySpace& rs, std::uint32_t count, Corner&& corner) {
+bool passes_inside(const RayFrame& rs, std::uint32_t count, Corner&& corner) {
     bool inside = false;
     const glm::dvec3 last = corner(count - 1) - rs.ray.origin;
     double au = glm::dot(last, rs.u), av = glm::dot(last, rs.v);
@@ -56,9 +63,59 @@ bool passes_inside(const RaySpace& rs, std::uint32_t count, Corner&& corner) {
     return inside;
 }
 
+/// A packet's frames, component by component, for passes_inside on several rays at once.
+struct FramePacket {
+    double origin[3][kPacketRays], u[3][kPacketRays], v[3][kPacketRays];
+    /// Lane k from frames[k] for k < n, the others from frames[0].
+    void set(const RayFrame* frames, unsigned n) {
+        for (unsigned k = 0; k < kPacketRays; ++k) {
+            const RayFrame& f = frames[k < n ? k : 0];
+            for (int a = 0; a < 3; ++a) {
+                origin[a][k] = f.ray.origin[a];
+                u[a][k] = f.u[a];
+                v[a][k] = f.v[a];
+            }
+        }
+    }
+};
+
+/// passes_inside for each ray of `m` at once, two lanes to an SSE2 vector: bit k set where
+/// ray k passes inside. Each lane takes passes_inside's operations in its order (a dot
+/// product is (x·x' + y·y') + z·z', as glm's), so each answer is the same bit.
+template <class Corner>
+PacketMask passes_inside(const FramePacket& f, PacketMask m, std::uint32_t count, Corner&& corner) {
+    using bvh_detail::Doubles2;
+    using bvh_detail::Longs2;
+    using bvh_detail::load2;
+    PacketMask out = 0;
+    for (unsigned g = 0; g < kPacketRays; g += 2) {
+        if ((m >> g & 3) == 0) continue;
+        const Doubles2 ox = load2(&f.origin[0][g]), oy = load2(&f.origin[1][g]), oz = load2(&f.origin[2][g]);
+        const Doubles2 ux = load2(&f.u[0][g]), uy = load2(&f.u[1][g]), uz = load2(&f.u[2][g]);
+        const Doubles2 vx = load2(&f.v[0][g]), vy = load2(&f.v[1][g]), vz = load2(&f.v[2][g]);
+        const glm::dvec3& last = corner(count - 1);
+        Doubles2 qx = last.x - ox, qy = last.y - oy, qz = last.z - oz;
+        Doubles2 au = (qx * ux + qy * uy) + qz * uz, av = (qx * vx + qy * vy) + qz * vz;
+        Longs2 inside = Longs2{} + 0;
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const glm::dvec3& c = corner(k);
+            qx = c.x - ox;
+            qy = c.y - oy;
+            qz = c.z - oz;
+            const Doubles2 bu = (qx * ux + qy * uy) + qz * uz, bv = (qx * vx + qy * vy) + qz * vz;
+            const Doubles2 cross = au * bv - bu * av;
+            inside ^= ((av > 0.0) ^ (bv > 0.0)) & ~((cross > 0.0) ^ (bv > av)) & (cross != 0.0);
+            au = bu;
+            av = bv;
+        }
+        out |= static_cast<PacketMask>(inside[0] & 1) << g | static_cast<PacketMask>(inside[1] & 1) << (g + 1);
+    }
+    return out & m;
+}
+
 /// Where the ray meets the plane dot(normal, x) == offset, if at t > tmin (a ray parallel
 /// to the plane, edge-on, never does).
-inline bool meets_plane(const RaySpace& rs, const glm::dvec3& normal, double offset, double tmin, double& t) {
+inline bool meets_plane(const RayFrame& rs, const glm::dvec3& normal, double offset, double tmin, double& t) {
     const double denom = glm::dot(normal, rs.ray.direction);
     if (denom == 0) return false;
     const double tt = (offset - glm::dot(normal, rs.ray.origin)) / denom;

@@ -16,6 +16,7 @@
 #include "sr/geometry/placed_scene.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/raca/bvh.h"
+#include "sr/raca/bvh_packet.h"
 #include "sr/raca/tracer.h"
 
 namespace sr::raca {
@@ -65,6 +66,8 @@ private:
     CornerBuffer wide_corners_;
 };
 
+struct RayFrame;
+
 class InstanceTracer {
 public:
     /// Keeps a reference to `scene`, which must outlive the tracer (a temporary cannot bind);
@@ -76,9 +79,18 @@ public:
     /// among all placed polygons (flatten's order).
     /// `memory`: the calling worker's own.
     Hit nearest(const Ray& ray, double tmin, PlacedPolygons& memory, TraceCounts& c) const;
+    /// nearest() for each of rays[0..n), n <= kPacketRays, into hits[k]: the same hits, the
+    /// rays walked as one packet where they travel together (coherent rays: a row of
+    /// pixel corners), else one by one.
+    void nearest(const Ray* rays, unsigned n, double tmin, Hit* hits, PlacedPolygons& memory, TraceCounts& c) const;
     /// As Tracer::blocked: whether a placed polygon other than `skip` is hit in (tmin, tmax).
     bool blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
                  TraceCounts& c) const;
+    /// blocked() for each of rays[0..n), n <= kPacketRays, with its own tmax[k] and skip[k],
+    /// into out[k]: walked as one packet where the rays travel together (the shadow rays of
+    /// neighbouring corners toward one light), else one by one.
+    void blocked(const Ray* rays, unsigned n, double tmin, const double* tmax, const std::int64_t* skip, bool* out,
+                 PlacedPolygons& memory, TraceCounts& c) const;
 
     /// The world corners of polygon `local` of copy `placement`, in drawing order (reversed
     /// for a mirrored copy), as flatten makes them, into `corners` (room for them); returns
@@ -112,8 +124,26 @@ private:
     /// placed() where the slot does not hold the polygon, or not yet its plane.
     const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, bool plane,
                                               PlacedPolygons& memory) const;
+    /// The exact test of the ray against placed polygon `local` of copy `placement`: whether
+    /// it hits, and where (t).
+    bool meets(const RayFrame& rs, std::uint32_t placement, std::uint32_t local, PlacedPolygons& memory,
+               double& t) const;
+    /// The ray in copy `in`'s own coordinates, as its box tests see it.
+    SlabRay object_ray(const Instance& in, const Ray& ray) const;
+    /// The ray through copy `in` alone: visit(index, placement, local, t) for each hit, until
+    /// it returns false (then false).
+    template <WalkOrder kOrder, class Visit>
+    bool walk_copy(const RayFrame& rs, double origin_norm, const Instance& in, const double& tmax,
+                   PlacedPolygons& memory, Visit& visit, std::uint64_t& boxes, std::uint64_t& tests) const;
     template <WalkOrder kOrder, class Visit>
     void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
+    /// The packet's walk: offer(ray, index, placement, local, t) for each hit of ray k with
+    /// t below tmax[k] (all kPacketRays of them; read again after each leaf: an offer may lower it; kOrder Any: offer
+    /// returns whether that ray wants more); false where the rays cannot travel together
+    /// (nothing walked).
+    template <WalkOrder kOrder, class Offer>
+    bool walk(const Ray* rays, const double* tmax, unsigned n, PlacedPolygons& memory, Offer&& offer,
+              TraceCounts& c) const;
 
     const PlacedScene& scene_;
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
