@@ -111,12 +111,12 @@ void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double p
 
 }  // namespace bvh_detail
 
-Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes) {
+Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_t leaf_items) {
     Bvh out;
     if (items.empty()) return out;
     out.order.resize(items.size());  // each written once the build has placed its item
     Forest forest;
-    const Forest::Ref root = bvh_detail::build_forest(items, out.order, threads, forest);
+    const Forest::Ref root = bvh_detail::build_forest(items, out.order, std::clamp(leaf_items, 1u, 8u), threads, forest);
     BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
     out.lo = forest.at(root).lo;
     out.hi = forest.at(root).hi;

@@ -146,9 +146,10 @@ public:
         Bounds left, right;
     };
 
-    /// `threads`: those a split of a range of kParallelBins items or more bins on.
-    Builder(BigArray<BinaryNode>& nodes, BigArray<BvhItem>& items, int threads = 1)
-        : nodes_(nodes), items_(items), threads_(threads) {}
+    /// `threads`: those a split of a range of kParallelBins items or more bins on;
+    /// `leaf_items`: the most items a leaf holds (1 to 8).
+    Builder(BigArray<BinaryNode>& nodes, BigArray<BvhItem>& items, std::uint32_t leaf_items, int threads = 1)
+        : nodes_(nodes), items_(items), leaf_items_(leaf_items), threads_(threads) {}
 
     /// The subtree over items[begin, end), of bounds `b`, into the nodes, in preorder;
     /// returns its root.
@@ -169,11 +170,11 @@ public:
         BvhItem* items = items_.data();
         const std::uint32_t count = end - begin;
         const Split leaf{end, {}, {}};
-        if (count <= 2) return leaf;
+        if (count <= std::min(2u, leaf_items_)) return leaf;
 
         // Binned surface-area heuristic: up to 16 bins along each axis of the centres' box, filled
         // in one pass over the items; the cheapest plane wins, or a leaf when splitting does
-        // not pay (leaves hold at most 8).
+        // not pay (leaves hold at most leaf_items_).
         // A node of fewer items than that has as many bins as items (a bin set up costs
         // more than the item it holds).
         const int bins_n = static_cast<int>(std::min<std::uint32_t>(kMaxBins, count));
@@ -226,7 +227,7 @@ public:
         // depth 48 (or when the centres coincide) split at the middle instead, which keeps
         // the depth, and so the traversal stack, bounded.
         const double leaf_cost = count * area(b.lo, b.hi);
-        if (count <= 8 && (best_axis < 0 || best_cost + 0.5 * area(b.lo, b.hi) >= leaf_cost)) return leaf;
+        if (count <= leaf_items_ && (best_axis < 0 || best_cost + 0.5 * area(b.lo, b.hi) >= leaf_cost)) return leaf;
         Split s{begin + count / 2, {}, {}};
         const int axis = best_axis < 0 ? 0 : best_axis;
         if (best_axis >= 0 && depth < 48) {
@@ -255,6 +256,7 @@ private:
     static constexpr std::uint32_t kParallelBins = 1u << 17, kBinChunk = kParallelBins / 8;
     BigArray<BinaryNode>& nodes_;
     BigArray<BvhItem>& items_;
+    std::uint32_t leaf_items_;
     int threads_;
 };
 
@@ -262,8 +264,8 @@ private:
 /// same, node for node, at any thread count.
 class ParallelBuild {
 public:
-    ParallelBuild(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, int threads)
-        : items_(items), order_(order), threads_(threads) {}
+    ParallelBuild(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, std::uint32_t leaf_items, int threads)
+        : items_(items), order_(order), leaf_items_(leaf_items), threads_(threads) {}
 
     /// Returns the root; `order` then holds the items in leaf order.
     Forest::Ref run(Forest& f) {
@@ -272,14 +274,14 @@ public:
         while (threads_ > 1 && (1 << levels) < 4 * threads_) ++levels;
         f.pieces.emplace_back();
         BigArray<BinaryNode> unused;
-        Builder splitter(unused, items_, threads_);
+        Builder splitter(unused, items_, leaf_items_, threads_);
         const Bounds all = Bounds::of(items_.data(), items_.data() + items_.size());
         const Forest::Ref root = plan(f, splitter, 0, static_cast<std::uint32_t>(items_.size()), 0, levels, all);
         parallel_for(static_cast<int>(tasks_.size()), threads_, [&](int t, int) {
             const Task& k = tasks_[t];
             BigArray<BinaryNode>& nodes = f.pieces[k.piece];
             nodes.reserve(2 * (k.end - k.begin));  // a binary tree of n leaves has 2n - 1 nodes
-            Builder(nodes, items_).node(k.begin, k.end, k.depth, k.bounds);
+            Builder(nodes, items_, leaf_items_).node(k.begin, k.end, k.depth, k.bounds);
             for (std::uint32_t i = k.begin; i < k.end; ++i) order_[i] = index_of(items_[i]);
         });
         return root;
@@ -306,7 +308,7 @@ private:
         f.pieces[0].push_back({to_dvec3(bounds.lo), to_dvec3(bounds.hi), begin,
                                static_cast<std::uint16_t>(s.mid == end ? end - begin : 0)});
         f.top_children.emplace_back();
-        if (s.mid == end) {  // a leaf (of at most 8)
+        if (s.mid == end) {  // a leaf (of at most leaf_items_)
             for (std::uint32_t i = begin; i < end; ++i) order_[i] = index_of(items_[i]);
             return index;
         }
@@ -318,14 +320,16 @@ private:
 
     BigArray<BvhItem>& items_;
     BigArray<std::uint32_t>& order_;
+    std::uint32_t leaf_items_;
     int threads_;
     std::vector<Task> tasks_;
 };
 
 }  // namespace
 
-Forest::Ref build_forest(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, int threads, Forest& f) {
-    return ParallelBuild(items, order, threads).run(f);
+Forest::Ref build_forest(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, std::uint32_t leaf_items,
+                         int threads, Forest& f) {
+    return ParallelBuild(items, order, leaf_items, threads).run(f);
 }
 
 }  // namespace sr::raca::bvh_detail

@@ -36,8 +36,9 @@ struct Forest {
 };
 
 /// Builds the binary tree over `items` on `threads` into `f` (the same tree, node for node,
-/// at any thread count), reordering the items; `order` (of their count) gets their numbers
-/// in leaf order. Returns the root.
-Forest::Ref build_forest(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, int threads, Forest& f);
+/// at any thread count), leaves of at most `leaf_items` (1 to 8), reordering the items;
+/// `order` (of their count) gets their numbers in leaf order. Returns the root.
+Forest::Ref build_forest(BigArray<BvhItem>& items, BigArray<std::uint32_t>& order, std::uint32_t leaf_items,
+                         int threads, Forest& f);
 
 }  // namespace sr::raca::bvh_detail

@@ -113,7 +113,9 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         tops.emplace_back(world.lo, world.hi, static_cast<std::uint32_t>(instances_.size()));
         instances_.push_back(in);
     }
-    top_ = build_bvh(std::move(tops), threads);
+    // One copy a leaf: entering a copy (its inverse, its rays set up) costs far more than
+    // testing its box.
+    top_ = build_bvh(std::move(tops), threads, BvhBoxes::Auto, 1);
 }
 
 std::uint32_t InstanceTracer::place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const {

@@ -38,16 +38,22 @@ std::vector<std::vector<Child>> children(const Bvh& bvh) {
 }
 
 TEST(RacaBvh, EveryEnteredBoxIsVisitedAndBothLaneWidthsAgree) {
+    // Leaves of up to 8 items (polygons), and of one (placed copies, raca's top level).
+    for (std::uint32_t leaf_items : {8u, 1u})
     for (BvhBoxes kind : kKinds) {
         std::mt19937 rng(7);
         const Boxes b = random_boxes(3000, rng);
-        const Bvh bvh = build(b, kind);
+        const Bvh bvh = build(b, kind, 1, leaf_items);
         ASSERT_EQ(bvh.wide.empty(), kind == BvhBoxes::Double);
         ASSERT_EQ(bvh.nodes.empty(), kind == BvhBoxes::Float);
+        std::uint32_t widest = 0;
         for (const auto& n : children(bvh)) {
             ASSERT_GE(n.size(), 1u);
             ASSERT_LE(n.size(), kind == BvhBoxes::Float ? 8u : 4u);
+            for (const Child& c : n) widest = std::max(widest, c.count);
         }
+        ASSERT_LE(widest, leaf_items);
+        if (leaf_items > 1) EXPECT_GT(widest, 1u) << "leaves of several items where it pays";
         std::uniform_real_distribution<double> pos(-14, 14), dir(-1, 1);
         int entered = 0;
         for (int r = 0; r < 2000; ++r) {

@@ -36,10 +36,10 @@ inline Boxes random_boxes(int n, std::mt19937& rng, double scale = 1, const dvec
 }
 
 /// The hierarchy over all of `b`.
-inline Bvh build(const Boxes& b, BvhBoxes kind = BvhBoxes::Auto, int threads = 1) {
+inline Bvh build(const Boxes& b, BvhBoxes kind = BvhBoxes::Auto, int threads = 1, std::uint32_t leaf_items = 8) {
     sr::BigArray<sr::raca::BvhItem> items;
     for (std::uint32_t i = 0; i < b.lo.size(); ++i) items.emplace_back(b.lo[i], b.hi[i], i);
-    return sr::raca::build_bvh(std::move(items), threads, kind);
+    return sr::raca::build_bvh(std::move(items), threads, kind, leaf_items);
 }
 
 /// Whether the ray o + t d, t in [0, tmax], meets box [lo, hi]: in long double, by slabs.

@@ -34,8 +34,11 @@ struct alignas(64) BvhItem {
 };
 
 /// The hierarchy over `items` (their numbers then in Bvh::order, in leaf order), built on
-/// `threads` (the same hierarchy at any count), its nodes of the kind `boxes` asks for.
-Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto);
+/// `threads` (the same hierarchy at any count), its nodes of the kind `boxes` asks for, its
+/// leaves of at most `leaf_items` (1 to 8: 1 where an item costs far more than a box test,
+/// as a placed copy does).
+Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto,
+              std::uint32_t leaf_items = 8);
 
 /// The box tests' instruction sets: AVX2 where the processor has it (decided once).
 enum class Lanes4 { Sse2, Avx2 };
