@@ -250,7 +250,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, Place
     FramePacket frames;
     frames.set(rs, n);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
-    walk_packet<kOrder>(top_, top, tmax, (1u << n) - 1, boxes, [&](std::uint32_t i, PacketMask lanes) {
+    walk_packet(top_, top, tmax, (1u << n) - 1, boxes, [&](std::uint32_t i, PacketMask lanes) {
         const Instance& in = instances_[i];
         const Placement& pl = scene_.placements()[in.placement];
         const Bvh& bvh = objects_[pl.object];
@@ -276,7 +276,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, Place
             if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
             if (set_packet(bvh, local, local_pads, p)) {
                 PacketMask left = lanes;  // the rays that still want hits
-                walk_packet<kOrder>(bvh, p, tmax, lanes, boxes, [&](std::uint32_t k, PacketMask m) {
+                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t k, PacketMask m) {
                     // meets() for the rays of m together: inside first, then the plane.
                     tests += ray_count(m);
                     const PlacedPolygons::Polygon& poly = placed(in.placement, k, false, memory);

@@ -141,7 +141,7 @@ template <class Isa>
 /// packet as a whole (packet_may_enter); a leaf's box then for each ray (packet_enters), so
 /// a ray meets the items of exactly the leaves whose boxes it enters itself (and, for a
 /// spread packet, every child box ray by ray: FloatPacket::spread).
-template <WalkOrder kOrder, class Isa, class Visit>
+template <class Isa, class Visit>
 [[gnu::always_inline]] inline void packet_walk(const WideNode* nodes, const std::uint32_t* order,
                                                const FloatPacket& p, const double* tmax, PacketMask alive,
                                                std::uint64_t& boxes, Visit& visit) {
@@ -193,23 +193,21 @@ template <WalkOrder kOrder, class Isa, class Visit>
             }
             if (found > 0) {
                 unsigned go = 0;
-                if constexpr (kOrder == WalkOrder::NearestFirst) {
-                    // The others wait in order of entry, the nearest on top (ties: the
-                    // lower child nearer); the nearest is taken at once.
-                    for (unsigned k = 1; k < found; ++k)
-                        if (entered[k].t < entered[go].t) go = k;
-                    const int base = top;
-                    for (unsigned k = 0; k < found; ++k) {
-                        if (k == go) continue;
-                        int j = top++;
-                        while (j > base && stack[j - 1].t < entered[k].t) {
-                            stack[j] = stack[j - 1];
-                            --j;
-                        }
-                        stack[j] = entered[k];
+                // The others wait in order of entry, the nearest on top (ties: the lower
+                // child nearer); the nearest is taken at once. Shadow rays too: a near
+                // blocker found first ends their walk sooner (measured: fewer box and
+                // polygon tests than taking the children as they come).
+                for (unsigned k = 1; k < found; ++k)
+                    if (entered[k].t < entered[go].t) go = k;
+                const int base = top;
+                for (unsigned k = 0; k < found; ++k) {
+                    if (k == go) continue;
+                    int j = top++;
+                    while (j > base && stack[j - 1].t < entered[k].t) {
+                        stack[j] = stack[j - 1];
+                        --j;
                     }
-                } else {
-                    for (unsigned k = 1; k < found; ++k) stack[top++] = entered[k];
+                    stack[j] = entered[k];
                 }
                 first = entered[go].first;
                 count = entered[go].count;
@@ -231,17 +229,17 @@ template <WalkOrder kOrder, class Isa, class Visit>
     boxes += tested;
 }
 
-template <WalkOrder kOrder, class Visit>
+template <class Visit>
 [[gnu::target("avx2")]] void packet_walk_avx2(const WideNode* nodes, const std::uint32_t* order,
                                               const FloatPacket& p, const double* tmax, PacketMask alive,
                                               std::uint64_t& boxes, Visit& visit) {
-    packet_walk<kOrder, Avx2>(nodes, order, p, tmax, alive, boxes, visit);
+    packet_walk<Avx2>(nodes, order, p, tmax, alive, boxes, visit);
 }
 
-template <WalkOrder kOrder, class Visit>
+template <class Visit>
 void packet_walk_sse2(const WideNode* nodes, const std::uint32_t* order, const FloatPacket& p, const double* tmax,
                       PacketMask alive, std::uint64_t& boxes, Visit& visit) {
-    packet_walk<kOrder, Sse2>(nodes, order, p, tmax, alive, boxes, visit);
+    packet_walk<Sse2>(nodes, order, p, tmax, alive, boxes, visit);
 }
 
 }  // namespace sr::raca::bvh_detail
@@ -276,15 +274,15 @@ struct PacketRays {
 inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p) {
     using namespace bvh_detail;
     if (bvh.wide.empty()) return false;
-    Longs2 bad = Longs2{} + 0;
-    for (int a = 0; a < 3; ++a) {  // no flat axis, one sign per axis (before any division)
-        const Longs2 down = Longs2{} + (rays.direction[a][0] < 0 ? -1 : 0);
+    for (int a = 0; a < 3; ++a) {  // no flat axis, one sign per axis (before any division; NaN fails both)
+        Longs2 up = Longs2{} - 1, down = up;
         for (unsigned k = 0; k < kPacketRays; k += 2) {
             const Doubles2 d = load2(&rays.direction[a][k]);
-            bad |= (d == 0.0) | (d != d) | ((d < 0.0) ^ down);
+            up &= d > 0.0;
+            down &= d < 0.0;
         }
+        if (((up[0] & up[1]) | (down[0] & down[1])) == 0) return false;
     }
-    if ((bad[0] | bad[1]) != 0) return false;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     Doubles2 reach_max = Doubles2{} + 0.0, inv_max = reach_max, inv_min = Doubles2{} + kInf;
     for (int a = 0; a < 3; ++a) {
@@ -318,16 +316,17 @@ inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pad
 
 /// walk_bvh for a packet made by set_packet: calls visit(item, lanes) for the items of each
 /// leaf that some rays of `alive` enter before their tmax[k] (read again after each leaf: a
-/// visit may lower them), with those rays' lanes; a visit returns the lanes that still
-/// want items (a ray whose answer is found drops out). Box tests counted into `boxes`,
-/// one per ray and box.
-template <WalkOrder kOrder = WalkOrder::NearestFirst, class Visit>
+/// visit may lower them), with those rays' lanes, nearer leaves first (by the packet's
+/// bound on the entry); a visit returns the lanes that still want items (a ray whose answer
+/// is found, a blocked shadow ray, drops out). Box tests counted into `boxes`: one a box
+/// for the packet's test, one a ray and box for the ray-by-ray test.
+template <class Visit>
 void walk_packet(const Bvh& bvh, const bvh_detail::FloatPacket& p, const double* tmax, PacketMask alive,
                  std::uint64_t& boxes, Visit&& visit, Lanes4 lanes = native_lanes()) {
     if (lanes == Lanes4::Avx2)
-        bvh_detail::packet_walk_avx2<kOrder>(bvh.wide.data(), bvh.order.data(), p, tmax, alive, boxes, visit);
+        bvh_detail::packet_walk_avx2(bvh.wide.data(), bvh.order.data(), p, tmax, alive, boxes, visit);
     else
-        bvh_detail::packet_walk_sse2<kOrder>(bvh.wide.data(), bvh.order.data(), p, tmax, alive, boxes, visit);
+        bvh_detail::packet_walk_sse2(bvh.wide.data(), bvh.order.data(), p, tmax, alive, boxes, visit);
 }
 
 }  // namespace sr::raca
