@@ -53,7 +53,9 @@ TEST(RacaBvh, EveryEnteredBoxIsVisitedAndBothLaneWidthsAgree) {
             for (const Child& c : n) widest = std::max(widest, c.count);
         }
         ASSERT_LE(widest, leaf_items);
-        if (leaf_items > 1) EXPECT_GT(widest, 1u) << "leaves of several items where it pays";
+        if (leaf_items > 1) {
+            EXPECT_GT(widest, 1u) << "leaves of several items where it pays";
+        }
         std::uniform_real_distribution<double> pos(-14, 14), dir(-1, 1);
         int entered = 0;
         for (int r = 0; r < 2000; ++r) {
