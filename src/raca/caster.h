@@ -130,7 +130,7 @@ public:
                 }
             }
             for (unsigned k = 0; k < m; ++k) {
-                const std::uint8_t* shadowed = &wr.shadowed[k * lights];
+                const std::uint8_t* shadowed = wr.shadowed.data() + k * lights;  // no light: empty
                 out[i + static_cast<int>(k)] = shade_lit(lit[k], wr, [&](std::size_t l, const glm::dvec3&) {
                     return shadowed[l] ? user_.shadow : 1.0;
                 });

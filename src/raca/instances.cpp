@@ -256,7 +256,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, Place
         const Bvh& bvh = objects_[pl.object];
         entries += ray_count(lanes);
         bvh_detail::FloatPacket p;
-        if (in.invertible) {
+        if (in.invertible && (lanes & (lanes - 1)) != 0) {  // one ray alone goes alone: cheaper
             // The rays in the copy's own coordinates (as object_ray makes each).
             PacketRays local;
             double local_pads[kPacketRays];
