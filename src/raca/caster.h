@@ -84,59 +84,71 @@ public:
         return lit(ray, hit, wr, times);
     }
 
-    /// The pixel corners (x, y) .. (x + n - 1, y) into out[0..n): their primary rays traced in
-    /// packets (neighbours meet mostly the same boxes), then their shadow rays toward each
-    /// light in packets, then each corner shaded. The same values as sample() gives each.
+    /// The pixel corners (x, y) .. (x + n - 1, y) into out[0..n), in packets of neighbours
+    /// (sample_packet).
     void corner_row(int x, int y, int n, glm::vec3* out, Worker& wr) const {
+        for (int i = 0; i < n; i += static_cast<int>(kPacketRays)) {
+            const unsigned m = static_cast<unsigned>(std::min(n - i, static_cast<int>(kPacketRays)));
+            double xs[kPacketRays], ys[kPacketRays];
+            for (unsigned k = 0; k < m; ++k) {
+                xs[k] = x + i + static_cast<int>(k);
+                ys[k] = y;
+            }
+            sample_packet(xs, ys, m, out + i, wr);
+        }
+    }
+
+    /// The samples at image points (xs[k], ys[k]), k < m <= kPacketRays, into out: their
+    /// primary rays traced as one packet (neighbours meet mostly the same boxes), then
+    /// their shadow rays toward each light as one packet, then each shaded. The same
+    /// values as sample() gives each.
+    void sample_packet(const double* xs, const double* ys, unsigned m, glm::vec3* out, Worker& wr) const {
         SampleTimes* times = opt_.timing ? &wr.counts.times : nullptr;
         const std::size_t lights = lighting_.lights.size();
         wr.shadowed.resize(kPacketRays * lights);
-        for (int i = 0; i < n; i += static_cast<int>(kPacketRays)) {
-            const unsigned m = static_cast<unsigned>(std::min(n - i, static_cast<int>(kPacketRays)));
-            Ray rays[kPacketRays];
-            Hit hits[kPacketRays];
-            Lit lit[kPacketRays];
-            for (unsigned k = 0; k < m; ++k) rays[k] = cam_.ray(x + i + static_cast<int>(k), y);
-            const std::uint64_t t0 = times ? ticks() : 0;
-            view_.nearest(rays, m, hits, wr.scratch, wr.counts.trace);
-            const std::uint64_t t1 = times ? ticks() : 0;
-            if (times) times->primary += t1 - t0;
-            for (unsigned k = 0; k < m; ++k) prepare(rays[k], hits[k], wr, lit[k]);
-            // Per light, the shadow rays of the corners it can light, as one packet.
-            for (std::size_t l = 0; l < lights; ++l) {
-                Ray srays[kPacketRays];
-                double tmax[kPacketRays];
-                std::int64_t skip[kPacketRays];
-                bool blocked[kPacketRays];
-                unsigned of[kPacketRays], count = 0;
-                for (unsigned k = 0; k < m; ++k) {
-                    wr.shadowed[k * lights + l] = 0;
-                    LightPath path;
-                    if (!lit[k].cast || !light_reaches(lighting_, l, lit[k].point, lit[k].n, path) ||
-                        !needs_ray(l, lit[k], wr))
-                        continue;
-                    srays[count] = shadow_ray(l, lit[k]);
-                    tmax[count] = 1.0 - numerics::kShadowSegmentEnd;
-                    skip[count] = lit[k].polygon;
-                    of[count++] = k;
-                }
-                if (count == 0) continue;
-                const std::uint64_t t2 = times ? ticks() : 0;
-                view_.blocked(srays, count, tmax, skip, blocked, wr.scratch, wr.counts.trace);
-                if (times) times->shadow += ticks() - t2;
-                for (unsigned q = 0; q < count; ++q) {
-                    wr.shadowed[of[q] * lights + l] = blocked[q];
-                    wr.counts.work[Count::ShadowRaysBlocked] += blocked[q];
-                }
-            }
+        Ray rays[kPacketRays];
+        Hit hits[kPacketRays];
+        Lit lit[kPacketRays];
+        for (unsigned k = 0; k < m; ++k) rays[k] = cam_.ray(xs[k], ys[k]);
+        const std::uint64_t t0 = times ? ticks() : 0;
+        view_.nearest(rays, m, hits, wr.scratch, wr.counts.trace);
+        const std::uint64_t t1 = times ? ticks() : 0;
+        if (times) times->primary += t1 - t0;
+        for (unsigned k = 0; k < m; ++k) prepare(rays[k], hits[k], wr, lit[k]);
+        // Per light, the shadow rays of the samples it can light, as one packet.
+        for (std::size_t l = 0; l < lights; ++l) {
+            Ray srays[kPacketRays];
+            double tmax[kPacketRays];
+            std::int64_t skip[kPacketRays];
+            bool blocked[kPacketRays];
+            unsigned of[kPacketRays], count = 0;
             for (unsigned k = 0; k < m; ++k) {
-                const std::uint8_t* shadowed = wr.shadowed.data() + k * lights;  // no light: empty
-                out[i + static_cast<int>(k)] = shade_lit(lit[k], wr, [&](std::size_t l, const glm::dvec3&) {
-                    return shadowed[l] ? user_.shadow : 1.0;
-                });
+                wr.shadowed[k * lights + l] = 0;
+                LightPath path;
+                if (!lit[k].cast || !light_reaches(lighting_, l, lit[k].point, lit[k].n, path) ||
+                    !needs_ray(l, lit[k], wr))
+                    continue;
+                srays[count] = shadow_ray(l, lit[k]);
+                tmax[count] = 1.0 - numerics::kShadowSegmentEnd;
+                skip[count] = lit[k].polygon;
+                of[count++] = k;
             }
-            if (times) times->sample += ticks() - t0;
+            if (count == 0) continue;
+            const std::uint64_t t2 = times ? ticks() : 0;
+            view_.blocked(srays, count, tmax, skip, blocked, wr.scratch, wr.counts.trace);
+            if (times) times->shadow += ticks() - t2;
+            for (unsigned q = 0; q < count; ++q) {
+                wr.shadowed[of[q] * lights + l] = blocked[q];
+                wr.counts.work[Count::ShadowRaysBlocked] += blocked[q];
+            }
         }
+        for (unsigned k = 0; k < m; ++k) {
+            const std::uint8_t* shadowed = wr.shadowed.data() + k * lights;  // no light: empty
+            out[k] = shade_lit(lit[k], wr, [&](std::size_t l, const glm::dvec3&) {
+                return shadowed[l] ? user_.shadow : 1.0;
+            });
+        }
+        if (times) times->sample += ticks() - t0;
     }
 
     /// A primary hit as shading takes it.
@@ -291,16 +303,34 @@ private:
         return std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
     }
 
-    /// A sample at fine-grid point (X, Y) of pixel row y, fine grid of `n` steps per pixel:
-    /// computed once per row and shared by the neighbouring sub-pixels and pixels.
-    glm::vec3 fine_sample(int x, int y, unsigned n, unsigned fx, unsigned fy, Worker& wr) const {
-        // Column (< 2^31 · 2^8) times the n + 1 row positions, plus the row: unique in 64 bits.
-        const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx) * (n + 1) + fy;
-        auto it = wr.cache.find(key);
-        if (it != wr.cache.end()) return it->second;
-        const glm::vec3 v = sample(x + static_cast<double>(fx) / n, y + static_cast<double>(fy) / n, wr);
-        wr.cache.emplace(key, v);
-        return v;
+    /// The samples at fine-grid points (fx[k], fy[k]), k < count <= kPacketRays, of pixel
+    /// (x, y), fine grid of `n` steps per pixel, into out: each computed once per row and
+    /// shared by the neighbouring sub-pixels and pixels; those not yet made, as one packet.
+    void fine_samples(int x, int y, unsigned n, const unsigned* fx, const unsigned* fy, unsigned count,
+                      glm::vec3* out, Worker& wr) const {
+        double xs[kPacketRays], ys[kPacketRays];
+        std::uint64_t keys[kPacketRays];
+        unsigned of[kPacketRays], missing = 0;
+        for (unsigned k = 0; k < count; ++k) {
+            // Column (< 2^31 · 2^8) times the n + 1 row positions, plus the row: unique in 64 bits.
+            const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx[k]) * (n + 1) + fy[k];
+            auto it = wr.cache.find(key);
+            if (it != wr.cache.end()) {
+                out[k] = it->second;
+                continue;
+            }
+            xs[missing] = x + static_cast<double>(fx[k]) / n;
+            ys[missing] = y + static_cast<double>(fy[k]) / n;
+            keys[missing] = key;
+            of[missing++] = k;
+        }
+        if (missing == 0) return;
+        glm::vec3 made[kPacketRays];
+        sample_packet(xs, ys, missing, made, wr);
+        for (unsigned q = 0; q < missing; ++q) {
+            wr.cache.emplace(keys[q], made[q]);
+            out[of[q]] = made[q];
+        }
     }
 
     /// The value of the square at fine-grid offset (fx, fy) of side `side` fine steps, with
@@ -315,11 +345,11 @@ private:
             return (c00 + c10 + c01 + c11) * 0.25f;
         reached = std::max(reached, level + 1);
         const unsigned h = side / 2;
-        const glm::vec3 top = fine_sample(x, y, n, fx + h, fy, wr);
-        const glm::vec3 bottom = fine_sample(x, y, n, fx + h, fy + side, wr);
-        const glm::vec3 left = fine_sample(x, y, n, fx, fy + h, wr);
-        const glm::vec3 right = fine_sample(x, y, n, fx + side, fy + h, wr);
-        const glm::vec3 centre = fine_sample(x, y, n, fx + h, fy + h, wr);
+        // Top, bottom, left, right, centre.
+        const unsigned px[5] = {fx + h, fx + h, fx, fx + side, fx + h}, py[5] = {fy, fy + side, fy + h, fy + h, fy + h};
+        glm::vec3 v[5];
+        fine_samples(x, y, n, px, py, 5, v, wr);
+        const glm::vec3 &top = v[0], &bottom = v[1], &left = v[2], &right = v[3], &centre = v[4];
         const glm::vec3 s00 = refine(x, y, n, fx, c00, top, left, centre, level + 1, reached, wr, fy, h);
         const glm::vec3 s10 = refine(x, y, n, fx + h, top, c10, centre, right, level + 1, reached, wr, fy, h);
         const glm::vec3 s01 = refine(x, y, n, fx, left, centre, c01, bottom, level + 1, reached, wr, fy + h, h);
