@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -18,6 +17,8 @@
 
 #include "sr/geometry/shading.h"
 #include "sr/raca/raycast.h"
+#include "sr/raca/sample_cache.h"
+#include "sr/util/big_array.h"
 #include "sr/util/numerics.h"
 #include "sr/util/parallel.h"
 #include "sr/util/progress.h"
@@ -43,7 +44,7 @@ inline std::uint64_t ticks() {
 template <class View>
 struct alignas(64) Worker {  // a cache line of its own: no false sharing of the counters
     Counts counts;
-    std::unordered_map<std::uint64_t, glm::vec3> cache;  // sub-pixel samples of one row
+    SampleCache cache;  // sub-pixel samples of one row
     typename View::Scratch scratch;
     std::vector<std::uint8_t> shadowed;  // a packet's corners: whether each light is blocked
 };
@@ -238,7 +239,9 @@ public:
         std::vector<Worker> workers(static_cast<std::size_t>(std::max(1, threads)));
         // Window-relative indices i, j; image-plane positions x0 + i, y0 + j of the full image.
         const int w = win_.width(), h = win_.height(), x0 = win_.x0, y0 = win_.y0;
-        Image img(w, h);
+        // Every pixel and corner is written by the loops below: nothing is zeroed first (on
+        // one thread, 9 MiB each at 1024x768, in fresh pages: measured 20-40 ms).
+        Image img = Image::unfilled(w, h);
         if (depth_map) depth_map->assign(static_cast<std::size_t>(w) * h, 0);
         if (opt_.aa == Antialias::None || opt_.aa == Antialias::Grid) {
             // One ray per stratum centre: n = 1 is the pixel centre.
@@ -259,7 +262,8 @@ public:
             // Paper §5: one ray through each of the (w+1)×(h+1) pixel corners, computed once.
             Progress progress("raca", static_cast<std::uint64_t>(2 * h + 1), opt_.progress);
             const int cw = w + 1;
-            std::vector<glm::vec3> corners(static_cast<std::size_t>(cw) * (h + 1));
+            BigArray<glm::vec3> corners;
+            corners.resize(static_cast<std::size_t>(cw) * (h + 1));
             parallel_for(h + 1, threads, [&](int j, int wk) {
                 corner_row(x0, y0 + j, cw, &corners[static_cast<std::size_t>(j) * cw], workers[wk]);
                 progress.advance();
@@ -314,9 +318,8 @@ private:
         for (unsigned k = 0; k < count; ++k) {
             // Column (< 2^31 · 2^8) times the n + 1 row positions, plus the row: unique in 64 bits.
             const std::uint64_t key = (static_cast<std::uint64_t>(x) * n + fx[k]) * (n + 1) + fy[k];
-            auto it = wr.cache.find(key);
-            if (it != wr.cache.end()) {
-                out[k] = it->second;
+            if (const glm::vec3* kept = wr.cache.find(key)) {
+                out[k] = *kept;
                 continue;
             }
             xs[missing] = x + static_cast<double>(fx[k]) / n;
@@ -328,7 +331,7 @@ private:
         glm::vec3 made[kPacketRays];
         sample_packet(xs, ys, missing, made, wr);
         for (unsigned q = 0; q < missing; ++q) {
-            wr.cache.emplace(keys[q], made[q]);
+            wr.cache.insert(keys[q], made[q]);
             out[of[q]] = made[q];
         }
     }

@@ -21,7 +21,9 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     set_up(f, c);
     const auto t1 = std::chrono::steady_clock::now();
     const int bands = (f.grid.win.height() + kBandRows - 1) / kBandRows;
-    Image img(f.grid.win.width(), f.grid.win.height(), user.background);
+    // Every pixel row is written by its band (the background where nothing covers it): the
+    // image is not filled first, on one thread, in fresh pages.
+    Image img = Image::unfilled(f.grid.win.width(), f.grid.win.height());
     std::vector<BandScratch> scratch(static_cast<std::size_t>(std::min(opt.threads, bands)));
     // Room for the fullest band's edges (most polygons have at most four) and active list at
     // once: growing them band by band would copy them into fresh pages several times over.

@@ -16,6 +16,15 @@ struct Image {
     Image() = default;
     Image(int w, int h, glm::vec3 fill = glm::vec3(0.0f))
         : width(w), height(h), pixels(static_cast<std::size_t>(w) * h, fill) {}
+    /// An image whose pixels are left unset, for a renderer that writes every one: its
+    /// pages are first touched by the threads that fill them, not zeroed beforehand.
+    static Image unfilled(int w, int h) {
+        Image img;
+        img.width = w;
+        img.height = h;
+        img.pixels.resize(static_cast<std::size_t>(w) * h);
+        return img;
+    }
     glm::vec3& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
     const glm::vec3& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
