@@ -46,7 +46,10 @@ struct alignas(64) Worker {  // a cache line of its own: no false sharing of the
     Counts counts;
     SampleCache cache;  // sub-pixel samples of one row
     typename View::Scratch scratch;
-    std::vector<std::uint8_t> shadowed;  // a packet's corners: whether each light is blocked
+    /// A packet's samples, per sample and light: the light's path there, and what became
+    /// of it (Light).
+    std::vector<LightPath> paths;
+    std::vector<std::uint8_t> light;
 };
 
 template <class View>
@@ -106,7 +109,8 @@ public:
     void sample_packet(const double* xs, const double* ys, unsigned m, glm::vec3* out, Worker& wr) const {
         SampleTimes* times = opt_.timing ? &wr.counts.times : nullptr;
         const std::size_t lights = lighting_.lights.size();
-        wr.shadowed.resize(kPacketRays * lights);
+        wr.paths.resize(kPacketRays * lights);
+        wr.light.resize(kPacketRays * lights);
         Ray rays[kPacketRays];
         Hit hits[kPacketRays];
         Lit lit[kPacketRays];
@@ -124,11 +128,10 @@ public:
             bool blocked[kPacketRays];
             unsigned of[kPacketRays], count = 0;
             for (unsigned k = 0; k < m; ++k) {
-                wr.shadowed[k * lights + l] = 0;
-                LightPath path;
-                if (!lit[k].cast || !light_reaches(lighting_, l, lit[k].point, lit[k].n, path) ||
-                    !needs_ray(l, lit[k], wr))
-                    continue;
+                if (!lit[k].cast) continue;
+                std::uint8_t& state = wr.light[k * lights + l];
+                state = light_reaches(lighting_, l, lit[k].point, lit[k].n, wr.paths[k * lights + l]) ? kLit : kDark;
+                if (state == kDark || !needs_ray(l, lit[k], wr)) continue;
                 srays[count] = shadow_ray(l, lit[k]);
                 tmax[count] = 1.0 - numerics::kShadowSegmentEnd;
                 skip[count] = lit[k].polygon;
@@ -139,18 +142,32 @@ public:
             view_.blocked(srays, count, tmax, skip, blocked, wr.scratch, wr.counts.trace);
             if (times) times->shadow += ticks() - t2;
             for (unsigned q = 0; q < count; ++q) {
-                wr.shadowed[of[q] * lights + l] = blocked[q];
+                if (blocked[q]) wr.light[of[q] * lights + l] = kBlocked;
                 wr.counts.work[Count::ShadowRaysBlocked] += blocked[q];
             }
         }
         for (unsigned k = 0; k < m; ++k) {
-            const std::uint8_t* shadowed = wr.shadowed.data() + k * lights;  // no light: empty
-            out[k] = shade_lit(lit[k], wr, [&](std::size_t l, const glm::dvec3&) {
-                return shadowed[l] ? user_.shadow : 1.0;
-            });
+            const Lit& h = lit[k];
+            if (!h.cast) {
+                out[k] = shade_lit(h, wr, NoShadows{});
+                continue;
+            }
+            // The lights' paths as the shadow pass made them (no light: empty vectors).
+            const LightPath* paths = wr.paths.data() + k * lights;
+            const std::uint8_t* state = wr.light.data() + k * lights;
+            auto reach = [&](std::size_t l, LightPath& path) {
+                path = paths[l];
+                return state[l] != kDark;
+            };
+            auto shadow = [&](std::size_t l, const glm::dvec3&) { return state[l] == kBlocked ? user_.shadow : 1.0; };
+            out[k] = illuminate_paths(lighting_, h.n, h.v, h.surface.color, reach, shadow, wr.counts.shade);
         }
         if (times) times->sample += ticks() - t0;
     }
+
+    /// What a light does at a sample of a packet: it cannot contribute (light_reaches), it
+    /// lights it, or its shadow ray is blocked.
+    enum : std::uint8_t { kDark, kLit, kBlocked };
 
     /// A primary hit as shading takes it.
     struct Lit {

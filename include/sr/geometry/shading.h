@@ -66,24 +66,26 @@ inline bool light_reaches(const Lighting& lt, std::size_t i, const glm::dvec3& p
     return path.ln > numerics::kLightInPlaneUlps * numerics::kEpsilon * mag / dist;
 }
 
-/// Intensity at point `p` with unit normal `n` already turned toward the eye, unit
-/// vector `v` toward the eye, colour `c`. `shadow(i, p_to_light)` returns S_i; it is asked
-/// only where light i could contribute (L·N > 0). Channels are clamped to [0, 1].
-template <class ShadowFn>
-glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v,
-                     const glm::vec3& c, ShadowFn&& shadow, ShadeCounts& counts) {
+/// Intensity at a point with unit normal `n` already turned toward the eye, unit vector `v`
+/// toward the eye, colour `c`, where reach(i, path) says whether light i can contribute
+/// there and with what path (light_reaches' answer; a renderer that needed it already, for
+/// its shadow rays, gives it again instead of making it twice). `shadow(i, p_to_light)`
+/// returns S_i; it is asked only where light i could contribute. Channels are clamped to
+/// [0, 1].
+template <class ReachFn, class ShadowFn>
+glm::vec3 illuminate_paths(const Lighting& lt, const glm::dvec3& n, const glm::dvec3& v, const glm::vec3& c,
+                           ReachFn&& reach, ShadowFn&& shadow, ShadeCounts& counts) {
     ++counts[ShadeCount::Evaluations];
     const glm::dvec3 color(c);
     glm::dvec3 out = lt.ambient * color;
     for (std::size_t i = 0; i < lt.lights.size(); ++i) {
         LightPath path;
-        if (!light_reaches(lt, i, p, n, path)) continue;
+        if (!reach(i, path)) continue;
         const Light& light = lt.lights[i];
-        const glm::dvec3& to_light = path.to_light;
         const glm::dvec3& l = path.l;
         const double ln = path.ln;
         ++counts[ShadeCount::Diffuse];
-        const double s = shadow(i, to_light);
+        const double s = shadow(i, path.to_light);
         if (s == 0) continue;
         glm::dvec3 term = lt.kd * ln * color;
         if (lt.ks > 0) {
@@ -98,6 +100,16 @@ glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& 
         out += (s * light.intensity) * glm::dvec3(light.color) * term;
     }
     return glm::vec3(glm::clamp(out, 0.0, 1.0));
+}
+
+/// Intensity at point `p` with unit normal `n` already turned toward the eye, unit
+/// vector `v` toward the eye, colour `c`. `shadow(i, p_to_light)` returns S_i; it is asked
+/// only where light i could contribute (L·N > 0). Channels are clamped to [0, 1].
+template <class ShadowFn>
+glm::vec3 illuminate(const Lighting& lt, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v,
+                     const glm::vec3& c, ShadowFn&& shadow, ShadeCounts& counts) {
+    return illuminate_paths(lt, n, v, c, [&](std::size_t i, LightPath& path) { return light_reaches(lt, i, p, n, path); },
+                            shadow, counts);
 }
 
 }  // namespace sr
