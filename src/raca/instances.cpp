@@ -50,6 +50,22 @@ bool affine_inverse(const glm::dmat4& m, glm::dmat4& out) {
     return true;
 }
 
+/// nearest()'s rule for a hit at t on placed polygon `index`: it replaces `best` when
+/// nearer (nearer_hit), and the bound is lowered to it, still admitting ties.
+inline void keep_nearer(double tmin, std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t,
+                        Hit& best, double& tmax) {
+    const std::int64_t i = static_cast<std::int64_t>(index);
+    if (t > tmin && nearer_hit(t, i, best.t, best.polygon)) {
+        best = {t, i, placement, local};
+        tmax = t * (1 + numerics::kTie);
+    }
+}
+
+/// blocked()'s rule: whether a hit at t on placed polygon `index` blocks the segment.
+inline bool blocks(std::uint64_t index, double t, std::int64_t skip, double tmin, double tmax) {
+    return static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
+}
+
 }  // namespace
 
 InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(scene) {
@@ -222,11 +238,7 @@ Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory,
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
     walk<WalkOrder::NearestFirst>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
-        const std::int64_t i = static_cast<std::int64_t>(index);
-        if (t > tmin && nearer_hit(t, i, best.t, best.polygon)) {
-            best = {t, i, placement, local};
-            tmax = t * (1 + numerics::kTie);  // still admits ties within the tolerance
-        }
+        keep_nearer(tmin, index, placement, local, t, best, tmax);
         return true;
     }, c);
     return best;
@@ -321,13 +333,8 @@ void InstanceTracer::nearest(const Ray* rays, unsigned n, double tmin, Hit* hits
         tmax[k] = std::numeric_limits<double>::infinity();
         if (k < n) hits[k] = Hit{};
     }
-    // Ray k's hit as nearest() keeps it.
     auto offer = [&](unsigned k, std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
-        const std::int64_t i = static_cast<std::int64_t>(index);
-        if (t > tmin && nearer_hit(t, i, hits[k].t, hits[k].polygon)) {
-            hits[k] = {t, i, placement, local};
-            tmax[k] = t * (1 + numerics::kTie);
-        }
+        keep_nearer(tmin, index, placement, local, t, hits[k], tmax[k]);
         return true;
     };
     if (!walk<WalkOrder::NearestFirst>(rays, tmax, n, memory, offer, c))
@@ -341,9 +348,9 @@ void InstanceTracer::blocked(const Ray* rays, unsigned n, double tmin, const dou
         out[k] = false;
         limit[k] = tmax[k];
     }
-    // As blocked(): a hit on another polygon within the segment ends that ray's walk.
+    // A hit on another polygon within the segment ends that ray's walk.
     auto offer = [&](unsigned k, std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
-        out[k] = static_cast<std::int64_t>(index) != skip[k] && t > tmin && t < tmax[k];
+        out[k] = blocks(index, t, skip[k], tmin, tmax[k]);
         return !out[k];
     };
     if (!walk<WalkOrder::Any>(rays, limit, n, memory, offer, c))
@@ -354,7 +361,7 @@ bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int6
                              TraceCounts& c) const {
     bool found = false;
     walk<WalkOrder::Any>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
-        found = static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
+        found = blocks(index, t, skip, tmin, tmax);
         return !found;
     }, c);
     return found;

@@ -137,10 +137,10 @@ private:
                    PlacedPolygons& memory, Visit& visit, std::uint64_t& boxes, std::uint64_t& tests) const;
     template <WalkOrder kOrder, class Visit>
     void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
-    /// The packet's walk: offer(ray, index, placement, local, t) for each hit of ray k with
-    /// t below tmax[k] (all kPacketRays of them; read again after each leaf: an offer may lower it; kOrder Any: offer
-    /// returns whether that ray wants more); false where the rays cannot travel together
-    /// (nothing walked).
+    /// The packet's walk: offer(k, index, placement, local, t) for each hit of ray k, whose
+    /// boxes are cut at tmax[k] (all kPacketRays of them, read again after each leaf: an
+    /// offer may lower them); offer returns whether ray k wants more. False where the rays
+    /// cannot travel together (nothing walked).
     template <WalkOrder kOrder, class Offer>
     bool walk(const Ray* rays, const double* tmax, unsigned n, PlacedPolygons& memory, Offer&& offer,
               TraceCounts& c) const;
