@@ -133,7 +133,7 @@ TEST(EndlessInput, AMeshTooLargeToImportIsALocatedLimit) {
     // Assimp holds some 8 bytes per byte of a binary mesh: a 40 MiB STL under a 600 MB
     // address-space limit is refused before Assimp allocates (it ended in std::bad_alloc,
     // reported as "not a mesh").
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if SRTEST_UNDER_SANITIZER
     GTEST_SKIP() << "a sanitizer reserves more address space than an address-space limit allows";
 #else
     srtest::TempDir dir;

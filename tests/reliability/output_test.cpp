@@ -183,7 +183,7 @@ TEST(LimitsUpFront, FormatAndMemory) {
                                                                   " --size 70000 10");
     EXPECT_EQ(jpg.status, 1);
     EXPECT_EQ(jpg.err, "raca: error: a 70000x10 image is too large for .jpg (at most 65500 pixels a side)\n");
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if SRTEST_UNDER_SANITIZER
     GTEST_SKIP() << "a sanitizer reserves more address space than an address-space limit allows";
 #else
     const std::string big = dir.write("big.txt", "eye 0 0 10\nlook 0 0 0\nsize 12000 12000\n");

@@ -14,6 +14,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "scene_test_util.h"
+#include "support/test_support.h"
 #include "sr/app/image_file.h"
 
 namespace {
@@ -320,7 +321,7 @@ TEST(ImageWriter, CheckOutputName) {
 // bytes): a RuntimeFailure saying so, no temporary, the old file as it was. In a child
 // process, where the limit cannot hurt the other tests.
 TEST(ImageWriter, OutOfMemoryWhileEncodingLeavesNothing) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if SRTEST_UNDER_SANITIZER
     GTEST_SKIP() << "a sanitizer reserves more address space than an address-space limit allows";
 #else
     srtest::TempDir dir;

@@ -8,6 +8,14 @@
 #include "sr/geometry/scene.h"
 #include "sr/file/user_file.h"
 
+/// 1 in a sanitizer build (ASan or TSan): it reserves more address space than the
+/// address-space limits some tests set allow, so those tests skip there.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SRTEST_UNDER_SANITIZER 1
+#else
+#define SRTEST_UNDER_SANITIZER 0
+#endif
+
 namespace srtest {
 
 /// A fresh empty folder for one test, removed when the object goes away.
