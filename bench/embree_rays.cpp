@@ -159,13 +159,11 @@ int main(int argc, char** argv) {
     // One cache line per worker's counters: adjacent counters would be falsely shared.
     struct alignas(64) PaddedCounts : sr::raca::TraceCounts {};
     std::vector<PaddedCounts> counts(static_cast<std::size_t>(threads));
-    constexpr int kChunk = 256;  // rays per unit of parallel work (both engines)
-    const int chunks = static_cast<int>((nprimary + kChunk - 1) / kChunk);
+    constexpr std::size_t kChunk = 256;  // rays per unit of parallel work (both engines)
 
     auto our_primary = [&] {
-        sr::parallel_for(chunks, threads, [&](int c, int wk) {
-            const std::size_t end = std::min(nprimary, static_cast<std::size_t>(c + 1) * kChunk);
-            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end;) {
+        sr::parallel_chunks(nprimary, kChunk, threads, [&](std::size_t first, std::size_t end, int, int wk) {
+            for (std::size_t i = first; i < end;) {
                 // A packet of up to 8 neighbours, never across a row's end.
                 const std::size_t row_end = (i / cw + 1) * cw;
                 const unsigned n = static_cast<unsigned>(std::min({end, row_end, i + sr::raca::kPacketRays}) - i);
@@ -175,11 +173,10 @@ int main(int argc, char** argv) {
         });
     };
     auto embree_primary = [&] {
-        sr::parallel_for(chunks, threads, [&](int c, int) {
+        sr::parallel_chunks(nprimary, kChunk, threads, [&](std::size_t first, std::size_t end, int, int) {
             RTCIntersectContext ctx;
             rtcInitIntersectContext(&ctx);
-            const std::size_t end = std::min(nprimary, static_cast<std::size_t>(c + 1) * kChunk);
-            for (std::size_t i = static_cast<std::size_t>(c) * kChunk; i < end; ++i) {
+            for (std::size_t i = first; i < end; ++i) {
                 RTCRayHit rh;
                 rh.ray.org_x = static_cast<float>(rays[i].origin.x);
                 rh.ray.org_y = static_cast<float>(rays[i].origin.y);
@@ -237,13 +234,11 @@ int main(int argc, char** argv) {
     const std::size_t nshadow = shadow.size(), npackets = packet_start.size();
     packet_start.push_back(nshadow);
     std::vector<char> our_blocked(nshadow), emb_blocked(nshadow);
-    constexpr int kPacketChunk = kChunk / 8;  // shadow packets per unit of parallel work
-    const int schunks = static_cast<int>((npackets + kPacketChunk - 1) / kPacketChunk);
+    constexpr std::size_t kPacketChunk = kChunk / 8;  // shadow packets per unit of parallel work
     for (auto& c : counts) c = {};
     auto our_shadow = [&] {
-        sr::parallel_for(schunks, threads, [&](int c, int wk) {
-            const std::size_t end = std::min(npackets, static_cast<std::size_t>(c + 1) * kPacketChunk);
-            for (std::size_t q = static_cast<std::size_t>(c) * kPacketChunk; q < end; ++q) {
+        sr::parallel_chunks(npackets, kPacketChunk, threads, [&](std::size_t first, std::size_t end, int, int wk) {
+            for (std::size_t q = first; q < end; ++q) {
                 sr::Ray r[sr::raca::kPacketRays];
                 double tmax[sr::raca::kPacketRays];
                 std::int64_t skip[sr::raca::kPacketRays];
@@ -264,12 +259,10 @@ int main(int argc, char** argv) {
     // small distance off the surface instead (1e-4 of the scene's size), the usual practice.
     const double start_offset = 1e-4 * scene_size;
     auto embree_shadow = [&] {
-        sr::parallel_for(schunks, threads, [&](int c, int) {
+        sr::parallel_chunks(npackets, kPacketChunk, threads, [&](std::size_t q0, std::size_t q1, int, int) {
             RTCIntersectContext ctx;
             rtcInitIntersectContext(&ctx);
-            const std::size_t first = packet_start[static_cast<std::size_t>(c) * kPacketChunk];
-            const std::size_t end = packet_start[std::min(npackets, static_cast<std::size_t>(c + 1) * kPacketChunk)];
-            for (std::size_t i = first; i < end; ++i) {
+            for (std::size_t i = packet_start[q0]; i < packet_start[q1]; ++i) {
                 const sr::Ray& s = shadow[i].ray;
                 RTCRay r;
                 r.org_x = static_cast<float>(s.origin.x);

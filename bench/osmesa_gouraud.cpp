@@ -53,11 +53,9 @@ Mesh build_mesh(const sr::Scene& s, const sr::UserSettings& u, int threads) {
     }
     m.positions.resize(3 * static_cast<std::size_t>(nv));
     m.colors.resize(3 * static_cast<std::size_t>(nv));
-    const int n = static_cast<int>(s.polygons.size());
-    const int chunk = 1024;
-    sr::parallel_for((n + chunk - 1) / chunk, threads, [&](int c, int) {
+    sr::parallel_chunks(s.polygons.size(), 1024, threads, [&](std::size_t first, std::size_t end, int, int) {
         sr::ShadeCounts counts;
-        for (int i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) {
+        for (std::size_t i = first; i < end; ++i) {
             const sr::Polygon& p = s.polygons[i];
             if (p.degenerate() || p.count < 3) continue;
             const double facing = glm::dot(p.normal, u.eye) - p.offset >= 0 ? 1.0 : -1.0;

@@ -5,12 +5,14 @@
 
 #include "bvh_binary.h"
 #include "sr/raca/bvh_box_double.h"
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
 namespace {
 
 using bvh_detail::BinaryNode;
+using bvh_detail::FloatItem;
 using bvh_detail::Forest;
 
 /// Collapses the binary tree into nodes of up to kWidth children: a node takes its binary
@@ -115,15 +117,53 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
     Bvh out;
     if (items.empty()) return out;
     out.order.resize(items.size());  // each written once the build has placed its item
+    leaf_items = std::clamp(leaf_items, 1u, 8u);
+    // The items' exact box decides the kind of node. Where float boxes fit the scene, the
+    // build takes each item's box rounded outward to floats: half the bytes to move at each
+    // level, and the float nodes get the same bits either way (rounding is monotonic).
+    constexpr std::size_t kChunk = 1 << 14;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> part((items.size() + kChunk - 1) / kChunk);
+    parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
+        glm::dvec3 lo = items[b].lo, hi = items[b].hi;
+        for (std::size_t i = b + 1; i < e; ++i) {
+            lo = glm::min(lo, items[i].lo);
+            hi = glm::max(hi, items[i].hi);
+        }
+        part[c] = {lo, hi};
+    });
+    glm::dvec3 lo = part[0].first, hi = part[0].second;
+    for (const auto& [l, h] : part) {
+        lo = glm::min(lo, l);
+        hi = glm::max(hi, h);
+    }
+    const bool fit = bvh_detail::float_boxes_fit(lo, hi);
+    const bool floats = boxes == BvhBoxes::Float || (boxes == BvhBoxes::Auto && fit);
     Forest forest;
-    const Forest::Ref root = bvh_detail::build_forest(items, out.order, std::clamp(leaf_items, 1u, 8u), threads, forest);
-    BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
+    Forest::Ref root;
+    if (fit && floats) {
+        BigArray<FloatItem> rounded(items.size());
+        parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int, int) {
+            for (std::size_t i = b; i < e; ++i) {
+                FloatItem& f = rounded[i];
+                for (int a = 0; a < 3; ++a) {
+                    f.lo[a] = bvh_detail::float_down(items[i].lo[a]);
+                    f.hi[a] = bvh_detail::float_up(items[i].hi[a]);
+                }
+                f.index = static_cast<std::uint32_t>(items[i].index);
+                f.unused = 0;
+            }
+        });
+        BigArray<BvhItem>().swap(items);  // freed before the build: the peak is lower
+        root = bvh_detail::build_forest(rounded, out.order, leaf_items, threads, forest);
+    } else {  // exact boxes: for the double nodes, or float nodes forced on a scene they do not fit
+        root = bvh_detail::build_forest(items, out.order, leaf_items, threads, forest);
+        BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
+    }
     out.lo = forest.at(root).lo;
     out.hi = forest.at(root).hi;
     out.bound = std::max(numerics::max_abs(out.lo), numerics::max_abs(out.hi));
     std::size_t binary = 0;
     for (const BigArray<BinaryNode>& p : forest.pieces) binary += p.size();
-    const bool floats = boxes == BvhBoxes::Float || (boxes == BvhBoxes::Auto && bvh_detail::float_boxes_fit(out.lo, out.hi));
     if (floats) {
         out.wide.reserve(binary / 2 + 1);  // at most one per inner binary node
         Collapser<WideNode>(forest, out.wide).node(root);

@@ -76,18 +76,15 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     objects_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
-        BigArray<BvhItem> items;
-        items.reserve(o.polygon_count());
-        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
-            if (o.starts[k + 1] - o.starts[k] < 3) continue;
-            glm::dvec3 lo = o.positions[o.corners[o.starts[k]]], hi = lo;
+        auto keep = [&](std::uint32_t k) { return o.starts[k + 1] - o.starts[k] >= 3; };
+        auto box_of = [&](std::uint32_t k, glm::dvec3& lo, glm::dvec3& hi) {
+            lo = hi = o.positions[o.corners[o.starts[k]]];
             for (std::uint32_t c = o.starts[k] + 1; c < o.starts[k + 1]; ++c) {
                 lo = glm::min(lo, o.positions[o.corners[c]]);
                 hi = glm::max(hi, o.positions[o.corners[c]]);
             }
-            items.emplace_back(lo, hi, k);
-        }
-        objects_[oi] = build_bvh(std::move(items), build_threads);
+        };
+        objects_[oi] = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
     };
     // A large object is built on every thread, one after another; the others at once, one
     // object a thread.

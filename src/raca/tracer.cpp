@@ -30,18 +30,16 @@ Tracer::Tracer(const Scene& scene, Accel accel, int threads) : scene_(scene), ac
     if (accel_ != Accel::Bvh) return;
     // The hierarchy over the polygons' boxes; a zero-area polygon is never hit.
     const std::size_t n = scene_.polygons.size();
-    BigArray<BvhItem> items;
-    for (std::uint32_t i = 0; i < n; ++i) {
+    auto keep = [&](std::uint32_t i) { return !scene_.polygons[i].degenerate(); };
+    auto box_of = [&](std::uint32_t i, glm::dvec3& lo, glm::dvec3& hi) {
         const Polygon& p = scene_.polygons[i];
-        if (p.degenerate()) continue;
-        glm::dvec3 lo = scene_.corner_position(p, 0), hi = lo;
+        lo = hi = scene_.corner_position(p, 0);
         for (std::uint32_t k = 1; k < p.count; ++k) {
             lo = glm::min(lo, scene_.corner_position(p, k));
             hi = glm::max(hi, scene_.corner_position(p, k));
         }
-        items.emplace_back(lo, hi, i);
-    }
-    bvh_ = build_bvh(std::move(items), threads);
+    };
+    bvh_ = build_bvh(bvh_items(static_cast<std::uint32_t>(n), threads, keep, box_of), threads);
 }
 
 bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, double& t, std::uint64_t& tests) const {

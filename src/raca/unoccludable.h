@@ -63,12 +63,10 @@ std::vector<std::uint8_t> find_unoccludable(const View& view, const std::vector<
     const std::size_t nn = view.groups(), nl = lights.size();
     if (nl == 0 || nn == 0) return {};
     constexpr std::size_t kChunk = 64;  // groups per item of work
-    const int chunks = static_cast<int>((nn + kChunk - 1) / kChunk);
-    auto each_in = [&](int chunk, auto&& fn) {
-        for (std::size_t k = chunk * kChunk; k < std::min(nn, (chunk + 1) * kChunk); ++k) fn(k);
-    };
     std::vector<Sphere> own(nn);
-    parallel_for(chunks, threads, [&](int c, int) { each_in(c, [&](std::size_t k) { own[k] = view.own_sphere(k); }); });
+    parallel_chunks(nn, kChunk, threads, [&](std::size_t b, std::size_t e, int, int) {
+        for (std::size_t k = b; k < e; ++k) own[k] = view.own_sphere(k);
+    });
     // Convexity is affine-invariant: examined once per definition, on its first copy.
     std::unordered_map<std::uint32_t, std::size_t> object_slot;
     std::vector<std::size_t> first_copy;
@@ -82,10 +80,10 @@ std::vector<std::uint8_t> find_unoccludable(const View& view, const std::vector<
     constexpr std::uint64_t kBudget = 50'000'000;  // sphere tests in all (some 0.1 s at most)
     std::atomic<std::uint64_t> spent{0};
     std::vector<std::uint8_t> result(nl * nn, 0);
-    parallel_for(chunks, threads, [&](int c, int) {
+    parallel_chunks(nn, kChunk, threads, [&](std::size_t b, std::size_t e, int, int) {
         std::vector<std::size_t> stack;
-        each_in(c, [&](std::size_t k) {
-            if (own[k].radius == 0 || !object_convex[object_slot.at(view.object_of(k))]) return;
+        for (std::size_t k = b; k < e; ++k) {
+            if (own[k].radius == 0 || !object_convex[object_slot.at(view.object_of(k))]) continue;
             for (std::size_t li = 0; li < nl; ++li) {
                 const Shadowed hull(lights[li].position, own[k]);
                 auto meets = [&](const Sphere& q) {
@@ -118,7 +116,7 @@ std::vector<std::uint8_t> find_unoccludable(const View& view, const std::vector<
                 spent.fetch_add(tests % 4096, std::memory_order_relaxed);
                 result[li * nn + k] = clear ? 1 : 0;
             }
-        });
+        }
     });
     if (spent.load() > kBudget) return {};  // too costly here: cast every shadow ray
     return result;

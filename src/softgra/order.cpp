@@ -55,9 +55,8 @@ void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     const std::size_t chunks = (total + kChunk - 1) / kChunk;
     // slot[k · bands + b]: where chunk k's first entry in band b goes.
     std::vector<std::size_t> slot(chunks * static_cast<std::size_t>(bands), 0);
-    parallel_for(static_cast<int>(chunks), threads, [&](int k, int) {
-        for (std::size_t i = k * kChunk; i < std::min<std::size_t>(total, (k + 1) * kChunk); ++i)
-            each_band(f.screen[order[i]], [&](int b) { ++slot[k * bands + b]; });
+    parallel_chunks(total, kChunk, threads, [&](std::size_t first, std::size_t end, int k, int) {
+        for (std::size_t i = first; i < end; ++i) each_band(f.screen[order[i]], [&](int b) { ++slot[k * bands + b]; });
     });
     f.band_start.assign(static_cast<std::size_t>(bands) + 1, 0);
     std::size_t entries = 0;
@@ -71,8 +70,8 @@ void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     }
     f.band_start[bands] = entries;
     f.band_items.resize(entries);
-    parallel_for(static_cast<int>(chunks), threads, [&](int k, int) {
-        for (std::size_t i = k * kChunk; i < std::min<std::size_t>(total, (k + 1) * kChunk); ++i)
+    parallel_chunks(total, kChunk, threads, [&](std::size_t first, std::size_t end, int k, int) {
+        for (std::size_t i = first; i < end; ++i)
             each_band(f.screen[order[i]], [&](int b) { f.band_items[slot[k * bands + b]++] = order[i]; });
     });
 }

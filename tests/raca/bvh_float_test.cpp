@@ -71,7 +71,9 @@ std::vector<TestRay> grazing_rays(const Boxes& b, std::mt19937& rng, double scal
 /// Every box the reference says a ray enters is visited by the float boxes, and every item
 /// the double boxes visit (both lane widths agreeing).
 void expect_conservative(const Boxes& b, const std::vector<TestRay>& rays, const char* what) {
-    const Bvh floats = build(b, BvhBoxes::Float), doubles = build(b, BvhBoxes::Double);
+    // The double hierarchy with one item a leaf: it visits the items whose own box the double
+    // test keeps (the two builds may group the items into leaves differently).
+    const Bvh floats = build(b, BvhBoxes::Float), doubles = build(b, BvhBoxes::Double, 1, 1);
     ASSERT_FALSE(floats.wide.empty());
     ASSERT_FALSE(doubles.nodes.empty());
     int entered = 0;
@@ -120,6 +122,67 @@ TEST(RacaBvhFloat, GrazingRaysNeverMissABox) {
             r.tmax /= s.speed;
         }
         expect_conservative(b, rays, what);
+    }
+}
+
+TEST(RacaBvhFloat, EveryNodeBoxIsItsItemsExactBoxRoundedOutward) {
+    // The float build takes the items' boxes rounded outward; each child box of every wide
+    // node must still be the outward rounding of the exact box of the items below it, bit
+    // for bit (a box rounded the wrong way, or one item left out, would differ), on scenes
+    // where rounding moves nearly every face: far from the origin, and near the float
+    // resolution of their place. Built on 1 and 2 threads (the top levels binned in chunks).
+    using sr::raca::bvh_detail::float_down;
+    using sr::raca::bvh_detail::float_up;
+    struct Case {
+        int n;
+        double scale;
+        dvec3 offset;
+    } cases[] = {{3000, 1, dvec3(3e4, -2e4, 1e4)}, {3000, 0.05, dvec3(1e3, 0, 0)}, {300000, 1, dvec3(0, 0, 25)}};
+    for (const Case& c : cases) {
+        std::mt19937 rng(31);
+        const Boxes b = random_boxes(c.n, rng, c.scale, c.offset);
+        for (int threads : {1, 2}) {
+            const Bvh bvh = build(b, BvhBoxes::Auto, threads);
+            ASSERT_FALSE(bvh.wide.empty());
+            ASSERT_EQ(bvh.order.size(), b.lo.size());
+            std::vector<char> seen(b.lo.size(), 0);
+            // The exact box of the subtree under child k of node `at`.
+            auto exact = [&](auto&& self, std::uint32_t at, std::uint32_t k, dvec3& lo, dvec3& hi) -> void {
+                const sr::raca::WideNode& n = bvh.wide[at];
+                if (n.count[k] > 0) {
+                    for (std::uint32_t j = n.first[k]; j < n.first[k] + n.count[k]; ++j) {
+                        const std::uint32_t i = bvh.order[j];
+                        lo = glm::min(lo, b.lo[i]);
+                        hi = glm::max(hi, b.hi[i]);
+                        ++seen[i];
+                    }
+                    return;
+                }
+                const sr::raca::WideNode& inner = bvh.wide[n.first[k]];
+                for (std::uint32_t m = 0; m < inner.children; ++m) self(self, n.first[k], m, lo, hi);
+            };
+            std::size_t checked = 0;
+            for (std::uint32_t at = 0; at < bvh.wide.size(); ++at)
+                for (std::uint32_t k = 0; k < bvh.wide[at].children; ++k) {
+                    const double inf = std::numeric_limits<double>::infinity();
+                    dvec3 lo(inf), hi(-inf);
+                    exact(exact, at, k, lo, hi);
+                    for (int a = 0; a < 3; ++a) {
+                        ASSERT_EQ(bvh.wide[at].lo[a][k], float_down(lo[a])) << c.offset.x << " node " << at << " child " << k;
+                        ASSERT_EQ(bvh.wide[at].hi[a][k], float_up(hi[a])) << c.offset.x << " node " << at << " child " << k;
+                    }
+                    ++checked;
+                }
+            EXPECT_GT(checked, b.lo.size() / 8);
+            // Every item lies in exactly one leaf, counted once per level above it: the root's
+            // children alone count each exactly once.
+            std::fill(seen.begin(), seen.end(), 0);
+            for (std::uint32_t k = 0; k < bvh.wide[0].children; ++k) {
+                dvec3 lo(0), hi(0);
+                exact(exact, 0, k, lo, hi);
+            }
+            EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](char s) { return s == 1; }));
+        }
     }
 }
 

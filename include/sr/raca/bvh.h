@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -18,6 +19,7 @@
 #include "sr/raca/bvh_walk.h"
 #include "sr/util/big_array.h"
 #include "sr/util/numerics.h"
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
@@ -39,6 +41,33 @@ struct alignas(64) BvhItem {
 /// as a placed copy does).
 Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto,
               std::uint32_t leaf_items = 8);
+
+/// The items of a hierarchy over `count` candidates, made on `threads`: candidate i where
+/// keep(i), numbered i, its box from box_of(i, lo, hi); in candidate order at any thread
+/// count (counted per chunk first, then each chunk's items written where they belong).
+template <class Keep, class BoxOf>
+BigArray<BvhItem> bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of) {
+    constexpr std::size_t kChunk = std::size_t(1) << 14;
+    std::vector<std::size_t> start((count + kChunk - 1) / kChunk + 1, 0);
+    parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
+        std::size_t n = 0;
+        for (std::size_t i = b; i < e; ++i) n += keep(static_cast<std::uint32_t>(i)) ? 1 : 0;
+        start[static_cast<std::size_t>(c) + 1] = n;
+    });
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    BigArray<BvhItem> items(start.back());
+    parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
+        std::size_t at = start[static_cast<std::size_t>(c)];
+        for (std::size_t i = b; i < e; ++i) {
+            const std::uint32_t k = static_cast<std::uint32_t>(i);
+            if (!keep(k)) continue;
+            glm::dvec3 lo, hi;
+            box_of(k, lo, hi);
+            items[at++] = BvhItem(lo, hi, k);
+        }
+    });
+    return items;
+}
 
 /// The box tests' instruction sets: AVX2 where the processor has it (decided once).
 enum class Lanes4 { Sse2, Avx2 };

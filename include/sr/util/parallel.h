@@ -5,6 +5,7 @@
 /// counter, so a worker whose core is taken away simply takes fewer; each item must write
 /// only its own output, so the result does not depend on the thread count.
 #include <algorithm>
+#include <cstddef>
 #include <exception>
 #include <thread>
 #include <type_traits>
@@ -35,6 +36,19 @@ void parallel_for(int count, int threads, Fn&& fn) {
         count, std::max(1, std::min(threads, count)),
         [](void* context, int item, int worker) { (*static_cast<F*>(context))(item, worker); },
         const_cast<void*>(static_cast<const void*>(&fn)));
+}
+
+/// Calls fn(begin, end, chunk, worker) for the chunks [begin, end) of [0, count), each of
+/// `chunk` indices (the last may be shorter), numbered in order, on `threads` threads as
+/// parallel_for does. The chunks depend on count and chunk alone, so anything made per
+/// chunk and merged in chunk order is the same at any thread count.
+template <class Fn>
+void parallel_chunks(std::size_t count, std::size_t chunk, int threads, Fn&& fn) {
+    const std::size_t chunks = (count + chunk - 1) / chunk;
+    parallel_for(static_cast<int>(chunks), threads, [&](int c, int worker) {
+        const std::size_t begin = static_cast<std::size_t>(c) * chunk;
+        fn(begin, std::min(count, begin + chunk), c, worker);
+    });
 }
 
 }  // namespace sr
