@@ -11,56 +11,76 @@
 
 namespace sr {
 
+namespace {
+
+/// The index after i around a loop of n (no division: this runs for every placed polygon).
+inline std::size_t next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+
+/// The points' mean, summed in order (the same bits wherever it is taken).
+glm::dvec3 mean_of(const glm::dvec3* p, std::size_t n) {
+    glm::dvec3 mean(0.0);
+    for (std::size_t i = 0; i < n; ++i) mean += p[i];
+    return mean / static_cast<double>(n);
+}
+
+/// Newell's sum about `mean`.
+glm::dvec3 newell_about(const glm::dvec3* p, std::size_t n, const glm::dvec3& mean) {
+    glm::dvec3 sum(0.0);
+    for (std::size_t i = 0; i < n; ++i) sum += glm::cross(p[i] - mean, p[next(i, n)] - mean);
+    return sum;
+}
+
+}  // namespace
+
 PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere) {
     PolygonShape out;
     // Area and perimeter are measured on the points scaled by a power of two (exact)
     // where the polygon's extent is so large or small that its square or fourth power
     // would overflow or underflow: the zero-area rule is the same at every scale.
     int exponent = 0;
+    double extent = 0;
     if (count > 0) {
-        double extent = 0;
         for (std::size_t i = 0; i < count; ++i) extent = std::max(extent, numerics::max_abs(pts[i] - pts[0]));
         if (extent > numerics::kRescaleAbove || (extent > 0 && extent < numerics::kRescaleBelow)) {
             exponent = std::ilogb(extent);
+            extent = std::ldexp(extent, -exponent);
             for (std::size_t i = 0; i < count; ++i)
                 pts[i] = glm::dvec3(std::ldexp(pts[i].x, -exponent), std::ldexp(pts[i].y, -exponent),
                                     std::ldexp(pts[i].z, -exponent));
         }
     }
-    glm::dvec3 mean(0.0);
-    for (std::size_t i = 0; i < count; ++i) mean += pts[i];
-    if (count > 0) mean /= static_cast<double>(count);
+    const glm::dvec3 mean = count > 0 ? mean_of(pts, count) : glm::dvec3(0.0);
+    glm::dvec3 centre = mean;
+    if (exponent != 0) centre = glm::dvec3(std::ldexp(mean.x, exponent), std::ldexp(mean.y, exponent), std::ldexp(mean.z, exponent));
+    out.sphere.center = centre;
+    // The perimeter (a square root an edge) decides the zero-area rule, and only where the
+    // Newell normal is near it: each edge is at most 2 extents along any axis, so at most
+    // 2·sqrt(3)·extent long, and `bound` is above the perimeter as summed below (the margin
+    // far exceeds the rounding of a sum of fewer than 2^20 terms). A normal longer than the
+    // rule allows for `bound` passes it for the perimeter too (the rounded products are
+    // monotonic), without the perimeter taken.
+    const glm::dvec3 n = count >= 3 ? newell_about(pts, count, mean) : glm::dvec3(0.0);
+    const double len = glm::length(n);
+    const double bound = static_cast<double>(count) * 2 * 1.7320508075688773 * extent * (1 + 0x1p-20);
+    const bool sure = !with_sphere && count >= 3 && count < (std::size_t(1) << 20) &&
+                      len > numerics::kZeroArea * bound * bound;
     double perimeter = 0, radius = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        perimeter += glm::length(pts[(i + 1) % count] - pts[i]);
-        if (with_sphere) radius = std::max(radius, glm::length(pts[i] - mean));
-    }
-    if (exponent != 0) {
-        mean = glm::dvec3(std::ldexp(mean.x, exponent), std::ldexp(mean.y, exponent), std::ldexp(mean.z, exponent));
-        radius = std::ldexp(radius, exponent);
-    }
-    out.sphere.center = mean;
-    if (with_sphere) out.sphere.radius = radius * (1.0 + numerics::kSphereMargin) + numerics::kTinyLength;
-    if (count >= 3) {
-        const glm::dvec3 n = newell_normal(pts, count);
-        const double len = glm::length(n);
-        // Zero area, relative to the polygon's own size: draws nothing (docs/scene-format.md).
-        if (len > numerics::kZeroArea * perimeter * perimeter) {
-            out.normal = n / len;
-            out.offset = glm::dot(out.normal, mean);
+    if (!sure)
+        for (std::size_t i = 0; i < count; ++i) {
+            perimeter += glm::length(pts[next(i, count)] - pts[i]);
+            if (with_sphere) radius = std::max(radius, glm::length(pts[i] - mean));
         }
+    if (exponent != 0) radius = std::ldexp(radius, exponent);
+    if (with_sphere) out.sphere.radius = radius * (1.0 + numerics::kSphereMargin) + numerics::kTinyLength;
+    // Zero area, relative to the polygon's own size: draws nothing (docs/scene-format.md).
+    if (count >= 3 && (sure || len > numerics::kZeroArea * perimeter * perimeter)) {
+        out.normal = n / len;
+        out.offset = glm::dot(out.normal, centre);
     }
     return out;
 }
 
-glm::dvec3 newell_normal(const glm::dvec3* p, std::size_t n) {
-    glm::dvec3 mean(0.0);
-    for (std::size_t i = 0; i < n; ++i) mean += p[i];
-    mean /= static_cast<double>(n);
-    glm::dvec3 sum(0.0);
-    for (std::size_t i = 0; i < n; ++i) sum += glm::cross(p[i] - mean, p[(i + 1) % n] - mean);
-    return sum;
-}
+glm::dvec3 newell_normal(const glm::dvec3* p, std::size_t n) { return newell_about(p, n, mean_of(p, n)); }
 
 Sphere enclose(const Sphere* s, std::size_t n) {
     if (n == 0) return {};

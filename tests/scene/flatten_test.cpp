@@ -4,13 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
 #include "scene_test_util.h"
+#include "sr/geometry/polygon_shape.h"
 #include "support/scenes.h"
 
 namespace {
@@ -145,6 +148,43 @@ TEST(Flatten, TinyPolygonIsNotDegenerate) {
                                   "define scene call a scale 1e-3; defend;\n");
     EXPECT_FALSE(s.polygons[0].degenerate());
     EXPECT_EQ(s.polygons[0].normal, glm::dvec3(0, 0, 1));
+}
+
+TEST(Flatten, TheZeroAreaRuleIsTheSameWithOrWithoutTheSphere) {
+    // Without a sphere, polygon_shape decides most polygons on a bound of the perimeter
+    // instead of the perimeter itself; every answer must be the one the perimeter gives
+    // (with a sphere it is always taken), bit for bit. Slivers are made ever thinner
+    // through the rule's threshold (|n| = 1e-12 · perimeter²), at scales that are and are
+    // not rescaled, as triangles, quads and 7-gons.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    int degenerate = 0, kept = 0;
+    for (double scale : {1.0, 1e-70, 1e70, 3e5})
+        for (std::size_t n : {3u, 4u, 7u})
+            for (int k = 0; k < 400; ++k) {
+                // Corners along a segment, pushed off it by `thick` (near the threshold for
+                // k past 200: thickness ~ 1e-12 of the length, times a factor about 1).
+                const double thick = k < 200 ? std::pow(10.0, -k / 20.0) : 1e-12 * std::pow(2.0, unit(rng) * 3);
+                const glm::dvec3 a(unit(rng), unit(rng), unit(rng)), b(unit(rng), unit(rng), unit(rng)),
+                    off(unit(rng), unit(rng), unit(rng));
+                std::vector<glm::dvec3> pts(n);
+                for (std::size_t i = 0; i < n; ++i) {
+                    const double u = static_cast<double>(i) / static_cast<double>(n - 1);
+                    const double bump = (i % 2 ? 1 : -1) * thick * (1 + 0.25 * unit(rng));
+                    pts[i] = scale * (a + u * (b - a) + bump * off) + glm::dvec3(scale * 10);
+                }
+                std::vector<glm::dvec3> p1 = pts, p2 = pts;
+                const sr::PolygonShape without = sr::polygon_shape(p1.data(), n, false);
+                const sr::PolygonShape with = sr::polygon_shape(p2.data(), n, true);
+                ASSERT_EQ(without.degenerate(), with.degenerate()) << scale << " " << n << " " << k;
+                ASSERT_EQ(without.normal, with.normal) << scale << " " << n << " " << k;
+                ASSERT_EQ(without.offset, with.offset) << scale << " " << n << " " << k;
+                ASSERT_EQ(without.sphere.center, with.sphere.center) << scale << " " << n << " " << k;
+                (with.degenerate() ? degenerate : kept) += 1;
+            }
+    // Both sides of the threshold are met.
+    EXPECT_GT(degenerate, 200);
+    EXPECT_GT(kept, 2000);
 }
 
 TEST(Flatten, DegenerateCountCoversEveryCopy) {
