@@ -71,6 +71,8 @@ add_library(srfile
   src/file/user_file.cpp
   src/file/mesh_import.cpp
   src/file/obj_reader.cpp
+  src/file/ply_reader.cpp
+  src/file/stl_reader.cpp
   src/file/read_objects.cpp
   src/file/input.cpp)
 target_link_libraries(srfile PUBLIC srutil)

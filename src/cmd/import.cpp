@@ -1,4 +1,4 @@
-// import: converts a mesh (Wavefront OBJ, PLY, STL, ... through Assimp) into the paper's
+// import: converts a mesh (Wavefront OBJ, binary STL and PLY; others through Assimp) into the paper's
 // object format on stdout, shared vertices kept, so it can be called, placed and instanced.
 #include <cmath>
 #include <cstdio>
@@ -49,7 +49,7 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"import: a mesh (Wavefront OBJ; PLY, STL, ... read by Assimp) as an object file of the paper's\n"
+    CLI::App app{"import: a mesh (Wavefront OBJ, binary STL or PLY; others read by Assimp) as an object file of the paper's\n"
                  "format, on stdout or in -o FILE; its header comment gives the mesh's bounding box.",
                  "import"};
     sr::cli::set_conventions(app);

@@ -56,41 +56,7 @@ void ObjectBuilder::mesh(const std::string& name, MeshData mesh, const FileLoc& 
     defend(at);
 }
 
-#ifdef SR_HAVE_ASSIMP
-
-bool mesh_import_available() { return true; }
-
 namespace {
-
-/// Assimp's files: the input from the bytes already read, any file it names (a material,
-/// a buffer) from disk, found from the input's own folder.
-class InputIOSystem : public Assimp::DefaultIOSystem {
-public:
-    InputIOSystem(const InputFile& in, std::string name) : in_(in), name_(std::move(name)) {}
-    bool Exists(const char* file) const override { return name_ == file || DefaultIOSystem::Exists(file); }
-    Assimp::IOStream* Open(const char* file, const char* mode) override {
-        if (name_ == file)
-            return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(in_.bytes.data()), in_.bytes.size());
-        return DefaultIOSystem::Open(file, mode);
-    }
-    void Close(Assimp::IOStream* file) override { delete file; }
-
-private:
-    const InputFile& in_;
-    std::string name_;
-};
-
-/// The name Assimp is given for `in`: the file's own (its extension chooses the reader), or
-/// for a stream a name whose extension says what its bytes look like.
-std::string assimp_name(const InputFile& in) {
-    if (in.regular) return in.name;
-    const std::string_view b = in.bytes;
-    std::uint32_t count = 0;
-    if (b.size() >= 84) std::memcpy(&count, b.data() + 80, 4);
-    if (b.substr(0, 3) == "ply") return "stdin.ply";
-    if (b.substr(0, 5) == "solid" || (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(count))) return "stdin.stl";
-    return "stdin";
-}
 
 bool ply_blank(char c) { return c == ' ' || c == '\t'; }
 
@@ -150,6 +116,57 @@ void check_ply_header(const InputFile& in) {
     }
     throw InputError(locate(b, b.size(), in.name), "PLY header does not end: no 'end_header' line before the end of the file");
 }
+
+}  // namespace
+
+/// The readers of our own, then, where none takes the file, `otherwise`.
+template <class Otherwise>
+MeshData read_own_or(const InputFile& in, std::uint64_t max_file_bytes, Otherwise&& otherwise) {
+    if (looks_like_obj(in.bytes)) return read_obj(in, max_file_bytes);
+    if (looks_like_binary_stl(in.bytes)) return read_binary_stl(in);
+    check_ply_header(in);
+    MeshData mesh;
+    if (read_binary_ply(in, mesh)) return mesh;
+    return otherwise();
+}
+
+#ifdef SR_HAVE_ASSIMP
+
+bool mesh_import_available() { return true; }
+
+namespace {
+
+/// Assimp's files: the input from the bytes already read, any file it names (a material,
+/// a buffer) from disk, found from the input's own folder.
+class InputIOSystem : public Assimp::DefaultIOSystem {
+public:
+    InputIOSystem(const InputFile& in, std::string name) : in_(in), name_(std::move(name)) {}
+    bool Exists(const char* file) const override { return name_ == file || DefaultIOSystem::Exists(file); }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (name_ == file)
+            return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(in_.bytes.data()), in_.bytes.size());
+        return DefaultIOSystem::Open(file, mode);
+    }
+    void Close(Assimp::IOStream* file) override { delete file; }
+
+private:
+    const InputFile& in_;
+    std::string name_;
+};
+
+/// The name Assimp is given for `in`: the file's own (its extension chooses the reader), or
+/// for a stream a name whose extension says what its bytes look like.
+std::string assimp_name(const InputFile& in) {
+    if (in.regular) return in.name;
+    const std::string_view b = in.bytes;
+    std::uint32_t count = 0;
+    if (b.size() >= 84) std::memcpy(&count, b.data() + 80, 4);
+    if (b.substr(0, 3) == "ply") return "stdin.ply";
+    if (b.substr(0, 5) == "solid" || (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(count))) return "stdin.stl";
+    return "stdin";
+}
+
+}  // namespace
 
 MeshData read_with_assimp(const InputFile& in) {
     const FileLoc at{in.name, 1, 1};
@@ -233,20 +250,23 @@ MeshData read_with_assimp(const InputFile& in) {
     return mesh;
 }
 
-}  // namespace
-
 MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes) {
-    return looks_like_obj(in.bytes) ? read_obj(in, max_file_bytes) : read_with_assimp(in);
+    return read_own_or(in, max_file_bytes, [&] { return read_with_assimp(in); });
 }
 
 #else
 
 bool mesh_import_available() { return false; }
 
+MeshData read_with_assimp(const InputFile& in) {
+    throw NotAMesh(FileLoc{in.name, 1, 1}, "this build reads no mesh through Assimp (built without it)");
+}
+
 MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes) {
-    if (looks_like_obj(in.bytes)) return read_obj(in, max_file_bytes);
-    throw NotAMesh(FileLoc{in.name, 1, 1}, "not a Wavefront OBJ file, and this build reads no other mesh format "
-                                           "(built without Assimp)");
+    return read_own_or(in, max_file_bytes, [&]() -> MeshData {
+        throw NotAMesh(FileLoc{in.name, 1, 1}, "not a Wavefront OBJ, binary STL or binary PLY file, and this build "
+                                               "reads no other mesh format (built without Assimp)");
+    });
 }
 
 #endif

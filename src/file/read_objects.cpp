@@ -74,7 +74,7 @@ void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max
             parse_object_input(in, builder, max_file_bytes);
         } catch (const InputError& e) {
             const char* tried = mesh_import_available() ? "Wavefront OBJ, PLY, STL and the other formats Assimp reads"
-                                                        : "Wavefront OBJ (this build has no Assimp for other formats)";
+                                                        : "Wavefront OBJ, binary STL and binary PLY (this build has no Assimp for other formats)";
             throw e.reworded(e.message() + " (and not a mesh: tried " + tried + "; " + mesh_error.message() + ")");
         }
         throw;

@@ -2,6 +2,9 @@
 // `import`. Uses the Wuson model that Debian's assimp-testmodels ships as OBJ, PLY and STL.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -9,6 +12,7 @@
 #include "sr/app/image_compare.h"
 #include "sr/app/load.h"
 #include "sr/file/read_objects.h"
+#include "sr/file/input.h"
 #include "sr/file/mesh_import.h"
 #include "sr/softgra/scanline.h"
 #include "support/test_support.h"
@@ -232,8 +236,67 @@ TEST(ObjReader, ImportOfAnObjectFileSaysItNeedsNone) {
 
 // A binary STL with a NaN coordinate: an error naming the face (it used to render, the
 // triangle dropped in silence).
+TEST(MeshImport, BinaryStlReadsAsAssimpReadsIt) {
+    // Our binary STL reader against Assimp's STL reader and the importer's merge by
+    // position, on every binary STL Debian's test models have: the same vertices in the
+    // same order, the same corners, the same (white) colours.
+    REQUIRE_MESHES();
+    int binary = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kModels + "/STL")) {
+        const sr::InputFile in = sr::read_input(entry.path().string(), sr::Limits{}.max_file_bytes,
+                                                [](std::string_view, bool) { return sr::Reading{sr::Content::Binary}; });
+        if (!sr::looks_like_binary_stl(in.bytes)) continue;
+        ++binary;
+        const sr::MeshData ours = sr::read_binary_stl(in), theirs = sr::read_with_assimp(in);
+        const std::string name = entry.path().filename().string();
+        ASSERT_EQ(ours.positions.size(), theirs.positions.size()) << name;
+        EXPECT_TRUE(std::equal(ours.positions.begin(), ours.positions.end(), theirs.positions.begin())) << name;
+        EXPECT_TRUE(std::equal(ours.corners.begin(), ours.corners.end(), theirs.corners.begin(), theirs.corners.end()))
+            << name;
+        EXPECT_TRUE(std::equal(ours.starts.begin(), ours.starts.end(), theirs.starts.begin(), theirs.starts.end())) << name;
+        EXPECT_TRUE(std::equal(ours.colors.begin(), ours.colors.end(), theirs.colors.begin(), theirs.colors.end())) << name;
+    }
+    EXPECT_GE(binary, 3);  // Wuson, Spider_binary, 3DSMaxExport at least
+}
+
+/// A binary STL of the given triangles (9 floats each; the normals left zero).
+std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
+    std::string stl(80, ' ');
+    const std::uint32_t count = static_cast<std::uint32_t>(triangles.size());
+    stl.append(reinterpret_cast<const char*>(&count), 4);
+    for (const auto& t : triangles) {
+        stl.append(12, '\0');
+        stl.append(reinterpret_cast<const char*>(t.data()), 36);
+        stl.append(2, '\0');
+    }
+    return stl;
+}
+
+TEST(MeshImport, BinaryStlCornersAtOnePositionAreOneVertex) {
+    // Read without Assimp: two triangles sharing an edge, one corner written as -0 in one
+    // and as 0 in the other (one vertex, with the bits it first appeared with), in the
+    // order the corners first appear; and a file one byte short is no binary STL.
+    const float z = -0.0f;
+    const std::string stl = binary_stl({{0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0, z, 1, 0}});
+    ASSERT_TRUE(sr::looks_like_binary_stl(stl));
+    EXPECT_FALSE(sr::looks_like_binary_stl(std::string_view(stl).substr(0, stl.size() - 1)));
+    srtest::TempDir dir;
+    const std::string path = dir.write("two.stl", stl);
+    sr::ObjectLibrary lib = sr::read_objects(path, sr::Limits{});
+    const sr::Definition& d = lib.definitions().at(0);
+    ASSERT_EQ(d.positions.size(), 4u);
+    EXPECT_EQ(d.positions[0], glm::dvec3(0, 0, 0));
+    EXPECT_EQ(d.positions[1], glm::dvec3(1, 0, 0));
+    EXPECT_EQ(d.positions[2], glm::dvec3(0, 1, 0));
+    EXPECT_FALSE(std::signbit(d.positions[2].x));  // first written as 0
+    EXPECT_EQ(d.positions[3], glm::dvec3(1, 1, 0));
+    ASSERT_EQ(d.polygon_count(), 2u);
+    EXPECT_EQ(indices(d, 0), (std::vector<std::uint32_t>{0, 1, 2}));
+    EXPECT_EQ(indices(d, 1), (std::vector<std::uint32_t>{1, 3, 2}));
+    EXPECT_EQ(d.name, "two");
+}
+
 TEST(MeshImport, NonFiniteStlCoordinateNamesTheFace) {
-    if (!sr::mesh_import_available()) GTEST_SKIP() << "built without Assimp";
     std::string stl(80, ' ');
     const std::uint32_t count = 2;
     stl.append(reinterpret_cast<const char*>(&count), 4);

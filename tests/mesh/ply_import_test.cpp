@@ -4,13 +4,19 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <string>
 
+#include "sr/file/input.h"
 #include "sr/file/mesh_import.h"
 #include "sr/file/read_objects.h"
 
@@ -104,7 +110,125 @@ TEST(PlyImport, FaceIndexBeyondTheVerticesIsAnError) {
                  ":1:1: error: face 2 names vertex 1000000, but the mesh has 3 vertices (numbered from 0)");
 }
 
+/// A binary PLY writer for the tests: values appended in the file's byte order.
+struct PlyBytes {
+    bool big;
+    std::string bytes;
+    template <class T>
+    void put(T v) {
+        char raw[sizeof v];
+        std::memcpy(raw, &v, sizeof v);
+        if (big) std::reverse(raw, raw + sizeof v);
+        bytes.append(raw, sizeof v);
+    }
+};
+
+/// A mesh written as binary PLY in one of several shapes: byte order, coordinates as float
+/// or double, extra vertex properties, an element between vertices and faces, the index
+/// list's types; positions repeated (merged), a -0, a point, a line and a quad among the
+/// faces, vertices used by the point or the line alone, and one used by no face.
+std::string shaped_ply(int shape) {
+    const bool big = shape & 1, doubles = shape & 2, extras = shape & 4;
+    std::mt19937 rng(static_cast<unsigned>(shape));
+    std::uniform_int_distribution<int> grid(-3, 3);
+    const int nv = 60, nf = 80;
+    std::vector<std::array<double, 3>> v(nv);
+    for (auto& p : v)
+        for (double& c : p) c = grid(rng) * (doubles ? 0.1 : 0.25);  // few distinct positions: repeats
+    v[5] = {-0.0, 0.5, 0.25};
+    v[6] = {0.0, 0.5, 0.25};
+    v[0] = {9, 9, 9};  // used by the point alone
+    v[1] = {8, 8, 8};  // used by the line alone
+    v[2] = {7, 7, 7};  // used by no face
+    const char* count_type = shape % 3 == 0 ? "uchar" : shape % 3 == 1 ? "ushort" : "uint";
+    const char* index_type = shape & 8 ? "int" : "uint";
+    std::string head = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                       " 1.0\ncomment made by ply_import_test\nelement vertex " + std::to_string(nv) + "\n";
+    for (const char* a : {"x", "y", "z"}) head += std::string("property ") + (doubles ? "double " : "float ") + a + "\n";
+    if (extras) head += "property float nx\nproperty uchar flags\nelement edge 2\nproperty int vertex1\nproperty int vertex2\n";
+    head += "element face " + std::to_string(nf) + "\nproperty list " + count_type + " " + index_type + " vertex_indices\n";
+    if (extras) head += "property short quality\n";
+    head += "end_header\n";
+    PlyBytes out{big, head};
+    for (const auto& p : v) {
+        for (double c : p) {
+            if (doubles) out.put(c);
+            else out.put(static_cast<float>(c));
+        }
+        if (extras) {
+            out.put(0.5f);
+            out.put(std::uint8_t{7});
+        }
+    }
+    if (extras)
+        for (int e = 0; e < 2; ++e) {
+            out.put(std::int32_t{e});
+            out.put(std::int32_t{e + 1});
+        }
+    std::uniform_int_distribution<int> vertex(3, nv - 1);
+    for (int f = 0; f < nf; ++f) {
+        const int n = f == 3 ? 1 : f == 4 ? 2 : f % 5 == 0 ? 4 : 3;
+        if (shape % 3 == 0) out.put(static_cast<std::uint8_t>(n));
+        else if (shape % 3 == 1) out.put(static_cast<std::uint16_t>(n));
+        else out.put(static_cast<std::uint32_t>(n));
+        for (int k = 0; k < n; ++k) {
+            const int i = f == 3 ? 0 : f == 4 && k == 0 ? 1 : f == 7 && k == 0 ? 5 : f == 7 && k == 1 ? 6 : vertex(rng);
+            if (shape & 8) out.put(static_cast<std::int32_t>(i));
+            else out.put(static_cast<std::uint32_t>(i));
+        }
+        if (extras) out.put(std::int16_t{-3});
+    }
+    return out.bytes;
+}
+
 }  // namespace
+
+TEST(PlyImport, BinaryPlyReadsAsAssimpReadsIt) {
+    // Our binary PLY reader against Assimp's PLY reader and the importer's merge by
+    // position: the same vertices in the same order, corners, starts and colours, for
+    // every shape of file above and the binary PLY of Debian's test models.
+    REQUIRE_ASSIMP();
+    std::vector<std::string> paths;
+    for (int shape = 0; shape < 16; ++shape)
+        paths.push_back(write_file("shape" + std::to_string(shape) + ".ply", shaped_ply(shape)));
+    const std::string model = "/usr/share/assimp/models/PLY/cube_binary.ply";
+    if (fs::exists(model)) paths.push_back(model);
+    for (const std::string& path : paths) {
+        const sr::InputFile in = sr::read_input(path, sr::Limits{}.max_file_bytes,
+                                                [](std::string_view, bool) { return sr::Reading{sr::Content::Binary}; });
+        sr::MeshData ours;
+        ASSERT_TRUE(sr::read_binary_ply(in, ours)) << path;
+        const sr::MeshData theirs = sr::read_with_assimp(in);
+        ASSERT_EQ(ours.positions.size(), theirs.positions.size()) << path;
+        for (std::size_t i = 0; i < ours.positions.size(); ++i) {
+            ASSERT_EQ(ours.positions[i], theirs.positions[i]) << path << " vertex " << i;
+            ASSERT_EQ(std::signbit(ours.positions[i].x), std::signbit(theirs.positions[i].x)) << path << " vertex " << i;
+        }
+        EXPECT_TRUE(std::equal(ours.corners.begin(), ours.corners.end(), theirs.corners.begin(), theirs.corners.end()))
+            << path;
+        EXPECT_TRUE(std::equal(ours.starts.begin(), ours.starts.end(), theirs.starts.begin(), theirs.starts.end())) << path;
+        EXPECT_TRUE(std::equal(ours.colors.begin(), ours.colors.end(), theirs.colors.begin(), theirs.colors.end())) << path;
+    }
+}
+
+TEST(PlyImport, HeadersThisReaderDoesNotTakeGoToAssimp) {
+    // ASCII, colours (Assimp makes materials of them), no faces, an unknown type: not ours.
+    const std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\n";
+    const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+    for (const std::string& text : {head() + "end_header\n" + kBody, bin + "property uchar red\n" + faces + "end_header\n",
+                                    bin + "end_header\n", bin + "property int128 w\n" + faces + "end_header\n"}) {
+        sr::InputFile in;
+        in.name = "x.ply";
+        in.bytes = text;
+        sr::MeshData mesh;
+        EXPECT_FALSE(sr::read_binary_ply(in, mesh)) << text;
+        EXPECT_EQ(mesh.polygon_count(), 0u);
+    }
+    // A binary file that ends inside its faces is an error naming the element.
+    std::string cut = bin + faces + "end_header\n" + std::string(36, '\0') + "\3";
+    expect_error("cut.ply", cut, ":1:1: error: the file ends inside PLY element 'face': at instance 1 of 1");
+}
 
 TEST(PlyImport, NonFiniteCoordinatesAreErrorsAtTheirFace) {
     // A PLY vertex of nan or inf (ascii) or a NaN float (binary) is an error naming the face

@@ -130,14 +130,38 @@ TEST(EndlessInput, ABinaryStlStreamStopsAtItsFirstNonFiniteFacet) {
 }
 
 TEST(EndlessInput, AMeshTooLargeToImportIsALocatedLimit) {
-    // Assimp holds some 8 bytes per byte of a binary mesh: a 40 MiB STL under a 600 MB
-    // address-space limit is refused before Assimp allocates (it ended in std::bad_alloc,
-    // reported as "not a mesh").
+    // Assimp holds some 8 bytes per byte of a binary mesh: a 40 MiB PLY that goes to Assimp
+    // (its vertices have a colour) under a 600 MB address-space limit is refused before
+    // Assimp allocates (it ended in std::bad_alloc, reported as "not a mesh"). A binary STL
+    // of the same size is read by our own reader, in far less: it renders.
 #if SRTEST_UNDER_SANITIZER
     GTEST_SKIP() << "a sanitizer reserves more address space than an address-space limit allows";
 #else
     srtest::TempDir dir;
     const std::string user = dir.write("user.txt", kUser);
+    auto run = [&](const std::string& mesh) {
+        return srtest::run_command("ulimit -v 600000; exec " + srtest::program_path("raca") + " " + mesh + " " + user +
+                                   " -o " + dir.file("x.png"));
+    };
+    const std::uint32_t vertices = 3'300'000;
+    std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices) +
+                      "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const float xyz[3] = {0, 0, 0};
+    std::string vertex(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    vertex.push_back('\x7f');
+    for (std::uint32_t i = 0; i < vertices; ++i) ply += vertex;
+    const std::int32_t face[3] = {0, 1, 2};
+    ply.push_back('\3');
+    ply.append(reinterpret_cast<const char*>(face), sizeof face);
+    const std::string big_ply = dir.write("big.ply", ply);
+    srtest::RunResult r = run(big_ply);
+    if (sr::mesh_import_available()) {
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(first_line(r.err).rfind(big_ply + ":1:1: error: a mesh of 40 MiB needs about 327 MiB to import, more than the ", 0), 0u)
+            << r.err;
+        EXPECT_FALSE(srtest::file_exists(dir.file("x.png")));
+    }
     const std::uint32_t facets = 800'000;
     std::string stl(80, 'x');
     stl.append(reinterpret_cast<const char*>(&facets), 4);
@@ -145,13 +169,9 @@ TEST(EndlessInput, AMeshTooLargeToImportIsALocatedLimit) {
     std::string one(reinterpret_cast<const char*>(f), sizeof f);
     one.append(2, '\0');
     for (std::uint32_t i = 0; i < facets; ++i) stl += one;
-    const std::string mesh = dir.write("big.stl", stl);
-    const srtest::RunResult r = srtest::run_command("ulimit -v 600000; exec " + srtest::program_path("raca") + " " + mesh +
-                                                    " " + user + " -o " + dir.file("x.png"));
-    EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(first_line(r.err).rfind(mesh + ":1:1: error: a mesh of 38 MiB needs about 305 MiB to import, more than the ", 0), 0u)
-        << r.err;
-    EXPECT_FALSE(srtest::file_exists(dir.file("x.png")));
+    r = run(dir.write("big.stl", stl));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(srtest::file_exists(dir.file("x.png")));
 #endif
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// Meshes from other tools, recognised by content and fed to an ObjectBuilder as one object:
-/// Wavefront OBJ by a reader of our own (errors located at line and column), PLY, STL and
-/// whatever else Assimp reads through Assimp (optional: without it at build time, only the
-/// paper's format and OBJ read).
+/// Wavefront OBJ and binary STL by readers of our own (OBJ's errors located at line and
+/// column), PLY, ASCII STL and whatever else Assimp reads through Assimp (optional: without
+/// it at build time, only the paper's format, OBJ and binary STL read).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -26,7 +26,8 @@ struct MeshData {
     std::size_t polygon_count() const { return colors.size(); }
 };
 
-/// Whether this build reads the mesh formats of Assimp (PLY, STL, ...); OBJ always reads.
+/// Whether this build reads the mesh formats of Assimp (PLY, ASCII STL, ...); OBJ and binary
+/// STL always read.
 bool mesh_import_available();
 
 /// Whether `text` is in the paper's object-file format: its first word (after a byte-order
@@ -44,13 +45,38 @@ bool looks_like_obj(std::string_view text);
 /// column (a number that is not finite, an index that names no vertex).
 MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes);
 
+/// Whether `bytes` are a binary STL file: at least one triangle, and exactly the size its
+/// header's triangle count announces (84 + 50 a triangle), whatever its header says.
+bool looks_like_binary_stl(std::string_view bytes);
+
+/// Reads a binary STL file (stl_reader.cpp, with or without Assimp): its triangles, white,
+/// the corners at the same position (the same floats; -0 is 0) one vertex, numbered in the
+/// order they first appear. Throws InputError (at FILE:1:1) for a coordinate that is not
+/// finite, naming the face.
+MeshData read_binary_stl(const InputFile& in);
+
+/// Reads a binary PLY file (ply_reader.cpp, with or without Assimp) into `mesh` where its
+/// header is one this reader takes: little- or big-endian, a `vertex` element with x, y and
+/// z, a `face` element with a list `vertex_indices` (or `vertex_index`), no colour or
+/// material properties (Assimp makes materials of those); other elements and properties
+/// are skipped. As the Assimp path reads it: coordinates in single precision, white, the
+/// vertices at the same position one (in the file's order), faces of fewer than 3 corners
+/// skipped. False (nothing read) for any other header; throws InputError (at FILE:1:1) for
+/// an index that names no vertex, a coordinate a face uses that is not finite, or a file
+/// that ends inside an element.
+bool read_binary_ply(const InputFile& in, MeshData& mesh);
+
 /// What no mesh reader recognises (as opposed to a mesh with an error in it).
 class NotAMesh : public InputError {
 public:
     using InputError::InputError;
 };
 
-/// Reads any mesh: OBJ as above, else through Assimp (vertices at the same position within
+/// Reads a mesh through Assimp (in a build with it), whatever its format: what read_mesh
+/// does for the formats our own readers leave.
+MeshData read_with_assimp(const InputFile& in);
+
+/// Reads any mesh: OBJ and binary STL as above, else through Assimp (vertices at the same position within
 /// one of its meshes shared). A coordinate that is not finite is an error naming the face.
 /// Throws NotAMesh (at FILE:1:1) for what no reader recognises, InputError for a bad mesh.
 MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes);
