@@ -18,7 +18,7 @@ link=(-fsanitize=fuzzer,address,undefined)
 # mesh_import (the user-file parser asks whether a file looks like an object file).
 sources=(util/error util/memory util/suggest file/lexer file/parser file/library file/user_file file/input
          file/mesh_import geometry/flatten geometry/placed_scene geometry/polygon_shape
-         file/obj_reader file/read_objects app/load)
+         file/obj_reader file/stl_reader file/ply_reader file/read_objects app/load)
 objects=()
 for s in "${sources[@]}"; do
   o="$out/obj/${s//\//_}.o"

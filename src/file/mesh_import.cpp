@@ -1,6 +1,7 @@
 #include "sr/file/mesh_import.h"
 
 #include "sr/file/lexer.h"
+#include "mesh_errors.h"
 
 #include <algorithm>
 #include <cctype>
@@ -60,12 +61,12 @@ namespace {
 
 bool ply_blank(char c) { return c == ' ' || c == '\t'; }
 
-/// Checks the header of what Assimp's PLY reader takes for PLY (a first line starting
-/// "ply", the next starting "format") before Assimp reads it: Assimp 5.2 reads a header
-/// without an `end_header` line forever, and allocates what an `element` line announces
-/// before it reads a byte of it. An element can have no more instances than there are
-/// bytes after the header.
-void check_ply_header(const InputFile& in) {
+}  // namespace
+
+// Before Assimp reads a PLY body (and before ours does): Assimp 5.2 reads a header without
+// an `end_header` line forever, and allocates what an `element` line announces before it
+// reads a byte of it.
+void mesh_errors::check_ply_header(const InputFile& in) {
     const std::string_view b = in.bytes;
     auto line_end = [&](std::size_t from) { return std::min(b.find('\n', from), b.size()); };
     auto words_at = [&](std::size_t from) {  // a line without its leading blanks and its line end
@@ -117,18 +118,34 @@ void check_ply_header(const InputFile& in) {
     throw InputError(locate(b, b.size(), in.name), "PLY header does not end: no 'end_header' line before the end of the file");
 }
 
-}  // namespace
+namespace {
+
+/// A binary STL whose triangle count, at 50 bytes each, gives the file's size only in 32
+/// bits: Assimp 5.2 checks it so, and would read the count's facets past the file's end.
+void refuse_wrapped_stl(const InputFile& in) {
+    const std::string_view b = in.bytes;
+    if (b.size() < 84 || b.substr(0, 5) == "solid") return;
+    std::uint32_t count;
+    std::memcpy(&count, b.data() + 80, 4);
+    const std::uint64_t size = 84 + 50 * std::uint64_t(count);
+    if (size != b.size() && (size & 0xFFFFFFFFu) == b.size())
+        throw InputError(FileLoc{in.name, 1, 1}, "binary STL header announces " + std::to_string(count) +
+                                                     " triangles, more than its " + std::to_string(b.size()) +
+                                                     " bytes hold");
+}
 
 /// The readers of our own, then, where none takes the file, `otherwise`.
 template <class Otherwise>
 MeshData read_own_or(const InputFile& in, std::uint64_t max_file_bytes, Otherwise&& otherwise) {
     if (looks_like_obj(in.bytes)) return read_obj(in, max_file_bytes);
     if (looks_like_binary_stl(in.bytes)) return read_binary_stl(in);
-    check_ply_header(in);
+    refuse_wrapped_stl(in);
     MeshData mesh;
     if (read_binary_ply(in, mesh)) return mesh;
     return otherwise();
 }
+
+}  // namespace
 
 #ifdef SR_HAVE_ASSIMP
 
@@ -159,10 +176,8 @@ private:
 std::string assimp_name(const InputFile& in) {
     if (in.regular) return in.name;
     const std::string_view b = in.bytes;
-    std::uint32_t count = 0;
-    if (b.size() >= 84) std::memcpy(&count, b.data() + 80, 4);
     if (b.substr(0, 3) == "ply") return "stdin.ply";
-    if (b.substr(0, 5) == "solid" || (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(count))) return "stdin.stl";
+    if (b.substr(0, 5) == "solid" || looks_like_binary_stl(b)) return "stdin.stl";
     return "stdin";
 }
 
@@ -170,7 +185,7 @@ std::string assimp_name(const InputFile& in) {
 
 MeshData read_with_assimp(const InputFile& in) {
     const FileLoc at{in.name, 1, 1};
-    check_ply_header(in);
+    mesh_errors::check_ply_header(in);
     // Assimp holds about 8 bytes for each byte of a binary mesh it reads (vertices as floats
     // per face corner, faces, its own copies): a mesh that would not fit in half of what this
     // process may use is refused here, located, rather than ending in std::bad_alloc.
@@ -202,14 +217,10 @@ MeshData read_with_assimp(const InputFile& in) {
         for (unsigned f = 0; f < am->mNumFaces; ++f, ++face_number)
             for (unsigned k = 0; k < am->mFaces[f].mNumIndices; ++k) {
                 const unsigned v = am->mFaces[f].mIndices[k];
-                if (v >= am->mNumVertices)
-                    throw InputError(at, "face " + std::to_string(face_number + 1) + " names vertex " + std::to_string(v) +
-                                             ", but the mesh has " + std::to_string(am->mNumVertices) +
-                                             " vertices (numbered from 0)");
+                if (v >= am->mNumVertices) throw mesh_errors::missing_vertex(at, face_number + 1, v, am->mNumVertices);
                 const aiVector3D& p = am->mVertices[v];
                 if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                    throw InputError(at, "face " + std::to_string(face_number + 1) +
-                                             " has a vertex coordinate that is not a finite number");
+                    throw mesh_errors::not_finite(at, face_number + 1);
             }
     }
     // Node transforms applied; the importer's own vertex joining is not enough (it keeps

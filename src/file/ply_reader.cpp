@@ -1,6 +1,7 @@
 // Binary PLY (little- or big-endian), read in one pass over the bytes already in memory
 // (mesh_import.h). A header this reader does not take (ASCII, colours, no faces, types it
 // does not know) goes to Assimp, which reads the rest of PLY.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "sr/file/mesh_import.h"
+#include "mesh_errors.h"
 #include "vertex_merge.h"
 
 namespace sr {
@@ -57,6 +59,7 @@ class Body {
 public:
     Body(std::string_view bytes, std::size_t at, bool big) : b_(bytes), at_(at), big_(big) {}
     bool has(std::size_t n) const { return b_.size() - at_ >= n; }
+    std::size_t left() const { return b_.size() - at_; }
     void skip(std::size_t n) { at_ += n; }
     /// The value at the cursor (has(size_of(t)) must hold), as a double; integers exactly.
     double number(Type t) {
@@ -104,9 +107,10 @@ bool parse_header(std::string_view b, bool& big, std::vector<Element>& elements,
         if (at >= b.size()) return false;
         std::size_t end = b.find('\n', at);
         if (end == std::string_view::npos) return false;
-        std::string_view line = b.substr(at, end - at);
+        const std::string_view line = b.substr(at, end - at);
         at = end + 1;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        // A line ending "\r\n": Assimp starts the body a byte sooner than "\n" would; its own.
+        if (line.find('\r') != std::string_view::npos) return false;
         words.clear();
         for (std::size_t i = 0; i < line.size();) {
             while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
@@ -158,19 +162,22 @@ bool read_binary_ply(const InputFile& in, MeshData& mesh) {
     bool big = false;
     std::vector<Element> elements;
     std::size_t body_at = 0;
+    mesh_errors::check_ply_header(in);  // ends, and no count beyond the bytes after it
     if (!parse_header(b, big, elements, body_at)) return false;
-    // What this reader takes: one vertex element with x, y and z, one face element with one
-    // list of vertex indices, nothing about colours or materials (Assimp makes materials of
-    // those), any other element or property skipped.
+    // What this reader takes: one vertex element with x, y and z, then one face element with
+    // one list of vertex indices; no colours (what Assimp makes of them this reader does not
+    // repeat), no `material` element (Assimp's materials) and no `tristrips` (Assimp's
+    // faces then); any other element or property skipped.
     const Element *vertex = nullptr, *face = nullptr;
     for (const Element& e : elements) {
         for (const Property& p : e.properties)
             if (colour_like(p.name)) return false;
+        if (e.name == "material" || e.name == "tristrips") return false;
         if (e.name == "vertex") {
             if (vertex) return false;
             vertex = &e;
         } else if (e.name == "face") {
-            if (face) return false;
+            if (face || !vertex) return false;  // faces before vertices: Assimp's error
             face = &e;
         }
     }
@@ -206,6 +213,19 @@ bool read_binary_ply(const InputFile& in, MeshData& mesh) {
     std::vector<std::uint32_t> faces_corners, faces_starts{0};
     for (const Element& e : elements) {
         if (&e == vertex) points.reserve(static_cast<std::size_t>(e.count));
+        if (&e != vertex && &e != face) {  // skipped: at once where its instances have one size
+            std::size_t record = 0;
+            bool fixed = true;
+            for (const Property& prop : e.properties) {
+                fixed = fixed && !prop.count;
+                record += size_of(prop.type);
+            }
+            if (fixed) {
+                if (record > 0 && e.count > body.left() / record) throw ends_inside(e, body.left() / record);
+                body.skip(static_cast<std::size_t>(e.count) * record);
+                continue;
+            }
+        }
         for (std::uint64_t i = 0; i < e.count; ++i) {
             glm::vec3 p(0.0f);
             for (std::size_t k = 0; k < e.properties.size(); ++k) {
@@ -219,12 +239,17 @@ bool read_binary_ply(const InputFile& in, MeshData& mesh) {
                 }
                 if (!body.has(size_of(*prop.count))) throw ends_inside(e, i);
                 const double n = body.number(*prop.count);
-                if (!(n >= 0) || !body.has(static_cast<std::size_t>(n) * size_of(prop.type))) throw ends_inside(e, i);
+                if (n < 0)
+                    throw InputError(at, "PLY element '" + std::string(e.name) + "', instance " + std::to_string(i + 1) +
+                                             ": a list of " + std::to_string(static_cast<long long>(n)) + " items");
+                if (!body.has(static_cast<std::size_t>(n) * size_of(prop.type))) throw ends_inside(e, i);
                 const std::size_t items = static_cast<std::size_t>(n);
                 if (&e != face || static_cast<int>(k) != list) {
                     body.skip(items * size_of(prop.type));
                     continue;
                 }
+                if (faces_corners.size() + items > UINT32_MAX)  // corners are numbered in 32 bits
+                    throw InputError(at, "PLY faces with more corners in all than this reader numbers");
                 for (std::size_t j = 0; j < items; ++j)
                     faces_corners.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(body.number(prop.type))));
                 faces_starts.push_back(static_cast<std::uint32_t>(faces_corners.size()));
@@ -237,13 +262,9 @@ bool read_binary_ply(const InputFile& in, MeshData& mesh) {
     for (std::size_t f = 0; f + 1 < faces_starts.size(); ++f)
         for (std::uint32_t c = faces_starts[f]; c < faces_starts[f + 1]; ++c) {
             const std::uint32_t v = faces_corners[c];
-            if (v >= points.size())
-                throw InputError(at, "face " + std::to_string(f + 1) + " names vertex " + std::to_string(v) +
-                                         ", but the mesh has " + std::to_string(points.size()) +
-                                         " vertices (numbered from 0)");
+            if (v >= points.size()) throw mesh_errors::missing_vertex(at, f + 1, v, points.size());
             if (!std::isfinite(points[v].x) || !std::isfinite(points[v].y) || !std::isfinite(points[v].z))
-                throw InputError(at, "face " + std::to_string(f + 1) +
-                                         " has a vertex coordinate that is not a finite number");
+                throw mesh_errors::not_finite(at, f + 1);
         }
     // The vertices some face names (points and lines too), those at the same position one,
     // in the file's order: as Assimp's join and the merge by position after it give them.

@@ -120,8 +120,9 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
     leaf_items = std::clamp(leaf_items, 1u, 8u);
     // The items' exact box decides the kind of node. Where float boxes fit the scene, the
     // build takes each item's box rounded outward to floats: half the bytes to move at each
-    // level, and the float nodes get the same bits either way (rounding is monotonic).
-    constexpr std::size_t kChunk = 1 << 14;
+    // level, and the float nodes get the same values either way (rounding is monotonic; a
+    // zero's sign may differ).
+    constexpr std::size_t kChunk = kBuildChunk;
     std::vector<std::pair<glm::dvec3, glm::dvec3>> part((items.size() + kChunk - 1) / kChunk);
     parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
         glm::dvec3 lo = items[b].lo, hi = items[b].hi;
@@ -159,8 +160,8 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
         root = bvh_detail::build_forest(items, out.order, leaf_items, threads, forest);
         BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
     }
-    out.lo = forest.at(root).lo;
-    out.hi = forest.at(root).hi;
+    out.lo = lo;  // exact, whichever records the build took
+    out.hi = hi;
     out.bound = std::max(numerics::max_abs(out.lo), numerics::max_abs(out.hi));
     std::size_t binary = 0;
     for (const BigArray<BinaryNode>& p : forest.pieces) binary += p.size();

@@ -38,7 +38,8 @@ struct Forest {
 /// An item as the build in single precision takes it: its box rounded outward to floats
 /// (float_down, float_up), half a BvhItem's bytes. Rounding is monotonic, so the box of any
 /// set of these is the float rounding of their exact box: the nodes' float boxes come out
-/// the same bits either way (the tree itself may differ where the heuristic's costs do).
+/// the same values either way, a zero's sign aside (the tree itself may differ where the
+/// heuristic's costs do).
 struct alignas(32) FloatItem {
     float lo[3];
     std::uint32_t index;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -294,6 +295,23 @@ TEST(MeshImport, BinaryStlCornersAtOnePositionAreOneVertex) {
     EXPECT_EQ(indices(d, 0), (std::vector<std::uint32_t>{0, 1, 2}));
     EXPECT_EQ(indices(d, 1), (std::vector<std::uint32_t>{1, 3, 2}));
     EXPECT_EQ(d.name, "two");
+}
+
+TEST(MeshImport, AnStlCountThatFitsOnlyIn32BitsIsAnError) {
+    // 2^31 + 2 triangles of 50 bytes: 84 + 50 · count is the file's 184 bytes only modulo
+    // 2^32 (Assimp's check, which then reads the count's facets past the end).
+    std::string stl = binary_stl({{0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0, 0, 1, 0}});
+    const std::uint32_t count = 2147483650u;
+    std::memcpy(stl.data() + 80, &count, 4);
+    srtest::TempDir dir;
+    const std::string path = dir.write("wrapped.stl", stl);
+    try {
+        sr::read_objects(path, sr::Limits{});
+        FAIL() << "no error";
+    } catch (const sr::InputError& e) {
+        EXPECT_EQ(e.headline(), path + ":1:1: error: binary STL header announces 2147483650 triangles, more than its 184 "
+                                       "bytes hold");
+    }
 }
 
 TEST(MeshImport, NonFiniteStlCoordinateNamesTheFace) {

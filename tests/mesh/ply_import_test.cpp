@@ -212,22 +212,35 @@ TEST(PlyImport, BinaryPlyReadsAsAssimpReadsIt) {
 }
 
 TEST(PlyImport, HeadersThisReaderDoesNotTakeGoToAssimp) {
-    // ASCII, colours (Assimp makes materials of them), no faces, an unknown type: not ours.
+    // ASCII, colours, no faces, an unknown type, CR LF line ends, a material or tristrips
+    // element, faces before vertices: not ours (Assimp's).
     const std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                             "property float z\n";
     const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
-    for (const std::string& text : {head() + "end_header\n" + kBody, bin + "property uchar red\n" + faces + "end_header\n",
-                                    bin + "end_header\n", bin + "property int128 w\n" + faces + "end_header\n"}) {
+    std::string crlf = bin + faces + "end_header\n";
+    for (std::size_t at = crlf.find('\n'); at != std::string::npos; at = crlf.find('\n', at + 2)) crlf.insert(at, "\r");
+    for (const std::string& text :
+         {head() + "end_header\n" + kBody, bin + "property uchar red\n" + faces + "end_header\n", bin + "end_header\n",
+          bin + "property int128 w\n" + faces + "end_header\n", crlf,
+          bin + faces + "element material 1\nproperty float opacity\nend_header\n",
+          bin + faces + "element tristrips 1\nproperty list int int vertex_indices\nend_header\n",
+          "ply\nformat binary_little_endian 1.0\n" + faces + "element vertex 3\nproperty float x\nproperty float y\n"
+          "property float z\nend_header\n"}) {
+        const std::string bytes = text + std::string(64, '\0');  // a body (the header's counts fit)
         sr::InputFile in;
         in.name = "x.ply";
-        in.bytes = text;
+        in.bytes = bytes;
         sr::MeshData mesh;
         EXPECT_FALSE(sr::read_binary_ply(in, mesh)) << text;
         EXPECT_EQ(mesh.polygon_count(), 0u);
     }
-    // A binary file that ends inside its faces is an error naming the element.
+    // A binary file that ends inside its faces is an error naming the element, as is a list
+    // of negative length.
     std::string cut = bin + faces + "end_header\n" + std::string(36, '\0') + "\3";
     expect_error("cut.ply", cut, ":1:1: error: the file ends inside PLY element 'face': at instance 1 of 1");
+    const std::string negative = bin + "element face 1\nproperty list char int vertex_indices\nend_header\n" +
+                                 std::string(36, '\0') + "\xFF" + std::string(12, '\0');
+    expect_error("negative.ply", negative, ":1:1: error: PLY element 'face', instance 1: a list of -1 items");
 }
 
 TEST(PlyImport, NonFiniteCoordinatesAreErrorsAtTheirFace) {

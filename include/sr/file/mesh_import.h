@@ -1,8 +1,8 @@
 #pragma once
 /// Meshes from other tools, recognised by content and fed to an ObjectBuilder as one object:
-/// Wavefront OBJ and binary STL by readers of our own (OBJ's errors located at line and
-/// column), PLY, ASCII STL and whatever else Assimp reads through Assimp (optional: without
-/// it at build time, only the paper's format, OBJ and binary STL read).
+/// Wavefront OBJ, binary STL and binary PLY by readers of our own (OBJ's errors located at
+/// line and column), other PLY, ASCII STL and whatever else Assimp reads through Assimp
+/// (optional: without it at build time, only the paper's format and our readers' read).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -26,8 +26,8 @@ struct MeshData {
     std::size_t polygon_count() const { return colors.size(); }
 };
 
-/// Whether this build reads the mesh formats of Assimp (PLY, ASCII STL, ...); OBJ and binary
-/// STL always read.
+/// Whether this build reads the mesh formats of Assimp (ASCII PLY, ASCII STL, ...); OBJ,
+/// binary STL and binary PLY always read.
 bool mesh_import_available();
 
 /// Whether `text` is in the paper's object-file format: its first word (after a byte-order
@@ -52,7 +52,7 @@ bool looks_like_binary_stl(std::string_view bytes);
 /// Reads a binary STL file (stl_reader.cpp, with or without Assimp): its triangles, white,
 /// the corners at the same position (the same floats; -0 is 0) one vertex, numbered in the
 /// order they first appear. Throws InputError (at FILE:1:1) for a coordinate that is not
-/// finite, naming the face.
+/// finite, naming the face; NotAMesh for bytes that are not binary STL.
 MeshData read_binary_stl(const InputFile& in);
 
 /// Reads a binary PLY file (ply_reader.cpp, with or without Assimp) into `mesh` where its
@@ -61,9 +61,10 @@ MeshData read_binary_stl(const InputFile& in);
 /// material properties (Assimp makes materials of those); other elements and properties
 /// are skipped. As the Assimp path reads it: coordinates in single precision, white, the
 /// vertices at the same position one (in the file's order), faces of fewer than 3 corners
-/// skipped. False (nothing read) for any other header; throws InputError (at FILE:1:1) for
-/// an index that names no vertex, a coordinate a face uses that is not finite, or a file
-/// that ends inside an element.
+/// skipped. False (nothing read) for any other header; throws InputError for a header that
+/// does not end or announces more instances than the file holds (at the place), and at
+/// FILE:1:1 for an index that names no vertex, a coordinate a face uses that is not finite,
+/// a negative list length, or a file that ends inside an element.
 bool read_binary_ply(const InputFile& in, MeshData& mesh);
 
 /// What no mesh reader recognises (as opposed to a mesh with an error in it).
@@ -76,9 +77,10 @@ public:
 /// does for the formats our own readers leave.
 MeshData read_with_assimp(const InputFile& in);
 
-/// Reads any mesh: OBJ and binary STL as above, else through Assimp (vertices at the same position within
-/// one of its meshes shared). A coordinate that is not finite is an error naming the face.
-/// Throws NotAMesh (at FILE:1:1) for what no reader recognises, InputError for a bad mesh.
+/// Reads any mesh: OBJ, binary STL and binary PLY as above, else through Assimp (vertices
+/// at the same position within one of its meshes shared). A coordinate that is not finite
+/// is an error naming the face. Throws NotAMesh (at FILE:1:1) for what no reader
+/// recognises, InputError for a bad mesh.
 MeshData read_mesh(const InputFile& in, std::uint64_t max_file_bytes);
 
 

@@ -42,12 +42,17 @@ struct alignas(64) BvhItem {
 Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto,
               std::uint32_t leaf_items = 8);
 
+/// The build's unit of parallel work over items: passes over them go in chunks of this many
+/// (the same chunks at any thread count, merged in chunk order).
+constexpr std::size_t kBuildChunk = std::size_t(1) << 14;
+
 /// The items of a hierarchy over `count` candidates, made on `threads`: candidate i where
 /// keep(i), numbered i, its box from box_of(i, lo, hi); in candidate order at any thread
 /// count (counted per chunk first, then each chunk's items written where they belong).
+/// Both are called from several threads, keep twice a candidate: they must only read.
 template <class Keep, class BoxOf>
 BigArray<BvhItem> bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of) {
-    constexpr std::size_t kChunk = std::size_t(1) << 14;
+    constexpr std::size_t kChunk = kBuildChunk;
     std::vector<std::size_t> start((count + kChunk - 1) / kChunk + 1, 0);
     parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
         std::size_t n = 0;
