@@ -16,8 +16,8 @@ link=(-fsanitize=fuzzer,address,undefined)
 
 # What load_scene needs; the parse_fuzzer needs all but the last line, and Assimp through
 # mesh_import (the user-file parser asks whether a file looks like an object file).
-sources=(util/error util/memory util/suggest file/lexer file/parser file/library file/user_file file/input
-         file/mesh_import geometry/flatten geometry/placed_scene geometry/polygon_shape
+sources=(util/error util/memory util/suggest util/big_array file/lexer file/vertex_index file/parser file/library file/user_file file/input
+         file/mesh_import geometry/flatten geometry/placed_scene geometry/polygon_shape geometry/vertex_normals
          file/obj_reader file/stl_reader file/ply_reader file/read_objects app/load)
 objects=()
 for s in "${sources[@]}"; do
