@@ -19,8 +19,8 @@ inline InputError not_finite(const FileLoc& at, std::uint64_t face) {
     return InputError(at, "face " + std::to_string(face) + " has a vertex coordinate that is not a finite number");
 }
 
-/// Checks the header of what Assimp's PLY reader takes for PLY (a first line starting
-/// "ply", the next starting "format"): it must end (an `end_header` line), and no element
+/// Checks the header of what Assimp's PLY reader takes for PLY (an input starting "ply",
+/// in any case): it must end (an `end_header` line), and no element
 /// may announce more instances than there are bytes after the header. Throws InputError at
 /// the place; returns for what is no PLY.
 void check_ply_header(const InputFile& in);

@@ -65,12 +65,13 @@ bool ply_blank(char c) { return c == ' ' || c == '\t'; }
 
 // Before Assimp reads a PLY body (and before ours does): Assimp 5.2 reads a header without
 // an `end_header` line forever, and allocates what an `element` line announces before it
-// reads a byte of it.
+// reads a byte of it. Every input that starts with "ply" is held to it.
 void mesh_errors::check_ply_header(const InputFile& in) {
     const std::string_view b = in.bytes;
     auto line_end = [&](std::size_t from) { return std::min(b.find('\n', from), b.size()); };
     auto words_at = [&](std::size_t from) {  // a line without its leading blanks and its line end
         while (from < b.size() && ply_blank(b[from])) ++from;
+        if (from >= b.size()) return std::string_view();  // past the end: a first line without its end
         return b.substr(from, std::min(b.find_first_of("\r\n", from), b.size()) - from);
     };
     auto starts_with_word = [](std::string_view words, std::string_view w) {
@@ -79,8 +80,8 @@ void mesh_errors::check_ply_header(const InputFile& in) {
     if (b.size() < 3 || std::tolower(static_cast<unsigned char>(b[0])) != 'p' ||
         std::tolower(static_cast<unsigned char>(b[1])) != 'l' || std::tolower(static_cast<unsigned char>(b[2])) != 'y')
         return;
+    // Whatever follows "ply" (Assimp 5.2 also reads "ply\n\nformat ..." for ever).
     const std::size_t second = line_end(0) + 1;
-    if (words_at(second).substr(0, 6) != "format") return;
     struct Element {
         std::size_t line, count_at;
         std::string_view name, count_text;

@@ -75,6 +75,17 @@ TEST(PlyImport, HeaderWithoutEndIsAnError) {
                  ":14:1: error: PLY header does not end: no 'end_header' line before the end of the file");
 }
 
+// Found by fuzz/input_fuzzer: a first line "ply" with no line end ended the process
+// (std::out_of_range from the header check); an empty line before "format" was not held to
+// the header's end, and Assimp read it for ever.
+TEST(PlyImport, HeadersThatWereACrashAndAHangAreErrors) {
+    expect_error("one-line.ply", "ply#format bifary_\xF4 xb",
+                 ":1:23: error: PLY header does not end: no 'end_header' line before the end of the file");
+    expect_error("blank-line.ply",
+                 "ply\n\nformat ascii \xD7\xD1\xCF\xEE" "comformat ascii \xD7\xD1\xCF\xEE" "comme3bina3ry ply\nfostkdlrm",
+                 ":4:10: error: PLY header does not end: no 'end_header' line before the end of the file");
+}
+
 // Assimp allocated what an `element` line announces before reading any of it: 4e9 vertices
 // took 48 GB (an out-of-memory finding under the fuzzer's 2 GB limit).
 TEST(PlyImport, ElementCountBeyondTheFileIsAnError) {
