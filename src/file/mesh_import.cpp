@@ -2,14 +2,14 @@
 
 #include "sr/file/lexer.h"
 #include "mesh_errors.h"
+#include "vertex_merge.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <map>
 #include <new>
-#include <tuple>
+#include <type_traits>
 
 #ifdef SR_HAVE_ASSIMP
 #include <glm/common.hpp>
@@ -240,16 +240,17 @@ MeshData read_with_assimp(const InputFile& in) {
                 material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
                 color = glm::clamp(glm::vec3(c.r, c.g, c.b), 0.0f, 1.0f);
         }
-        std::map<std::tuple<float, float, float>, std::uint32_t> by_position;
+        // Vertices at the same position one, within this mesh (as our own readers merge).
+        static_assert(std::is_same_v<ai_real, float>, "Assimp's coordinates are merged as floats");
+        const std::uint32_t base = static_cast<std::uint32_t>(mesh.positions.size());
+        VertexMerge merge(am->mNumVertices);
         std::vector<std::uint32_t> index(am->mNumVertices);
         for (unsigned v = 0; v < am->mNumVertices; ++v) {
             const aiVector3D& p = am->mVertices[v];
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;  // a vertex no face uses
-            auto [it, fresh] = by_position.emplace(std::make_tuple(p.x, p.y, p.z),
-                                                   static_cast<std::uint32_t>(mesh.positions.size()));
-            if (fresh) mesh.positions.emplace_back(p.x, p.y, p.z);
-            index[v] = it->second;
+            index[v] = base + merge.add(glm::vec3(p.x, p.y, p.z));
         }
+        merge.append_to(mesh.positions);
         for (unsigned f = 0; f < am->mNumFaces; ++f) {
             const aiFace& face = am->mFaces[f];
             if (face.mNumIndices < 3) continue;  // a point or a line

@@ -274,7 +274,7 @@ bool read_binary_ply(const InputFile& in, MeshData& mesh) {
     std::vector<std::uint32_t> index(points.size(), 0);
     for (std::size_t v = 0; v < points.size(); ++v)
         if (used[v]) index[v] = merge.add(points[v]);
-    mesh.positions = merge.take();
+    merge.append_to(mesh.positions);
     for (std::size_t f = 0; f + 1 < faces_starts.size(); ++f) {
         if (faces_starts[f + 1] - faces_starts[f] < 3) continue;
         for (std::uint32_t c = faces_starts[f]; c < faces_starts[f + 1]; ++c) mesh.corners.push_back(index[faces_corners[c]]);

@@ -50,7 +50,7 @@ MeshData read_binary_stl(const InputFile& in) {
         }
         mesh.starts[t + 1] = 3 * (t + 1);
     }
-    mesh.positions = merge.take();
+    merge.append_to(mesh.positions);
     return mesh;
 }
 

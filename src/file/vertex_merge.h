@@ -1,6 +1,6 @@
 #pragma once
-// The vertices of a mesh read as single-precision corners (binary STL, binary PLY): corners
-// at the same position one vertex, numbered in the order they first come, each with the
+// The vertices of a mesh read as single-precision corners (binary STL, binary PLY, and each
+// mesh Assimp gives): corners at the same position one vertex, numbered in the order they first come, each with the
 // coordinates it first came with. The same position: the same floats, -0 taken as 0 (they
 // compare equal), as the Assimp path's merge by position has it.
 #include <cstdint>
@@ -40,11 +40,10 @@ public:
         return v;
     }
 
-    /// The vertices' positions, in their numbers' order.
-    BigArray<glm::dvec3> take() const {
-        BigArray<glm::dvec3> out(first_.size());
-        for (std::size_t v = 0; v < first_.size(); ++v) out[v] = glm::dvec3(first_[v]);
-        return out;
+    /// The vertices' positions, in their numbers' order, appended to `out`.
+    void append_to(BigArray<glm::dvec3>& out) const {
+        out.reserve(out.size() + first_.size());
+        for (const glm::vec3& p : first_) out.emplace_back(p);
     }
 
 private:
