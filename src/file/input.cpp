@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cmath>
 #include <cstring>
@@ -63,19 +64,21 @@ std::uint64_t find_nonfinite_facet(std::string_view bytes, std::uint64_t& from) 
 }
 
 /// The checks of an input's bytes as they arrive: its format decided from its head, then
-/// a text input's control bytes and a binary STL's facets.
+/// a text input's control bytes and a binary STL's facets. The bytes checked are those
+/// held, which for an input read into a LineSink start at line `first_line`.
 struct Checks {
     Checks(const InputFile& in, const std::function<Reading(std::string_view, bool)>& decide, std::uint64_t length)
         : length(length), in_(in), decide_(decide) {}
 
-    /// Checks `bytes`, all that has arrived so far (`end`: all there is), and returns how
-    /// many of them the input holds (fewer for a format that says its own length).
+    /// Checks `bytes`, all that is held so far (`end`: all there is), and returns how many
+    /// of them the input holds (fewer for a format that says its own length).
     std::size_t arrived(std::string_view bytes, bool end) {
         if (!decided_ && (bytes.size() >= kHead || end)) {
             const Reading r = decide_(bytes.substr(0, kChunk), in_.regular);
             text_ = r.content == Content::Text;
             stl_ = r.content == Content::BinaryStl;
             length = std::min(length, r.length);
+            sink = text_ ? r.sink : nullptr;
             decided_ = true;
         }
         if (bytes.size() > length) bytes = bytes.substr(0, static_cast<std::size_t>(length));
@@ -90,7 +93,7 @@ struct Checks {
             const std::size_t bad = find_control_byte(bytes, checked_);
             if (bad != std::string_view::npos) {
                 const unsigned char c = static_cast<unsigned char>(bytes[bad]);
-                throw InputError(locate(bytes, bad, in_.name),
+                throw InputError(locate(bytes, bad, in_.name, first_line),
                                  c == 0 ? "unexpected NUL byte (this is not a text file)"
                                         : "unexpected control character (byte " + byte_text(c) + ")",
                                  line_around(bytes, bad));
@@ -100,7 +103,15 @@ struct Checks {
         return bytes.size();
     }
 
-    std::uint64_t length;  ///< read at most this much
+    /// The first `n` bytes held, `lines` line ends among them, went to the sink.
+    void taken(std::size_t n, int lines) {
+        checked_ -= n;
+        first_line = lines > INT_MAX - first_line ? INT_MAX : first_line + lines;  // past 2^31 lines, the last
+    }
+
+    std::uint64_t length;       ///< read at most this much
+    LineSink* sink = nullptr;   ///< where a text input's lines go, once decided
+    int first_line = 1;         ///< the line the bytes held start on
 
 private:
     const InputFile& in_;
@@ -109,6 +120,21 @@ private:
     std::uint64_t facets_checked_ = 0;
     std::size_t checked_ = 0;  // bytes checked so far
 };
+
+/// The bytes of regular file `fd` from `offset` on, up to `n` of them (fewer at its end or
+/// where it cannot be read).
+std::string read_at(int fd, std::uint64_t offset, std::size_t n) {
+    std::string out(n, '\0');
+    std::size_t got = 0;
+    while (got < n) {
+        const ssize_t r = ::pread(fd, out.data() + got, n - got, static_cast<off_t>(offset + got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) break;
+        got += static_cast<std::size_t>(r);
+    }
+    out.resize(got);
+    return out;
+}
 
 }  // namespace
 
@@ -133,9 +159,15 @@ std::size_t find_control_byte(std::string_view text, std::size_t from) {
     return std::string_view::npos;
 }
 
-FileLoc locate(std::string_view text, std::size_t offset, const std::string& file) {
-    FileLoc loc{file, 1, 1};
-    std::size_t line_start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+std::string input_name(const std::string& path) { return path == "-" ? kStdinName : path; }
+
+std::string input_folder(const std::string& path) {
+    return path == "-" ? "" : std::filesystem::path(path).parent_path().string();
+}
+
+FileLoc locate(std::string_view text, std::size_t offset, const std::string& file, int first_line) {
+    FileLoc loc{file, first_line, 1};
+    std::size_t line_start = first_line == 1 && text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
     for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
         if (text[i] == '\n') {
             ++loc.line;
@@ -151,8 +183,8 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
                      const NamedAt* named_at) {
     InputFile in;
     const bool from_stdin = path == "-";
-    in.name = from_stdin ? kStdinName : path;
-    in.folder = from_stdin ? "" : std::filesystem::path(path).parent_path().string();
+    in.name = input_name(path);
+    in.folder = input_folder(path);
     const FileLoc start{in.name, 1, 1};
     Descriptor d;
     if (from_stdin) {
@@ -182,19 +214,24 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
     // its end, reserved at once (no copy on the way), huge-page-backed and not zero-filled
     // before the read overwrites it (a 215 MB OBJ read into a zero-filled string spent 1.1
     // of its 1.4 s so). Not mapped: a mapped file truncated by another process while it is
-    // read would end this one with SIGBUS; read, it ends where the file does.
+    // read would end this one with SIGBUS; read, it ends where the file does. Read into a
+    // LineSink, the whole lines held go to it after each read, and the first pages of the
+    // room serve again: only the head decided from is kept.
     auto buffer = std::make_shared<BigArray<char>>();
     in.storage = buffer;
     BigArray<char>& bytes = *buffer;
     if (in.regular) bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
+    std::uint64_t taken = 0;  // bytes gone to the sink
+    auto head = std::make_shared<std::string>();
     for (;;) {
-        if (bytes.size() > max_bytes) throw InputError(start, "input is larger than the limit of " + limit);
+        if (taken + bytes.size() > max_bytes) throw InputError(start, "input is larger than the limit of " + limit);
         const std::size_t old = bytes.size();
-        if (old >= checks.length) break;  // as long as its format says
-        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, checks.length - old));
+        const std::uint64_t total = taken + old;
+        if (total >= checks.length) break;  // as long as its format says
+        std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, checks.length - total));
         // A regular file: as much as it holds and one byte more to find its end.
-        if (in.regular && old <= static_cast<std::uint64_t>(st.st_size))
-            want = std::min(want, static_cast<std::size_t>(static_cast<std::uint64_t>(st.st_size) - old + 1));
+        if (in.regular && total <= static_cast<std::uint64_t>(st.st_size))
+            want = std::min(want, static_cast<std::size_t>(static_cast<std::uint64_t>(st.st_size) - total + 1));
         bytes.resize(old + want);
         ssize_t got;
         do got = ::read(d.fd, bytes.data() + old, want);
@@ -206,10 +243,32 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         }
         bytes.resize(old + static_cast<std::size_t>(got));
         const bool end = got == 0;
+        const bool deciding = checks.sink == nullptr;
         bytes.resize(checks.arrived(std::string_view(bytes.data(), bytes.size()), end));
+        if (LineSink* sink = checks.sink) {
+            if (deciding) {  // just decided: what it was decided from is kept, and the sink told the file's size
+                head->assign(bytes.data(), std::min(bytes.size(), kChunk));
+                in.storage = head;
+                if (in.regular)
+                    sink->plan(static_cast<std::uint64_t>(st.st_size),
+                               [&](std::uint64_t offset, std::size_t n) { return read_at(d.fd, offset, n); });
+            }
+            // The whole lines held (at the end, all of them), then what follows moved up.
+            const std::string_view held(bytes.data(), bytes.size());
+            const std::size_t last = held.rfind('\n');
+            const std::size_t n = end ? held.size() : last == std::string_view::npos ? 0 : last + 1;
+            if (n > 0) {
+                const int lines = static_cast<int>(std::count(held.begin(), held.begin() + static_cast<std::ptrdiff_t>(n), '\n'));
+                sink->take(held.substr(0, n), checks.first_line);
+                checks.taken(n, lines);
+                bytes.erase(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
+                taken += n;
+            }
+        }
         if (end) break;
     }
-    in.bytes = std::string_view(bytes.data(), bytes.size());
+    if (checks.sink) in.bytes = *head;
+    else in.bytes = std::string_view(bytes.data(), bytes.size());
     return in;
 }
 

@@ -31,7 +31,8 @@ constexpr std::array<bool, 256> kWordEnd = [] {
 /// separated by blanks, `#` starts a comment.
 class Lines {
 public:
-    Lines(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+    Lines(std::string_view text, std::string file, int first_line = 1)
+        : text_(text), file_(std::move(file)), line_(first_line) {}
 
     /// Moves to the next line that holds a statement; false at the end.
     bool next_statement() {
@@ -96,7 +97,7 @@ private:
     std::string_view text_;
     std::string file_;
     std::size_t pos_ = 0, line_start_ = 0;
-    int line_ = 1;
+    int line_;
     bool started_ = false;
 };
 
@@ -117,17 +118,16 @@ void read_materials(const InputFile& in, std::unordered_map<std::string, glm::ve
     }
 }
 
-/// How much a mesh read from some text holds.
-struct Room {
-    std::size_t vertices = 0, faces = 0, corners = 0;
-};
+using Room = ObjReader::Room;
 
-/// The room to reserve for the mesh of `text`, so that its arrays do not grow (each growth
-/// copies them): the vertices, faces and face corners of the text counted, or for a long
-/// text those of kSamples windows spread evenly over it, scaled up to its size with a
+/// The room to reserve for the mesh of a text of `size` bytes, so that its arrays do not
+/// grow (each growth copies them): the vertices, faces and face corners of the text
+/// counted, or for a long text those of kSamples windows spread evenly over it
+/// (`window(offset, n)`: up to n of its bytes from offset on), scaled up to its size with a
 /// margin. Short of the truth costs a growth; room beyond it is never touched, so it takes
 /// address space only.
-Room estimate_room(std::string_view text) {
+template <class Window>
+Room estimate_room(std::uint64_t size, Window&& window) {
     constexpr std::size_t kSamples = 64, kWindow = 4096;
     Room r;
     std::size_t sampled = 0;
@@ -144,37 +144,47 @@ Room estimate_room(std::string_view text) {
             }
         }
     };
-    if (text.size() <= kSamples * kWindow) {
-        count(text);
+    if (size <= kSamples * kWindow) {
+        const auto all = window(0, static_cast<std::size_t>(size));
+        count(all);
         return r;
     }
     for (std::size_t k = 0; k < kSamples; ++k) {
-        std::string_view w = text.substr(k * (text.size() - kWindow) / (kSamples - 1), kWindow);
+        const auto bytes = window(k * (size - kWindow) / (kSamples - 1), kWindow);
+        std::string_view w = bytes;
         if (k > 0) w.remove_prefix(std::min(w.size(), w.find('\n') + 1));  // whole lines only
         const std::size_t last = w.rfind('\n');
         count(w.substr(0, last == std::string_view::npos ? 0 : last + 1));
     }
     // Scaled with a quarter more, and never more than the text could hold: a vertex or a
     // face takes 8 bytes at least ("v 0 0 0\n"), a corner 2 ("1 ").
-    const double scale = 1.25 * static_cast<double>(text.size()) / static_cast<double>(std::max<std::size_t>(sampled, 1));
+    const double scale = 1.25 * static_cast<double>(size) / static_cast<double>(std::max<std::size_t>(sampled, 1));
     auto scaled = [&](std::size_t n, std::size_t bytes_each) {
-        return std::min(static_cast<std::size_t>(static_cast<double>(n) * scale) + 16, text.size() / bytes_each + 1);
+        return static_cast<std::size_t>(std::min<std::uint64_t>(static_cast<std::uint64_t>(static_cast<double>(n) * scale) + 16,
+                                                                size / bytes_each + 1));
     };
     return {scaled(r.vertices, 8), scaled(r.faces, 8), scaled(r.corners, 2)};
 }
 
 }  // namespace
 
-MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
-    MeshData mesh;
-    const Room room = estimate_room(in.bytes);
-    mesh.positions.reserve(room.vertices);
-    mesh.corners.reserve(room.corners);
-    mesh.starts.reserve(room.faces + 1);
-    mesh.colors.reserve(room.faces);
-    Lines lines(in.bytes, in.name);
-    std::unordered_map<std::string, glm::vec3> materials;
-    glm::vec3 color(1.0f);
+ObjReader::ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes)
+    : name_(std::move(name)), folder_(std::move(folder)), max_file_bytes_(max_file_bytes) {}
+
+void ObjReader::plan(std::uint64_t size, const std::function<std::string(std::uint64_t, std::size_t)>& sample) {
+    reserve(estimate_room(size, sample));
+}
+
+void ObjReader::reserve(const Room& room) {
+    mesh_.positions.reserve(room.vertices);
+    mesh_.corners.reserve(room.corners);
+    mesh_.starts.reserve(room.faces + 1);
+    mesh_.colors.reserve(room.faces);
+}
+
+void ObjReader::take(std::string_view text, int first_line) {
+    Lines lines(text, name_, first_line);
+    MeshData& mesh = mesh_;
     while (lines.next_statement()) {
         const std::string_view key = lines.word();
         if (key == "v") {
@@ -204,16 +214,16 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
                 continue;
             }
             mesh.starts.push_back(static_cast<std::uint32_t>(mesh.corners.size()));
-            mesh.colors.push_back(color);
+            mesh.colors.push_back(color_);
         } else if (key == "usemtl") {
-            auto it = materials.find(std::string(lines.rest()));
-            color = it != materials.end() ? it->second : glm::vec3(1.0f);
+            auto it = materials_.find(std::string(lines.rest()));
+            color_ = it != materials_.end() ? it->second : glm::vec3(1.0f);
         } else if (key == "mtllib") {
             // Material files beside the OBJ; one that cannot be read leaves its faces white.
             for (std::string_view name = lines.word(); !name.empty(); name = lines.word()) {
-                const std::filesystem::path path = std::filesystem::path(in.folder) / std::string(name);
+                const std::filesystem::path path = std::filesystem::path(folder_) / std::string(name);
                 try {
-                    read_materials(read_text_input(path.string(), max_file_bytes), materials);
+                    read_materials(read_text_input(path.string(), max_file_bytes_), materials_);
                 } catch (const InputError& e) {
                     if (e.loc().line != 1 || e.loc().column != 1) throw;  // a bad material file
                 }
@@ -221,8 +231,20 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
         }
         // Other statements (vn, vt, o, g, s, curves, ...) do not change the polygons.
     }
-    if (mesh.polygon_count() == 0) throw InputError(FileLoc{in.name, 1, 1}, "mesh has no faces of 3 or more vertices");
-    return mesh;
+}
+
+MeshData ObjReader::finish() {
+    if (mesh_.polygon_count() == 0) throw InputError(FileLoc{name_, 1, 1}, "mesh has no faces of 3 or more vertices");
+    return std::move(mesh_);
+}
+
+MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes) {
+    ObjReader reader(in.name, in.folder, max_file_bytes);
+    reader.reserve(estimate_room(in.bytes.size(), [&](std::uint64_t offset, std::size_t n) {
+        return in.bytes.substr(static_cast<std::size_t>(offset), n);
+    }));
+    reader.take(in.bytes, 1);
+    return reader.finish();
 }
 
 }  // namespace sr

@@ -44,9 +44,18 @@ std::string object_name_of(const std::string& file) {
 }  // namespace
 
 void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+    // A Wavefront OBJ is read as its lines arrive: a large mesh is never held as text.
+    ObjReader obj(input_name(path), input_folder(path), max_file_bytes);
+    bool streamed = false;
     const InputFile in = read_input(path, max_file_bytes, [&](std::string_view head, bool regular) {
-        return object_reading(head, regular, max_file_bytes);
+        Reading r = object_reading(head, regular, max_file_bytes);
+        if (r.content == Content::Text && looks_like_obj(head)) {
+            r.sink = &obj;
+            streamed = true;
+        }
+        return r;
     });
+    if (streamed) return builder.mesh(object_name_of(in.name), obj.finish(), FileLoc{in.name, 1, 1});
     try {
         read_objects(in, builder, max_file_bytes);
     } catch (const InputError& e) {

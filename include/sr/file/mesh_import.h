@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -44,6 +45,31 @@ bool looks_like_obj(std::string_view text);
 /// folder; points and lines are skipped. Throws InputError at the offending line and
 /// column (a number that is not finite, an index that names no vertex).
 MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes);
+
+/// The same reader taking the OBJ's lines as they arrive (read_input's LineSink), so that
+/// a large mesh is never held as text: `take` each run of lines in turn, then `finish`.
+class ObjReader : public LineSink {
+public:
+    /// What a mesh holds, as room reserved for it beforehand (none: its arrays grow).
+    struct Room {
+        std::size_t vertices = 0, faces = 0, corners = 0;
+    };
+    /// `name` as messages give the file, `folder` where its material files are.
+    ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes);
+    void reserve(const Room& room);
+    /// Reserves room from samples of the file, spread over it.
+    void plan(std::uint64_t size, const std::function<std::string(std::uint64_t, std::size_t)>& sample) override;
+    void take(std::string_view lines, int first_line) override;
+    /// The mesh read; throws InputError (at 1:1) if it has no faces.
+    MeshData finish();
+
+private:
+    std::string name_, folder_;
+    std::uint64_t max_file_bytes_;
+    MeshData mesh_;
+    std::unordered_map<std::string, glm::vec3> materials_;
+    glm::vec3 color_{1.0f};  ///< the faces' colour: the material in use
+};
 
 /// Whether `bytes` are a binary STL file: at least one triangle, and exactly the size its
 /// header's triangle count announces (84 + 50 a triangle), whatever its header says.
