@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <unordered_map>
 
@@ -37,9 +38,10 @@ public:
     /// Moves to the next line that holds a statement; false at the end.
     bool next_statement() {
         for (;;) {
-            if (started_) {  // past the rest of the current line
-                while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
-                if (pos_ >= text_.size()) return false;
+            if (started_) {  // past the rest of the current line (memchr: a skipped "vn" line is long)
+                const void* end = pos_ < text_.size() ? std::memchr(text_.data() + pos_, '\n', text_.size() - pos_) : nullptr;
+                if (!end) return false;
+                pos_ = static_cast<std::size_t>(static_cast<const char*>(end) - text_.data());
                 ++pos_;
                 ++line_;
                 line_start_ = pos_;

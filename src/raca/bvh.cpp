@@ -114,14 +114,10 @@ void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double p
 }  // namespace bvh_detail
 
 Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_t leaf_items) {
-    Bvh out;
-    if (items.empty()) return out;
-    out.order.resize(items.size());  // each written once the build has placed its item
-    leaf_items = std::clamp(leaf_items, 1u, 8u);
-    // The items' exact box decides the kind of node. Where float boxes fit the scene, the
-    // build takes each item's box rounded outward to floats: half the bytes to move at each
-    // level, and the float nodes get the same values either way (rounding is monotonic; a
-    // zero's sign may differ).
+    BvhItems in;
+    if (items.empty()) return {};
+    // The items' exact bounds decide the kind of node. Where float boxes fit the scene,
+    // each item's box is rounded outward to floats first.
     constexpr std::size_t kChunk = kBuildChunk;
     std::vector<std::pair<glm::dvec3, glm::dvec3>> part((items.size() + kChunk - 1) / kChunk);
     parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
@@ -132,36 +128,45 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
         }
         part[c] = {lo, hi};
     });
-    glm::dvec3 lo = part[0].first, hi = part[0].second;
+    in.lo = part[0].first;
+    in.hi = part[0].second;
     for (const auto& [l, h] : part) {
-        lo = glm::min(lo, l);
-        hi = glm::max(hi, h);
+        in.lo = glm::min(in.lo, l);
+        in.hi = glm::max(in.hi, h);
     }
-    const bool fit = bvh_detail::float_boxes_fit(lo, hi);
-    const bool floats = boxes == BvhBoxes::Float || (boxes == BvhBoxes::Auto && fit);
-    Forest forest;
-    Forest::Ref root;
-    if (fit && floats) {
-        BigArray<FloatItem> rounded(items.size());
+    if (boxes != BvhBoxes::Double && bvh_detail::float_boxes_fit(in.lo, in.hi)) {
+        in.floats.resize(items.size());
         parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int, int) {
-            for (std::size_t i = b; i < e; ++i) {
-                FloatItem& f = rounded[i];
-                for (int a = 0; a < 3; ++a) {
-                    f.lo[a] = bvh_detail::float_down(items[i].lo[a]);
-                    f.hi[a] = bvh_detail::float_up(items[i].hi[a]);
-                }
-                f.index = static_cast<std::uint32_t>(items[i].index);
-                f.unused = 0;
-            }
+            for (std::size_t i = b; i < e; ++i)
+                in.floats[i] = FloatItem(items[i].lo, items[i].hi, static_cast<std::uint32_t>(items[i].index));
         });
         BigArray<BvhItem>().swap(items);  // freed before the build: the peak is lower
-        root = bvh_detail::build_forest(rounded, out.order, leaf_items, threads, forest);
-    } else {  // exact boxes: for the double nodes, or float nodes forced on a scene they do not fit
-        root = bvh_detail::build_forest(items, out.order, leaf_items, threads, forest);
-        BigArray<BvhItem>().swap(items);  // freed before the nodes are collapsed: the peak is lower
+    } else {
+        in.exact = std::move(items);
     }
-    out.lo = lo;  // exact, whichever records the build took
-    out.hi = hi;
+    return build_bvh(std::move(in), threads, boxes, leaf_items);
+}
+
+Bvh build_bvh(BvhItems items, int threads, BvhBoxes boxes, std::uint32_t leaf_items) {
+    Bvh out;
+    if (items.size() == 0) return out;
+    out.order.resize(items.size());  // each written once the build has placed its item
+    leaf_items = std::clamp(leaf_items, 1u, 8u);
+    // Float items where float boxes fit (they are made only then); exact ones for the
+    // double nodes, or for float nodes forced on a scene they do not fit. Either way the
+    // float nodes get the same values (rounding is monotonic; a zero's sign may differ).
+    const bool floats = boxes == BvhBoxes::Float || (boxes == BvhBoxes::Auto && bvh_detail::float_boxes_fit(items.lo, items.hi));
+    Forest forest;
+    Forest::Ref root;
+    if (!items.floats.empty()) {
+        root = bvh_detail::build_forest(items.floats, out.order, leaf_items, threads, forest);
+        BigArray<FloatItem>().swap(items.floats);  // freed before the nodes are collapsed: the peak is lower
+    } else {
+        root = bvh_detail::build_forest(items.exact, out.order, leaf_items, threads, forest);
+        BigArray<BvhItem>().swap(items.exact);
+    }
+    out.lo = items.lo;  // exact, whichever records the build took
+    out.hi = items.hi;
     out.bound = std::max(numerics::max_abs(out.lo), numerics::max_abs(out.hi));
     std::size_t binary = 0;
     for (const BigArray<BinaryNode>& p : forest.pieces) binary += p.size();

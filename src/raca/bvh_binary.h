@@ -35,18 +35,6 @@ struct Forest {
     }
 };
 
-/// An item as the build in single precision takes it: its box rounded outward to floats
-/// (float_down, float_up), half a BvhItem's bytes. Rounding is monotonic, so the box of any
-/// set of these is the float rounding of their exact box: the nodes' float boxes come out
-/// the same values either way, a zero's sign aside (the tree itself may differ where the
-/// heuristic's costs do).
-struct alignas(32) FloatItem {
-    float lo[3];
-    std::uint32_t index;
-    float hi[3];
-    float unused = 0;
-};
-
 /// Builds the binary tree over `items` (exact boxes, or floats rounded outward) on `threads`
 /// into `f` (the same tree, node for node, at any thread count), leaves of at most
 /// `leaf_items` (1 to 8), reordering the items; `order` (of their count) gets their numbers

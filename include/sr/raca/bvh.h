@@ -35,10 +35,40 @@ struct alignas(64) BvhItem {
     BvhItem(const glm::dvec3& l, const glm::dvec3& h, std::uint32_t i) : lo(l), index(i), hi(h) {}
 };
 
+namespace bvh_detail {
+
+/// An item as the build in single precision takes it: its box rounded outward to floats
+/// (float_down, float_up), half a BvhItem's bytes. Rounding is monotonic, so the box of any
+/// set of these is the float rounding of their exact box: the nodes' float boxes come out
+/// the same values either way, a zero's sign aside (the tree itself may differ where the
+/// heuristic's costs do).
+struct alignas(32) FloatItem {
+    float lo[3];
+    std::uint32_t index;
+    float hi[3];
+    float unused = 0;
+    FloatItem() = default;
+    FloatItem(const glm::dvec3& l, const glm::dvec3& h, std::uint32_t i)
+        : lo{float_down(l.x), float_down(l.y), float_down(l.z)}, index(i), hi{float_up(h.x), float_up(h.y), float_up(h.z)} {}
+};
+
+}  // namespace bvh_detail
+
+/// The items of a build as bvh_items makes them: each box rounded outward to floats where
+/// float boxes fit them all and the build may take them (half the bytes to make, keep and
+/// move), else exact; with their exact bounds.
+struct BvhItems {
+    BigArray<bvh_detail::FloatItem> floats;
+    BigArray<BvhItem> exact;
+    glm::dvec3 lo{0.0}, hi{0.0};
+    std::size_t size() const { return floats.size() + exact.size(); }
+};
+
 /// The hierarchy over `items` (their numbers then in Bvh::order, in leaf order), built on
 /// `threads` (the same hierarchy at any count), its nodes of the kind `boxes` asks for, its
 /// leaves of at most `leaf_items` (1 to 8: 1 where an item costs far more than a box test,
-/// as a placed copy does).
+/// as a placed copy does). Exact items are rounded to floats first where float boxes fit.
+Bvh build_bvh(BvhItems items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto, std::uint32_t leaf_items = 8);
 Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto,
               std::uint32_t leaf_items = 8);
 
@@ -49,29 +79,54 @@ constexpr std::size_t kBuildChunk = std::size_t(1) << 14;
 /// The items of a hierarchy over `count` candidates, made on `threads`: candidate i where
 /// keep(i), numbered i, its box from box_of(i, lo, hi); in candidate order at any thread
 /// count (counted per chunk first, then each chunk's items written where they belong).
-/// Both are called from several threads, keep twice a candidate: they must only read.
+/// Rounded to floats as they are made, unless `boxes` asks for double nodes or their
+/// bounds turn out too wide for floats (then made again, exact: rare). Both functions are
+/// called from several threads, keep twice a candidate: they must only read.
 template <class Keep, class BoxOf>
-BigArray<BvhItem> bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of) {
+BvhItems bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of, BvhBoxes boxes = BvhBoxes::Auto) {
     constexpr std::size_t kChunk = kBuildChunk;
-    std::vector<std::size_t> start((count + kChunk - 1) / kChunk + 1, 0);
+    const std::size_t chunks = (count + kChunk - 1) / kChunk;
+    std::vector<std::size_t> start(chunks + 1, 0);
     parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
         std::size_t n = 0;
         for (std::size_t i = b; i < e; ++i) n += keep(static_cast<std::uint32_t>(i)) ? 1 : 0;
         start[static_cast<std::size_t>(c) + 1] = n;
     });
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    BigArray<BvhItem> items(start.back());
-    parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
-        std::size_t at = start[static_cast<std::size_t>(c)];
-        for (std::size_t i = b; i < e; ++i) {
-            const std::uint32_t k = static_cast<std::uint32_t>(i);
-            if (!keep(k)) continue;
-            glm::dvec3 lo, hi;
-            box_of(k, lo, hi);
-            items[at++] = BvhItem(lo, hi, k);
-        }
-    });
-    return items;
+    BvhItems out;
+    if (start.back() == 0) return out;
+    // Writes each chunk's items as Item, and its exact bounds.
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> part(chunks, {glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)});
+    auto make = [&](auto& items) {
+        items.resize(start.back());
+        parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
+            std::size_t at = start[static_cast<std::size_t>(c)];
+            glm::dvec3 clo(HUGE_VAL), chi(-HUGE_VAL);
+            for (std::size_t i = b; i < e; ++i) {
+                const std::uint32_t k = static_cast<std::uint32_t>(i);
+                if (!keep(k)) continue;
+                glm::dvec3 lo, hi;
+                box_of(k, lo, hi);
+                clo = glm::min(clo, lo);
+                chi = glm::max(chi, hi);
+                items[at++] = typename std::remove_reference_t<decltype(items)>::value_type(lo, hi, k);
+            }
+            part[static_cast<std::size_t>(c)] = {clo, chi};
+        });
+    };
+    if (boxes == BvhBoxes::Double) make(out.exact);
+    else make(out.floats);
+    out.lo = glm::dvec3(HUGE_VAL);
+    out.hi = glm::dvec3(-HUGE_VAL);
+    for (const auto& [l, h] : part) {
+        out.lo = glm::min(out.lo, l);
+        out.hi = glm::max(out.hi, h);
+    }
+    if (!out.floats.empty() && !bvh_detail::float_boxes_fit(out.lo, out.hi)) {
+        BigArray<bvh_detail::FloatItem>().swap(out.floats);
+        make(out.exact);
+    }
+    return out;
 }
 
 /// The box tests' instruction sets: AVX2 where the processor has it (decided once).
