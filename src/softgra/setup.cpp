@@ -94,17 +94,16 @@ void SetUp::run(Counts& c) {
     const int threads = f_.opt.threads;
     c.work[Count::PolygonsIn] = s_.placed_polygons();
     visible_copies(c);
-    // Each copy's vertices placed once and projected (those behind the near plane are
-    // never read), into arrays over the copies in view.
-    const std::vector<Range> vranges = ranges(visible_, s_, false, 16384);
-    world_.resize(vertex_count_);
-    f_.projected.resize(vertex_count_);
-    parallel_for(static_cast<int>(vranges.size()), threads, [&](int k, int) { place(vranges[k]); });
-    const std::vector<Range> pranges = ranges(visible_, s_, true, 8192);
-    if (shading_ == Mode::Gouraud || shading_ == Mode::Phong) vertex_normals(pranges, vranges, c);
-    // The polygons, range by range, each into its own slots.
     if (plane_count_ > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
         throw std::length_error("more than 2^31 polygons in view");
+    // Arrays over the copies in view: each copy's vertices placed once and projected (those
+    // behind the near plane are never read), its attributes, its polygons' slots.
+    const std::vector<Range> vranges = ranges(visible_, s_, false, 16384);
+    const std::vector<Range> pranges = ranges(visible_, s_, true, 8192);
+    world_.resize(vertex_count_);
+    f_.projected.resize(vertex_count_);
+    const bool smooth = shading_ == Mode::Gouraud || shading_ == Mode::Phong, gouraud = shading_ == Mode::Gouraud;
+    if (smooth) attributes_set_up();
     f_.screen.resize(plane_count_);
     std::vector<Part> parts(pranges.size());
     std::uint32_t at = 0;
@@ -112,7 +111,54 @@ void SetUp::run(Counts& c) {
         parts[k].drawn.begin = at;
         at += pranges[k].end - pranges[k].begin;
     }
-    parallel_for(static_cast<int>(pranges.size()), threads, [&](int k, int) { prepare(pranges[k], parts[k]); });
+    std::vector<ShadeCounts> shaded(vranges.size());
+    // A copy's steps in turn: its vertices placed; for Gouraud and Phong its planes, its
+    // vertex normals (which need all its planes) and for Gouraud its vertex intensities; its
+    // polygons, each range into its own slots. A copy of one range of vertices and one of
+    // polygons (nearly all) is one task that takes the steps back to back, in cache, with
+    // no wait between them for the other threads (a worker that has lost its core for a
+    // while holds up every such wait); a larger copy takes each step over its ranges on
+    // every thread.
+    struct Copy {
+        std::uint32_t placement, v0, v1, p0, p1;  // its ranges in vranges and pranges
+    };
+    std::vector<Copy> whole, large;
+    for (std::size_t v = 0, p = 0; v < vranges.size();) {
+        Copy cp{vranges[v].placement, static_cast<std::uint32_t>(v), 0, static_cast<std::uint32_t>(p), 0};
+        while (v < vranges.size() && vranges[v].placement == cp.placement) ++v;
+        while (p < pranges.size() && pranges[p].placement == cp.placement) ++p;
+        cp.v1 = static_cast<std::uint32_t>(v);
+        cp.p1 = static_cast<std::uint32_t>(p);
+        (cp.v1 - cp.v0 == 1 && cp.p1 - cp.p0 == 1 ? whole : large).push_back(cp);
+    }
+    parallel_for(static_cast<int>(whole.size()), threads, [&](int k, int) {
+        const Copy& cp = whole[k];
+        place(vranges[cp.v0]);
+        if (smooth) {
+            planes_of(pranges[cp.p0]);
+            normals_of(cp.placement);
+            if (gouraud) values_of(vranges[cp.v0], shaded[cp.v0]);
+        }
+        prepare(pranges[cp.p0], parts[cp.p0]);
+    });
+    if (!large.empty()) {
+        std::vector<std::uint32_t> lv, lp;  // the large copies' ranges
+        for (const Copy& cp : large) {
+            for (std::uint32_t v = cp.v0; v < cp.v1; ++v) lv.push_back(v);
+            for (std::uint32_t p = cp.p0; p < cp.p1; ++p) lp.push_back(p);
+        }
+        auto each = [&](const std::vector<std::uint32_t>& items, auto&& fn) {
+            parallel_for(static_cast<int>(items.size()), threads, [&](int k, int) { fn(items[k]); });
+        };
+        each(lv, [&](std::uint32_t v) { place(vranges[v]); });
+        if (smooth) {
+            each(lp, [&](std::uint32_t p) { planes_of(pranges[p]); });
+            parallel_for(static_cast<int>(large.size()), threads, [&](int k, int) { normals_of(large[k].placement); });
+            if (gouraud) each(lv, [&](std::uint32_t v) { values_of(vranges[v], shaded[v]); });
+        }
+        each(lp, [&](std::uint32_t p) { prepare(pranges[p], parts[p]); });
+    }
+    for (const ShadeCounts& s : shaded) c.shade += s;
     join(parts, c);
     // What the scan does not read.
     world_ = {};
@@ -209,7 +255,12 @@ void SetUp::join(std::vector<Part>& parts, Counts& c) {
         throw std::length_error("more than 2^32 corners of clipped or shaded polygons");
     f_.extra.resize(extra_at[np]);
     f_.corner_values.resize(values_at[np]);
-    parallel_for(static_cast<int>(np), f_.opt.threads, [&](int k, int) {
+    // A pass over the drawn polygons and a copy of the few outlines and values: at 100k
+    // polygons about a millisecond, less than a wait for a worker that has lost its core.
+    std::uint64_t drawn = 0;
+    for (const Part& part : parts) drawn += part.drawn.count;
+    constexpr std::uint64_t kJoinedAlone = 1u << 18;
+    parallel_for(static_cast<int>(np), drawn < kJoinedAlone ? 1 : f_.opt.threads, [&](int k, int) {
         Part& part = parts[k];
         for (std::uint32_t i = part.drawn.begin; i < part.drawn.begin + part.drawn.count; ++i) {
             ScreenPolygon& sp = f_.screen[i];

@@ -49,16 +49,24 @@ private:
     void corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, std::uint64_t base,
                     std::vector<glm::dvec3>& out) const;
 
-    /// Gouraud and Phong: every copy's planes, then each vertex's normal — the normalized sum
-    /// of the unit normals of its copy's polygons around it, summed in polygon order as the
-    /// paper's flattening sums them (vertex_normals.h), or with a crease each corner's — and
-    /// for Gouraud the intensity at each vertex, for the colour, side and normal of the first
-    /// polygon around it (other polygons shade it themselves where theirs differ).
-    void vertex_normals(const std::vector<Range>& pranges, const std::vector<Range>& vranges, Counts& c);
+    /// Gouraud and Phong: the frame's room for the planes, normals and (Gouraud) intensities
+    /// of the copies in view; with a crease, the polygons at each vertex of every object in
+    /// view (`around_`) and the room for the normals of the corners in view.
+    void attributes_set_up();
 
-    /// With a crease: the polygons at each vertex of every object in view (`around`), and
-    /// the frame's room for the normals of the corners in view.
-    void crease_set_up(std::vector<VertexPolygons>& around);
+    /// Gouraud and Phong: the planes of range `r` of a copy's polygons.
+    void planes_of(const Range& r);
+
+    /// Gouraud and Phong, once copy `pi`'s planes are made: each vertex's normal — the
+    /// normalized sum of the unit normals of its copy's polygons around it, summed in polygon
+    /// order as the paper's flattening sums them (vertex_normals.h), or with a crease each
+    /// corner's — and for Gouraud each vertex's first polygon.
+    void normals_of(std::uint32_t pi);
+
+    /// Gouraud, once the normals are made: the intensity at each vertex of range `r`, for
+    /// the colour, side and normal of the first polygon around it (other polygons shade it
+    /// themselves where theirs differ).
+    void values_of(const Range& r, ShadeCounts& c);
 
     /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
     /// each vertex's normal becomes the one at its first polygon's corner.
@@ -92,6 +100,7 @@ private:
     Mode shading_;
     double near_, guard_, left_, right_, top_, bottom_;
     std::vector<std::uint32_t> visible_;  // the copies in view, in scene order
+    std::vector<VertexPolygons> around_;  // with a crease: per object in view, the polygons at each vertex
     std::uint64_t vertex_count_ = 0, plane_count_ = 0;
     BigArray<glm::dvec3> world_;          // per vertex of a copy in view
 };

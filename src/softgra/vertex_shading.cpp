@@ -11,72 +11,15 @@
 
 namespace sr::softgra {
 
-/// Gouraud and Phong: every copy's planes, then each vertex's normal — the normalized sum
-/// of the unit normals of its copy's polygons around it, summed in polygon order as the
-/// paper's flattening sums them (vertex_normals.h), or with a crease each corner's — and
-/// for Gouraud the intensity at each vertex, for the colour, side and normal of the first
-/// polygon around it (other polygons shade it themselves where theirs differ).
-void SetUp::vertex_normals(const std::vector<Range>& pranges, const std::vector<Range>& vranges, Counts& c) {
-    const int threads = f_.opt.threads;
+void SetUp::attributes_set_up() {
     f_.planes.resize(plane_count_);
-    parallel_for(static_cast<int>(pranges.size()), threads, [&](int k, int) {
-        const Range& r = pranges[k];
-        const Placement& pl = s_.placements()[r.placement];
-        const StoredObject& o = s_.objects()[pl.object];
-        std::vector<glm::dvec3> pts;
-        for (std::uint32_t p = r.begin; p < r.end; ++p) {
-            corners_of(pl, o, p, f_.vertex_base[r.placement], pts);
-            const PolygonShape shape = polygon_shape(pts.data(), pts.size(), false);
-            f_.planes[f_.plane_base[r.placement] + p] = {shape.normal, shape.offset};
-        }
-    });
-    const bool gouraud = shading_ == Mode::Gouraud;
-    std::vector<VertexPolygons> around;
-    if (!f_.crease.none()) crease_set_up(around);
     f_.normals.resize(vertex_count_);
-    if (gouraud) f_.vertex_polygon.resize(vertex_count_);
-    parallel_for(static_cast<int>(visible_.size()), threads, [&](int k, int) {
-        const std::uint32_t pi = visible_[k];
-        const Placement& pl = s_.placements()[pi];
-        const StoredObject& o = s_.objects()[pl.object];
-        const std::uint64_t vb = f_.vertex_base[pi], pb = f_.plane_base[pi];
-        std::fill_n(f_.normals.begin() + static_cast<std::ptrdiff_t>(vb), o.positions.size(), glm::dvec3(0.0));
-        if (gouraud) std::fill_n(f_.vertex_polygon.begin() + static_cast<std::ptrdiff_t>(vb), o.positions.size(), kNone);
-        for (std::uint32_t p = 0; p < o.polygon_count(); ++p) {
-            const Plane& pp = f_.planes[pb + p];
-            if (pp.normal == glm::dvec3(0.0)) continue;
-            for (std::uint32_t i = o.starts[p]; i < o.starts[p + 1]; ++i) {
-                f_.normals[vb + o.corners[i]] += pp.normal;
-                if (gouraud && f_.vertex_polygon[vb + o.corners[i]] == kNone) f_.vertex_polygon[vb + o.corners[i]] = p;
-            }
-        }
-        for (std::uint64_t v = vb; v < vb + o.positions.size(); ++v) f_.normals[v] = unit_normal(f_.normals[v]);
-        if (!f_.crease.none()) crease_normals(pi, around[pl.object]);
-    });
-    if (!gouraud) return;
-    f_.vertex_value.resize(vertex_count_);
-    f_.vertex_facing.resize(vertex_count_);
-    std::vector<ShadeCounts> shaded(vranges.size());
-    parallel_for(static_cast<int>(vranges.size()), threads, [&](int k, int) {
-        const Range& r = vranges[k];
-        const StoredObject& o = s_.objects()[s_.placements()[r.placement].object];
-        const std::uint64_t vb = f_.vertex_base[r.placement], pb = f_.plane_base[r.placement];
-        for (std::uint32_t v = r.begin; v < r.end; ++v) {
-            const std::uint32_t first = f_.vertex_polygon[vb + v];
-            f_.vertex_facing[vb + v] = 0;  // no value kept
-            if (first == kNone || f_.normals[vb + v] == glm::dvec3(0.0)) continue;
-            const double facing = facing_of(f_.planes[pb + first]);
-            f_.vertex_value[vb + v] =
-                f_.shade_point(world_[vb + v], facing * f_.normals[vb + v], o.colors[first], shaded[k]);
-            f_.vertex_facing[vb + v] = static_cast<std::int8_t>(facing);
-        }
-    });
-    for (const ShadeCounts& s : shaded) c.shade += s;
-}
-
-/// With a crease: the polygons at each vertex of every object in view (`around`), and
-/// the frame's room for the normals of the corners in view.
-void SetUp::crease_set_up(std::vector<VertexPolygons>& around) {
+    if (shading_ == Mode::Gouraud) {
+        f_.vertex_polygon.resize(vertex_count_);
+        f_.vertex_value.resize(vertex_count_);
+        f_.vertex_facing.resize(vertex_count_);
+    }
+    if (f_.crease.none()) return;
     const std::vector<StoredObject>& objects = s_.objects();
     std::vector<std::uint8_t> in_view(objects.size(), 0);
     f_.corner_base.assign(s_.placements().size(), 0);
@@ -91,9 +34,52 @@ void SetUp::crease_set_up(std::vector<VertexPolygons>& around) {
     std::vector<std::uint32_t> needed;
     for (std::uint32_t i = 0; i < objects.size(); ++i)
         if (in_view[i]) needed.push_back(i);
-    around.resize(objects.size());
+    around_.resize(objects.size());
     parallel_for(static_cast<int>(needed.size()), f_.opt.threads,
-                 [&](int k, int) { around[needed[k]] = VertexPolygons(objects[needed[k]]); });
+                 [&](int k, int) { around_[needed[k]] = VertexPolygons(objects[needed[k]]); });
+}
+
+void SetUp::planes_of(const Range& r) {
+    const Placement& pl = s_.placements()[r.placement];
+    const StoredObject& o = s_.objects()[pl.object];
+    std::vector<glm::dvec3> pts;
+    for (std::uint32_t p = r.begin; p < r.end; ++p) {
+        corners_of(pl, o, p, f_.vertex_base[r.placement], pts);
+        const PolygonShape shape = polygon_shape(pts.data(), pts.size(), false);
+        f_.planes[f_.plane_base[r.placement] + p] = {shape.normal, shape.offset};
+    }
+}
+
+void SetUp::normals_of(std::uint32_t pi) {
+    const bool gouraud = shading_ == Mode::Gouraud;
+    const Placement& pl = s_.placements()[pi];
+    const StoredObject& o = s_.objects()[pl.object];
+    const std::uint64_t vb = f_.vertex_base[pi], pb = f_.plane_base[pi];
+    std::fill_n(f_.normals.begin() + static_cast<std::ptrdiff_t>(vb), o.positions.size(), glm::dvec3(0.0));
+    if (gouraud) std::fill_n(f_.vertex_polygon.begin() + static_cast<std::ptrdiff_t>(vb), o.positions.size(), kNone);
+    for (std::uint32_t p = 0; p < o.polygon_count(); ++p) {
+        const Plane& pp = f_.planes[pb + p];
+        if (pp.normal == glm::dvec3(0.0)) continue;
+        for (std::uint32_t i = o.starts[p]; i < o.starts[p + 1]; ++i) {
+            f_.normals[vb + o.corners[i]] += pp.normal;
+            if (gouraud && f_.vertex_polygon[vb + o.corners[i]] == kNone) f_.vertex_polygon[vb + o.corners[i]] = p;
+        }
+    }
+    for (std::uint64_t v = vb; v < vb + o.positions.size(); ++v) f_.normals[v] = unit_normal(f_.normals[v]);
+    if (!f_.crease.none()) crease_normals(pi, around_[pl.object]);
+}
+
+void SetUp::values_of(const Range& r, ShadeCounts& c) {
+    const StoredObject& o = s_.objects()[s_.placements()[r.placement].object];
+    const std::uint64_t vb = f_.vertex_base[r.placement], pb = f_.plane_base[r.placement];
+    for (std::uint32_t v = r.begin; v < r.end; ++v) {
+        const std::uint32_t first = f_.vertex_polygon[vb + v];
+        f_.vertex_facing[vb + v] = 0;  // no value kept
+        if (first == kNone || f_.normals[vb + v] == glm::dvec3(0.0)) continue;
+        const double facing = facing_of(f_.planes[pb + first]);
+        f_.vertex_value[vb + v] = f_.shade_point(world_[vb + v], facing * f_.normals[vb + v], o.colors[first], c);
+        f_.vertex_facing[vb + v] = static_cast<std::int8_t>(facing);
+    }
 }
 
 /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
