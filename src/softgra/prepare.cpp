@@ -12,23 +12,24 @@
 namespace sr::softgra {
 
 // Culling, near clipping, vertex shading and the rows of one range of polygons.
-void SetUp::prepare(const Range& r, Part& out) {
+void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
     const Placement& pl = s_.placements()[r.placement];
     const StoredObject& o = s_.objects()[pl.object];
-    const std::uint64_t vb = f_.vertex_base[r.placement], pb = f_.plane_base[r.placement];
+    const std::uint64_t vb = f_.vertex_base[r.placement];
     Counts& c = out.counts;
     std::vector<CamVertex> in, clipped;
     std::vector<glm::dvec3> pts;
     for (std::uint32_t k = r.begin; k < r.end; ++k) {
         const std::uint32_t n = o.starts[k + 1] - o.starts[k];
         auto corner = [&](std::uint32_t i) { return pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i; };
-        auto vertex = [&](std::uint32_t i) { return vb + o.corners[corner(i)]; };
+        auto local = [&](std::uint32_t i) { return o.corners[corner(i)]; };
+        auto vertex = [&](std::uint32_t i) { return vb + local(i); };
         Plane plane;
         glm::dvec3 centre(0.0);
         if (shading_ == Mode::Gouraud || shading_ == Mode::Phong) {
-            plane = f_.planes[pb + k];
+            plane = a.planes[k];
         } else {
-            corners_of(pl, o, k, vb, pts);
+            corners_of(pl, o, k, a.world, pts);
             const PolygonShape shape = polygon_shape(pts.data(), pts.size(), false);
             plane = {shape.normal, shape.offset};
             centre = shape.sphere.center;
@@ -41,7 +42,7 @@ void SetUp::prepare(const Range& r, Part& out) {
         bool any_front = false, any_behind = false, beyond = false;
         bool out_l = true, out_r = true, out_t = true, out_b = true;
         for (std::uint32_t i = 0; i < n; ++i) {
-            const glm::dvec3 q = f_.cam.to_camera(world_[vertex(i)]);
+            const glm::dvec3 q = f_.cam.to_camera(a.world[local(i)]);
             (q.z >= near_ ? any_front : any_behind) = true;
             beyond = beyond || (q.z >= near_ && beyond_guard(q, guard_));
             out_r = out_r && q.x > right_ * q.z;
@@ -70,10 +71,11 @@ void SetUp::prepare(const Range& r, Part& out) {
             // clipped polygon: its outline carries them).
             bool own = false;
             for (std::uint32_t i = 0; i < n; ++i) {
-                const std::uint64_t v = vertex(i);
-                const glm::dvec3& vn = f_.crease.none() ? f_.normals[v] : f_.smooth_normal(r.placement, corner(i));
-                const bool kept = vn != glm::dvec3(0.0) && vn == f_.normals[v] && keeps_value(v, color, facing, o);
-                in[i].attr = glm::dvec3(kept ? f_.vertex_value[v] : corner_value(v, vn, color, facing, plane, o, c.shade));
+                const std::uint32_t v = local(i);
+                const glm::dvec3& vn = f_.crease.none() ? a.normals[v] : f_.smooth_normal(r.placement, corner(i));
+                const bool kept = vn != glm::dvec3(0.0) && vn == a.normals[v] && keeps_value(a, v, color, facing, o);
+                in[i].attr = glm::dvec3(kept ? f_.vertex_value[vb + v]
+                                             : corner_value(a, v, vb, vn, color, facing, plane, o, c.shade));
                 own = own || !kept;
             }
             if (own && !clip) {

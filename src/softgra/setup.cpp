@@ -131,16 +131,19 @@ void SetUp::run(Counts& c) {
         cp.p1 = static_cast<std::uint32_t>(p);
         (cp.v1 - cp.v0 == 1 && cp.p1 - cp.p0 == 1 ? whole : large).push_back(cp);
     }
-    parallel_for(static_cast<int>(whole.size()), threads, [&](int k, int) {
+    std::vector<CopyScratch> scratch(static_cast<std::size_t>(std::max(1, threads)));
+    parallel_for(static_cast<int>(whole.size()), threads, [&](int k, int worker) {
         const Copy& cp = whole[k];
-        place(vranges[cp.v0]);
+        const CopyArrays a = scratch_arrays(cp.placement, scratch[static_cast<std::size_t>(worker)]);
+        place(vranges[cp.v0], a);
         if (smooth) {
-            planes_of(pranges[cp.p0]);
-            normals_of(cp.placement);
-            if (gouraud) values_of(vranges[cp.v0], shaded[cp.v0]);
+            planes_of(pranges[cp.p0], a);
+            normals_of(cp.placement, a);
+            if (gouraud) values_of(vranges[cp.v0], a, shaded[cp.v0]);
         }
-        prepare(pranges[cp.p0], parts[cp.p0]);
+        prepare(pranges[cp.p0], a, parts[cp.p0]);
     });
+    scratch = {};
     if (!large.empty()) {
         std::vector<std::uint32_t> lv, lp;  // the large copies' ranges
         for (const Copy& cp : large) {
@@ -150,13 +153,15 @@ void SetUp::run(Counts& c) {
         auto each = [&](const std::vector<std::uint32_t>& items, auto&& fn) {
             parallel_for(static_cast<int>(items.size()), threads, [&](int k, int) { fn(items[k]); });
         };
-        each(lv, [&](std::uint32_t v) { place(vranges[v]); });
+        auto arrays = [&](const Range& r) { return frame_arrays(r.placement); };
+        each(lv, [&](std::uint32_t v) { place(vranges[v], arrays(vranges[v])); });
         if (smooth) {
-            each(lp, [&](std::uint32_t p) { planes_of(pranges[p]); });
-            parallel_for(static_cast<int>(large.size()), threads, [&](int k, int) { normals_of(large[k].placement); });
-            if (gouraud) each(lv, [&](std::uint32_t v) { values_of(vranges[v], shaded[v]); });
+            each(lp, [&](std::uint32_t p) { planes_of(pranges[p], arrays(pranges[p])); });
+            parallel_for(static_cast<int>(large.size()), threads,
+                         [&](int k, int) { normals_of(large[k].placement, frame_arrays(large[k].placement)); });
+            if (gouraud) each(lv, [&](std::uint32_t v) { values_of(vranges[v], arrays(vranges[v]), shaded[v]); });
         }
-        each(lp, [&](std::uint32_t p) { prepare(pranges[p], parts[p]); });
+        each(lp, [&](std::uint32_t p) { prepare(pranges[p], arrays(pranges[p]), parts[p]); });
     }
     for (const ShadeCounts& s : shaded) c.shade += s;
     join(parts, c);
@@ -217,13 +222,43 @@ void SetUp::visible_copies(Counts& c) {
     }
 }
 
-void SetUp::place(const Range& r) {
+CopyArrays SetUp::frame_arrays(std::uint32_t pi) {
+    const std::uint64_t vb = f_.vertex_base[pi], pb = f_.plane_base[pi];
+    CopyArrays a;
+    a.world = world_.data() + vb;
+    if (!f_.planes.empty()) a.planes = f_.planes.data() + pb;
+    if (!f_.normals.empty()) a.normals = f_.normals.data() + vb;
+    if (!f_.vertex_polygon.empty()) a.vertex_polygon = f_.vertex_polygon.data() + vb;
+    if (!f_.vertex_facing.empty()) a.vertex_facing = f_.vertex_facing.data() + vb;
+    return a;
+}
+
+CopyArrays SetUp::scratch_arrays(std::uint32_t pi, CopyScratch& s) {
+    // Phong's scan reads the planes and the normals; nothing reads the rest once set up.
+    const StoredObject& o = s_.objects()[s_.placements()[pi].object];
+    CopyArrays a = frame_arrays(pi);
+    s.world.resize(o.positions.size());
+    a.world = s.world.data();
+    if (shading_ == Mode::Gouraud) {
+        s.planes.resize(o.polygon_count());
+        s.normals.resize(o.positions.size());
+        s.vertex_polygon.resize(o.positions.size());
+        s.vertex_facing.resize(o.positions.size());
+        a.planes = s.planes.data();
+        a.normals = s.normals.data();
+        a.vertex_polygon = s.vertex_polygon.data();
+        a.vertex_facing = s.vertex_facing.data();
+    }
+    return a;
+}
+
+void SetUp::place(const Range& r, const CopyArrays& a) {
     const Placement& pl = s_.placements()[r.placement];
     const StoredObject& o = s_.objects()[pl.object];
     const std::uint64_t base = f_.vertex_base[r.placement];
     for (std::uint32_t v = r.begin; v < r.end; ++v) {
         const glm::dvec3 w = place_point(pl.matrix, o.positions[v]);
-        world_[base + v] = w;
+        a.world[v] = w;
         const glm::dvec3 q = f_.cam.to_camera(w);
         if (!(q.z >= near_)) continue;
         const glm::dvec2 sxy = f_.cam.to_image(q) * static_cast<double>(g_.ss);
@@ -232,12 +267,12 @@ void SetUp::place(const Range& r) {
 }
 
 /// The corners of polygon `k` of a copy, in drawing order.
-void SetUp::corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, std::uint64_t base,
+void SetUp::corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, const glm::dvec3* world,
                    std::vector<glm::dvec3>& out) const {
     out.clear();
     const std::uint32_t n = o.starts[k + 1] - o.starts[k];
     for (std::uint32_t i = 0; i < n; ++i)
-        out.push_back(world_[base + o.corners[pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i]]);
+        out.push_back(world[o.corners[pl.mirrored ? o.starts[k + 1] - 1 - i : o.starts[k] + i]]);
 }
 
 /// The ranges' counts summed, and their outlines and corner values gathered into the

@@ -29,6 +29,26 @@ struct Part {
     Counts counts;
 };
 
+/// One copy's set-up arrays, indexed by the copy's own vertex and polygon numbers: the
+/// frame's (from the copy's first vertex and polygon), or a worker's scratch for those the
+/// scan does not read, where one task sets the copy up whole (they then stay in cache, and
+/// no page of the frame's is touched for them).
+struct CopyArrays {
+    glm::dvec3* world = nullptr;              ///< the placed vertices
+    Plane* planes = nullptr;                  ///< Gouraud, Phong
+    glm::dvec3* normals = nullptr;            ///< Gouraud, Phong: unit vertex normals (zero where they cancel)
+    std::uint32_t* vertex_polygon = nullptr;  ///< Gouraud: Frame::vertex_polygon
+    std::int8_t* vertex_facing = nullptr;     ///< Gouraud: Frame::vertex_facing
+};
+
+/// A worker's room for the CopyArrays of the copies it sets up, reused copy after copy.
+struct CopyScratch {
+    std::vector<glm::dvec3> world, normals;
+    std::vector<Plane> planes;
+    std::vector<std::uint32_t> vertex_polygon;
+    std::vector<std::int8_t> vertex_facing;
+};
+
 class SetUp {
 public:
     SetUp(Frame& f);
@@ -42,11 +62,17 @@ private:
     /// wholly beyond one side of the view, culls all its polygons at once.
     void visible_copies(Counts& c);
 
-    /// The vertices of range `r` placed in the world and projected onto the sample grid.
-    void place(const Range& r);
+    /// Copy `pi`'s arrays in the frame's.
+    CopyArrays frame_arrays(std::uint32_t pi);
 
-    /// The corners of polygon `k` of a copy, in drawing order.
-    void corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, std::uint64_t base,
+    /// Copy `pi`'s arrays in `s` where the scan does not read them, else in the frame's.
+    CopyArrays scratch_arrays(std::uint32_t pi, CopyScratch& s);
+
+    /// The vertices of range `r` placed in the world and projected onto the sample grid.
+    void place(const Range& r, const CopyArrays& a);
+
+    /// The corners of polygon `k` of a copy placed at `world`, in drawing order.
+    void corners_of(const Placement& pl, const StoredObject& o, std::uint32_t k, const glm::dvec3* world,
                     std::vector<glm::dvec3>& out) const;
 
     /// Gouraud and Phong: the frame's room for the planes, normals and (Gouraud) intensities
@@ -55,40 +81,42 @@ private:
     void attributes_set_up();
 
     /// Gouraud and Phong: the planes of range `r` of a copy's polygons.
-    void planes_of(const Range& r);
+    void planes_of(const Range& r, const CopyArrays& a);
 
     /// Gouraud and Phong, once copy `pi`'s planes are made: each vertex's normal — the
     /// normalized sum of the unit normals of its copy's polygons around it, summed in polygon
     /// order as the paper's flattening sums them (vertex_normals.h), or with a crease each
     /// corner's — and for Gouraud each vertex's first polygon.
-    void normals_of(std::uint32_t pi);
+    void normals_of(std::uint32_t pi, const CopyArrays& a);
 
     /// Gouraud, once the normals are made: the intensity at each vertex of range `r`, for
     /// the colour, side and normal of the first polygon around it (other polygons shade it
     /// themselves where theirs differ).
-    void values_of(const Range& r, ShadeCounts& c);
+    void values_of(const Range& r, const CopyArrays& a, ShadeCounts& c);
 
     /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
     /// each vertex's normal becomes the one at its first polygon's corner.
-    void crease_normals(std::uint32_t pi, const VertexPolygons& around);
+    void crease_normals(std::uint32_t pi, const VertexPolygons& around, const CopyArrays& a);
 
     /// Which side of a polygon the eye sees: +1 the front, -1 the back.
     double facing_of(const Plane& p) const { return glm::dot(p.normal, f_.user.eye) - p.offset >= 0 ? 1.0 : -1.0; }
 
-    /// Gouraud: whether placed vertex `v` keeps the intensity of a polygon of `color` seen
-    /// from side `facing` (its value was shaded for that colour and side: the same bits).
-    bool keeps_value(std::uint64_t v, const glm::vec3& color, double facing, const StoredObject& o) const {
-        return f_.vertex_facing[v] == static_cast<std::int8_t>(facing) && o.colors[f_.vertex_polygon[v]] == color;
+    /// Gouraud: whether vertex `v` of a copy keeps the intensity of a polygon of `color`
+    /// seen from side `facing` (its value was shaded for that colour and side: the same bits).
+    bool keeps_value(const CopyArrays& a, std::uint32_t v, const glm::vec3& color, double facing,
+                     const StoredObject& o) const {
+        return a.vertex_facing[v] == static_cast<std::int8_t>(facing) && o.colors[a.vertex_polygon[v]] == color;
     }
 
-    /// Gouraud: the intensity at placed vertex `v`, normal `n` (Frame::smooth_normal), for a
-    /// polygon of `color`, plane `p`, seen from side `facing` (shaded here where the vertex
-    /// keeps no value for it).
-    glm::vec3 corner_value(std::uint64_t v, const glm::dvec3& n, const glm::vec3& color, double facing, const Plane& p,
-                           const StoredObject& o, ShadeCounts& c) const;
+    /// Gouraud: the intensity at vertex `v` of a copy whose first vertex is `vb`, normal `n`
+    /// (Frame::smooth_normal), for a polygon of `color`, plane `p`, seen from side `facing`
+    /// (shaded here where the vertex keeps no value for it).
+    glm::vec3 corner_value(const CopyArrays& a, std::uint32_t v, std::uint64_t vb, const glm::dvec3& n,
+                           const glm::vec3& color, double facing, const Plane& p, const StoredObject& o,
+                           ShadeCounts& c) const;
 
     // Culling, near clipping, vertex shading and the rows of one range of polygons.
-    void prepare(const Range& r, Part& out);
+    void prepare(const Range& r, const CopyArrays& a, Part& out);
 
     /// The ranges' counts summed, and their outlines and corner values gathered into the
     /// frame's arrays (the screen polygons' indices moved with them).
@@ -102,7 +130,7 @@ private:
     std::vector<std::uint32_t> visible_;  // the copies in view, in scene order
     std::vector<VertexPolygons> around_;  // with a crease: per object in view, the polygons at each vertex
     std::uint64_t vertex_count_ = 0, plane_count_ = 0;
-    BigArray<glm::dvec3> world_;          // per vertex of a copy in view
+    BigArray<glm::dvec3> world_;          // per vertex of a copy in view (the frame's arrays: only large copies touch it)
 };
 
 }  // namespace sr::softgra
