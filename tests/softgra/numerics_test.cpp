@@ -1,11 +1,15 @@
 // softgra where numbers are easy to get wrong beyond coverage (coverage_test.cpp): the eye
 // plane, large and small coordinates, extreme gloss, concave and coplanar polygons, tiny
 // images, threads, wireframe, an eye inside a closed cube.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "support/image_checks.h"
 #include "support/render.h"
 #include "support/scenes.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -192,6 +196,54 @@ TEST(SoftgraNumerics, ThreadCountDoesNotChangeOneBit) {
                 EXPECT_TRUE(identical(one, two)) << int(sh) << " " << ss << " " << wire;
                 EXPECT_TRUE(identical(one, three)) << int(sh) << " " << ss << " " << wire;
             }
+}
+
+// The set-up takes a copy of at most 8,192 polygons as one task and a larger one step by
+// step over ranges on every thread, with its arrays in different places: the same
+// polygons render to the same bits either way. A wavy field of 2 × 70 × 70 triangles in
+// two colours (no shared vertex, so every vertex normal is its triangle's whatever the
+// objects, and each differs from its neighbours') and a globe, as one object, and cut into
+// objects of 400, each placed once in the same order.
+TEST(SoftgraNumerics, ALargeCopyAndTheSamePolygonsInSmallCopiesRenderAlike) {
+    Mesh m;
+    const int n = 70;
+    auto at = [&](int i, int k) {
+        const double x = -2.1 + 4.2 * i / n, z = -2.1 + 4.2 * k / n;
+        return dvec3(x, 0.15 * std::sin(3 * x) * std::cos(2 * z), z);
+    };
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+            const Color c = (i + k) % 2 ? rgb(200, 60, 40) : rgb(230, 230, 210);
+            m.poly(c, {at(i, k), at(i, k + 1), at(i + 1, k + 1)});
+            m.poly(c, {at(i, k), at(i + 1, k + 1), at(i + 1, k)});
+        }
+    m.append(globe({0, 0.6, 0}, 0.5, 12, 16, rgb(60, 140, 220)));
+    ASSERT_GT(m.polys.size(), 8192u);
+    const Params s = cube_on_checker_view();
+    std::string parts, calls;
+    for (std::size_t first = 0, k = 0; first < m.polys.size(); first += 400, ++k) {
+        Mesh part;
+        part.polys.assign(m.polys.begin() + static_cast<std::ptrdiff_t>(first),
+                          m.polys.begin() + static_cast<std::ptrdiff_t>(std::min(m.polys.size(), first + 400)));
+        std::string text = part.text();
+        text = "define part" + std::to_string(k) + text.substr(std::string("define base").size());
+        parts += text.substr(0, text.find("define scene"));
+        calls += "  call part" + std::to_string(k) + ";\n";
+    }
+    const sr::PlacedScene whole = srtest::placed_from_text(m.text());
+    const sr::PlacedScene cut = srtest::placed_from_text(parts + "define scene\n" + calls + "defend;\n");
+    ASSERT_EQ(whole.placed_polygons(), cut.placed_polygons());
+    const sr::UserSettings user = srtest::user_from_text(s.text(dvec3(0), 1));
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (int threads : {1, 2}) {
+            const sr::softgra::Options o = soft_opts(sh, 3, threads);
+            const sr::Image a = sr::softgra::render(whole, user, 80, 60, o);
+            const sr::Image b = sr::softgra::render(cut, user, 80, 60, o);
+            EXPECT_TRUE(identical(a, b)) << int(sh) << " threads " << threads;
+            const auto drawn = std::count_if(a.pixels.begin(), a.pixels.end(),
+                                             [&](const glm::vec3& p) { return p != user.background; });
+            EXPECT_GT(drawn, 800) << "the field and the globe cover about a quarter of the image";
+        }
 }
 
 TEST(SoftgraNumerics, WireframeDrawsVisibleEdgesOnly) {
