@@ -64,8 +64,10 @@ bool ply_blank(char c) { return c == ' ' || c == '\t'; }
 }  // namespace
 
 // Before Assimp reads a PLY body (and before ours does): Assimp 5.2 reads a header without
-// an `end_header` line forever, and allocates what an `element` line announces before it
-// reads a byte of it. Every input that starts with "ply" is held to it.
+// an `end_header` line forever, and one whose `end_header` is followed by a vertical tab
+// too; it allocates what an `element` line announces before it reads a byte of it. Every
+// input that starts with "ply" is held to it: its `end_header` line holds that word and
+// blanks only.
 void mesh_errors::check_ply_header(const InputFile& in) {
     const std::string_view b = in.bytes;
     auto line_end = [&](std::size_t from) { return std::min(b.find('\n', from), b.size()); };
@@ -92,6 +94,10 @@ void mesh_errors::check_ply_header(const InputFile& in) {
         const std::string_view words = words_at(line);
         const std::size_t words_at_offset = static_cast<std::size_t>(words.data() - b.data());
         if (starts_with_word(words, "end_header")) {
+            for (std::size_t k = words_at_offset + 10; k < b.size() && b[k] != '\n'; ++k)
+                if (!ply_blank(b[k]) && b[k] != '\r')
+                    throw InputError(locate(b, k, in.name), "PLY header: 'end_header' must end its line",
+                                     words_at(line));
             const std::uint64_t body = b.size() - std::min(line_end(line) + 1, b.size());
             for (const Element& e : elements)
                 if (e.count > body)

@@ -84,6 +84,20 @@ TEST(PlyImport, HeadersThatWereACrashAndAHangAreErrors) {
     expect_error("blank-line.ply",
                  "ply\n\nformat ascii \xD7\xD1\xCF\xEE" "comformat ascii \xD7\xD1\xCF\xEE" "comme3bina3ry ply\nfostkdlrm",
                  ":4:10: error: PLY header does not end: no 'end_header' line before the end of the file");
+    // fuzz/input_fuzzer, later: Assimp read "end_header" followed by a vertical tab for ever
+    // (the vertex data on the same line, or a line end after it).
+    expect_error("vt-after-end.ply", head() + "end_header\v" + kBody,
+                 ":9:11: error: PLY header: 'end_header' must end its line");
+    expect_error("vt-then-line-end.ply", head() + "end_header\v\n" + kBody,
+                 ":9:11: error: PLY header: 'end_header' must end its line");
+    expect_error("word-after-end.ply", head() + "end_header 0 0 0\n" + kBody,
+                 ":9:12: error: PLY header: 'end_header' must end its line");
+    // Blanks and a carriage return before its line end are fine (ASCII PLY: read by Assimp).
+    if (sr::mesh_import_available()) {
+        const sr::ObjectLibrary lib =
+            sr::read_objects(write_file("blanks.ply", head() + "end_header \t\r\n" + kBody), sr::Limits{});
+        EXPECT_EQ(lib.definitions().at(0).polygon_count(), 1u);
+    }
 }
 
 // Assimp allocated what an `element` line announces before reading any of it: 4e9 vertices
