@@ -221,8 +221,8 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
     in.storage = buffer;
     BigArray<char>& bytes = *buffer;
     if (in.regular) bytes.reserve(static_cast<std::size_t>(st.st_size) + kChunk);
-    std::uint64_t taken = 0;  // bytes gone to the sink
-    auto head = std::make_shared<std::string>();
+    std::uint64_t taken = 0;             // bytes gone to the sink
+    std::shared_ptr<std::string> head;  // read into a sink: the bytes decided from
     for (;;) {
         if (taken + bytes.size() > max_bytes) throw InputError(start, "input is larger than the limit of " + limit);
         const std::size_t old = bytes.size();
@@ -247,7 +247,7 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         bytes.resize(checks.arrived(std::string_view(bytes.data(), bytes.size()), end));
         if (LineSink* sink = checks.sink) {
             if (deciding) {  // just decided: what it was decided from is kept, and the sink told the file's size
-                head->assign(bytes.data(), std::min(bytes.size(), kChunk));
+                head = std::make_shared<std::string>(bytes.data(), std::min(bytes.size(), kChunk));
                 in.storage = head;
                 if (in.regular)
                     sink->plan(static_cast<std::uint64_t>(st.st_size),
@@ -267,8 +267,7 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
         }
         if (end) break;
     }
-    if (checks.sink) in.bytes = *head;
-    else in.bytes = std::string_view(bytes.data(), bytes.size());
+    in.bytes = head ? std::string_view(*head) : std::string_view(bytes.data(), bytes.size());
     return in;
 }
 
