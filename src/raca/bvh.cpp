@@ -119,7 +119,7 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
     // The items' exact bounds decide the kind of node. Where float boxes fit the scene,
     // each item's box is rounded outward to floats first.
     constexpr std::size_t kChunk = kBuildChunk;
-    std::vector<std::pair<glm::dvec3, glm::dvec3>> part((items.size() + kChunk - 1) / kChunk);
+    bvh_detail::ChunkBoxes part((items.size() + kChunk - 1) / kChunk);
     parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
         glm::dvec3 lo = items[b].lo, hi = items[b].hi;
         for (std::size_t i = b + 1; i < e; ++i) {
@@ -128,12 +128,7 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads, BvhBoxes boxes, std::uint32_
         }
         part[c] = {lo, hi};
     });
-    in.lo = part[0].first;
-    in.hi = part[0].second;
-    for (const auto& [l, h] : part) {
-        in.lo = glm::min(in.lo, l);
-        in.hi = glm::max(in.hi, h);
-    }
+    bvh_detail::union_of(part, in.lo, in.hi);
     if (boxes != BvhBoxes::Double && bvh_detail::float_boxes_fit(in.lo, in.hi)) {
         in.floats.resize(items.size());
         parallel_chunks(items.size(), kChunk, threads, [&](std::size_t b, std::size_t e, int, int) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -52,6 +53,17 @@ struct alignas(32) FloatItem {
         : lo{float_down(l.x), float_down(l.y), float_down(l.z)}, index(i), hi{float_up(h.x), float_up(h.y), float_up(h.z)} {}
 };
 
+/// Chunks' boxes, as the passes over items make them, and their union.
+using ChunkBoxes = std::vector<std::pair<glm::dvec3, glm::dvec3>>;
+inline void union_of(const ChunkBoxes& part, glm::dvec3& lo, glm::dvec3& hi) {
+    lo = glm::dvec3(HUGE_VAL);
+    hi = glm::dvec3(-HUGE_VAL);
+    for (const auto& [l, h] : part) {
+        lo = glm::min(lo, l);
+        hi = glm::max(hi, h);
+    }
+}
+
 }  // namespace bvh_detail
 
 /// The items of a build as bvh_items makes them: each box rounded outward to floats where
@@ -81,7 +93,7 @@ constexpr std::size_t kBuildChunk = std::size_t(1) << 14;
 /// count (counted per chunk first, then each chunk's items written where they belong).
 /// Rounded to floats as they are made, unless `boxes` asks for double nodes or their
 /// bounds turn out too wide for floats (then made again, exact: rare). Both functions are
-/// called from several threads, keep twice a candidate: they must only read.
+/// called from several threads, more than once a candidate: they must only read.
 template <class Keep, class BoxOf>
 BvhItems bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of, BvhBoxes boxes = BvhBoxes::Auto) {
     constexpr std::size_t kChunk = kBuildChunk;
@@ -96,7 +108,7 @@ BvhItems bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of
     BvhItems out;
     if (start.back() == 0) return out;
     // Writes each chunk's items as Item, and its exact bounds.
-    std::vector<std::pair<glm::dvec3, glm::dvec3>> part(chunks, {glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)});
+    bvh_detail::ChunkBoxes part(chunks, {glm::dvec3(HUGE_VAL), glm::dvec3(-HUGE_VAL)});
     auto make = [&](auto& items) {
         items.resize(start.back());
         parallel_chunks(count, kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
@@ -116,12 +128,7 @@ BvhItems bvh_items(std::uint32_t count, int threads, Keep&& keep, BoxOf&& box_of
     };
     if (boxes == BvhBoxes::Double) make(out.exact);
     else make(out.floats);
-    out.lo = glm::dvec3(HUGE_VAL);
-    out.hi = glm::dvec3(-HUGE_VAL);
-    for (const auto& [l, h] : part) {
-        out.lo = glm::min(out.lo, l);
-        out.hi = glm::max(out.hi, h);
-    }
+    bvh_detail::union_of(part, out.lo, out.hi);
     if (!out.floats.empty() && !bvh_detail::float_boxes_fit(out.lo, out.hi)) {
         BigArray<bvh_detail::FloatItem>().swap(out.floats);
         make(out.exact);
