@@ -16,6 +16,7 @@
 #include "sr/file/input.h"
 #include "sr/file/mesh_import.h"
 #include "sr/softgra/scanline.h"
+#include "support/input_errors.h"
 #include "support/test_support.h"
 
 namespace {
@@ -144,12 +145,8 @@ TEST(MeshImport, ImportRefusesBadNames) {
 std::string obj_error(const std::string& text) {
     srtest::TempDir dir;
     const std::string path = dir.write("m.obj", text);
-    try {
-        sr::read_objects(path, sr::Limits{});
-    } catch (const sr::InputError& e) {
-        return e.headline().substr(path.size());
-    }
-    return "no error";
+    const std::string headline = srtest::object_input_error(path);
+    return headline.rfind(path, 0) == 0 ? headline.substr(path.size()) : headline;
 }
 
 TEST(ObjReader, FacesIndicesAndMaterials) {
@@ -305,13 +302,8 @@ TEST(MeshImport, AnStlCountThatFitsOnlyIn32BitsIsAnError) {
     std::memcpy(stl.data() + 80, &count, 4);
     srtest::TempDir dir;
     const std::string path = dir.write("wrapped.stl", stl);
-    try {
-        sr::read_objects(path, sr::Limits{});
-        FAIL() << "no error";
-    } catch (const sr::InputError& e) {
-        EXPECT_EQ(e.headline(), path + ":1:1: error: binary STL header announces 2147483650 triangles, more than its 184 "
-                                       "bytes hold");
-    }
+    EXPECT_EQ(srtest::object_input_error(path),
+              path + ":1:1: error: binary STL header announces 2147483650 triangles, more than its 184 bytes hold");
 }
 
 TEST(MeshImport, NonFiniteStlCoordinateNamesTheFace) {
@@ -327,12 +319,7 @@ TEST(MeshImport, NonFiniteStlCoordinateNamesTheFace) {
     facet(std::numeric_limits<float>::quiet_NaN());
     srtest::TempDir dir;
     const std::string path = dir.write("bad.stl", stl);
-    try {
-        sr::read_objects(path, sr::Limits{});
-        FAIL() << "no error";
-    } catch (const sr::InputError& e) {
-        EXPECT_EQ(e.headline(), path + ":1:1: error: face 2 has a vertex coordinate that is not a finite number");
-    }
+    EXPECT_EQ(srtest::object_input_error(path), path + ":1:1: error: face 2 has a vertex coordinate that is not a finite number");
 }
 
 }  // namespace

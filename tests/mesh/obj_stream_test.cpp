@@ -12,6 +12,7 @@
 #include "sr/file/input.h"
 #include "sr/file/mesh_import.h"
 #include "sr/file/read_objects.h"
+#include "support/input_errors.h"
 #include "support/test_support.h"
 
 namespace {
@@ -126,17 +127,12 @@ TEST(ObjStream, ErrorsPastTheFirstReadsAreAtTheirLineAndColumn) {
     srtest::TempDir dir;
     const std::string text = grid_obj(300);
     const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-    auto error_of = [&](const std::string& tail) {
-        const std::string path = dir.write("bad.obj", text + tail);
-        try {
-            sr::read_objects(path, sr::Limits{});
-        } catch (const sr::InputError& e) {
-            return e.headline().substr(path.size());
-        }
-        return std::string("no error");
-    };
-    EXPECT_EQ(error_of("v 1 2\n"), ":" + std::to_string(lines + 1) + ":6: error: expected a coordinate, found the end of the line");
-    EXPECT_EQ(error_of("f 1 2 3\nf 1 2 99999999\n"),
-              ":" + std::to_string(lines + 2) + ":7: error: vertex index 99999999 names no vertex (90000 defined so far)");
-    EXPECT_EQ(error_of("# fine\nv 0 0\x01 0\n"), ":" + std::to_string(lines + 2) + ":6: error: unexpected control character (byte 0x01)");
+    const std::string path = dir.file("bad.obj");
+    auto error_of = [&](const std::string& tail) { return srtest::object_input_error(dir.write("bad.obj", text + tail)); };
+    EXPECT_EQ(error_of("v 1 2\n"),
+              path + ":" + std::to_string(lines + 1) + ":6: error: expected a coordinate, found the end of the line");
+    EXPECT_EQ(error_of("f 1 2 3\nf 1 2 99999999\n"), path + ":" + std::to_string(lines + 2) +
+                                                          ":7: error: vertex index 99999999 names no vertex (90000 defined so far)");
+    EXPECT_EQ(error_of("# fine\nv 0 0\x01 0\n"),
+              path + ":" + std::to_string(lines + 2) + ":6: error: unexpected control character (byte 0x01)");
 }

@@ -2,6 +2,7 @@
 
 #include "sr/file/library.h"
 #include "sr/file/parser.h"
+#include "sr/file/read_objects.h"
 #include "sr/file/user_file.h"
 #include "sr/geometry/flatten.h"
 #include "sr/util/error.h"
@@ -23,6 +24,15 @@ std::string object_file_error(const std::string& path, sr::Limits limits) {
     try {
         sr::ObjectLibrary lib = sr::load_object_file(path, limits);
         sr::flatten(lib);
+    } catch (const sr::InputError& e) {
+        return e.headline();
+    }
+    return "no error";
+}
+
+std::string object_input_error(const std::string& path) {
+    try {
+        sr::read_objects(path, sr::Limits{});
     } catch (const sr::InputError& e) {
         return e.headline();
     }
