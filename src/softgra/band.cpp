@@ -160,6 +160,24 @@ void resolve_wireframe(const Frame& f, int row, BandScratch& sc) {
 
 constexpr std::size_t kFetchPolygon = 16, kFetchCorners = 8;  // entries ahead (measured)
 
+/// The edges of the polygons that have left the active list are dropped once they
+/// outnumber the live ones and this many (72 KB): a band's edges then stay within a few
+/// times its active polygons' (a cache's worth) instead of growing through every polygon
+/// of the band — at 1M polygons megabytes of fresh pages per worker, each a fault.
+constexpr std::size_t kKeepEdges = 1024;
+
+/// Moves the active polygons' edges to the front of the band's edges, in the list's order
+/// (which is theirs: edges are appended as polygons enter), and drops the rest.
+void drop_dead_edges(BandScratch& sc) {
+    std::uint32_t to = 0;
+    for (BandScratch::Active& act : sc.active) {
+        std::copy_n(sc.edges.begin() + act.first_edge, act.count, sc.edges.begin() + to);
+        act.first_edge = to;
+        to += act.count;
+    }
+    sc.edges.resize(to);
+}
+
 // Rows and columns are those of the full image's sample grid; the scratch rows hold
 // columns [cbase, sx1), the image the window's pixels.
 template <Mode M, bool P = false>
@@ -199,15 +217,17 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
         }
         // Each active polygon's spans; those whose last row is past leave, in one pass
         // that keeps the list's order.
-        std::size_t kept = 0;
+        std::size_t kept = 0, live = 0;
         for (std::size_t a = 0; a < sc.active.size(); ++a) {
             BandScratch::Active act = sc.active[a];
             if (act.bottom <= row) continue;
             if (act.left != kNone) fill_chains<M, P>(f, act, row, sc);
             else fill_even_odd<M, P>(f, act.polygon, sc.edges.data() + act.first_edge, act.count, row, sc);
             sc.active[kept++] = act;
+            live += act.count;
         }
         sc.active.resize(kept);
+        if (sc.edges.size() > 2 * live + kKeepEdges) drop_dead_edges(sc);
         if constexpr (M == Mode::Wire) {
             if (row >= row_begin) resolve_wireframe(f, row, sc);
             std::copy(sc.id.begin(), sc.id.end(), sc.history.begin() + static_cast<std::ptrdiff_t>((row % g.ss) * cols));

@@ -27,6 +27,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     std::vector<BandScratch> scratch(static_cast<std::size_t>(std::min(opt.threads, bands)));
     // Room for the fullest band's edges (most polygons have at most four) and active list at
     // once: growing them band by band would copy them into fresh pages several times over.
+    // Only what a band uses is touched: it drops the edges of the polygons that have left.
     std::size_t fullest = 0;
     for (int b = 0; b < bands; ++b) fullest = std::max(fullest, f.band_start[b + 1] - f.band_start[b]);
     for (BandScratch& sc : scratch) {

@@ -183,6 +183,40 @@ TEST(SoftgraNumerics, SharedEdgesLeaveNoCracks) {
     }
 }
 
+TEST(SoftgraNumerics, ManyPolygonsInOneBandEachCoverTheirOwnPixels) {
+    // Columns one pixel wide of rectangles 1 to 7 pixels tall (by column), each column's
+    // starting at its own row, each rectangle of its own colour: 1,024 × 16 pixels, two
+    // bands, some 2,000 live edges at every row and some 1,000 entering. A band drops the
+    // edges of the polygons that have left (kept from its start they would be megabytes at
+    // 1M polygons), so this runs through that several times within each band, with
+    // polygons active across it. Each pixel's centre lies inside one rectangle only: with
+    // ambient 1 it shows that rectangle's colour exactly, under 3×3 super sampling too. An
+    // edge taken from another polygon would show.
+    const int w = 1024, h = 16;
+    Params s = unlit();
+    Mesh m;
+    auto tall = [](int x) { return 1 + x * 5 % 7; };
+    auto colour = [](int x, int k) { return rgb(x % 256, 16 * (x / 256) + k, 200); };
+    for (int x = 0; x < w; ++x)
+        for (int k = 0; k * tall(x) - x % tall(x) < h; ++k) {
+            const int y0 = k * tall(x) - x % tall(x);  // rows [y0, y0 + tall), cut by the image
+            const dvec3 a = at_pixel(s, w, h, x, std::min(y0 + tall(x), h)), b = at_pixel(s, w, h, x + 1, std::max(y0, 0));
+            m.rect_z(colour(x, k), a.x, a.y, b.x, b.y, 0);
+        }
+    for (Shading sh : {Shading::Flat, Shading::Gouraud})
+        for (int ss : {1, 3})
+            for (int threads : {1, 2}) {
+                const sr::Image img = softgra(m, s, w, h, soft_opts(sh, ss, threads));
+                int wrong = 0;
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {
+                        const glm::vec3 want(colour(x, (y + x % tall(x)) / tall(x)).value);
+                        wrong += glm::length(img.at(x, y) - want) > 1e-5f;
+                    }
+                EXPECT_EQ(wrong, 0) << "shading " << int(sh) << " ss " << ss << " threads " << threads;
+            }
+}
+
 TEST(SoftgraNumerics, SuperSamplingGivesTheCoveredFraction) {
     // A white square whose left edge is at x = 10.4 and top edge at y = 6.7 (pixel units):
     // of the sample columns at 10 + 1/6, 1/2, 5/6 it covers two, of the sample rows at
