@@ -116,7 +116,7 @@ void resolve(const Frame& f, int row, BandScratch& sc) {
             const std::int32_t id = ids[k];
             if (id >= 0) {
                 if constexpr (M == Mode::Flat) {
-                    color = f.screen[id].flat;
+                    color = f.flat[static_cast<std::size_t>(id)];
                 } else if constexpr (M == Mode::Gouraud) {
                     color = attr[k];
                 } else {
@@ -127,7 +127,7 @@ void resolve(const Frame& f, int row, BandScratch& sc) {
                     const glm::dvec3 a(attr[k]);
                     const double len = glm::length(a);
                     glm::dvec3 n = len > 0 ? a / len : f.plane(sp).normal;
-                    color = f.shade_point(pos, n, sp.flat, sc.counts.shade);
+                    color = f.shade_point(pos, n, f.color(sp), sc.counts.shade);
                     ++sc.counts.work[Count::SamplesShaded];
                 }
             }
@@ -153,7 +153,7 @@ void resolve_wireframe(const Frame& f, int row, BandScratch& sc) {
             else if (above(k, c) != id) other = above(k, c);
         }
         glm::vec3 color = f.user.background;
-        if (other != id) color = f.screen[id >= 0 ? id : other].flat;
+        if (other != id) color = f.color(f.screen[id >= 0 ? id : other]);
         sc.sum[static_cast<std::size_t>((c + g.cbase - g.sx0) / g.ss)] += color;
     }
 }

@@ -47,9 +47,11 @@ struct ScreenPolygon {
     std::uint32_t corner_base;   ///< Gouraud: its first value in Frame::corner_values, or kNone: its vertices' own
     std::uint32_t extra;         ///< a clipped outline's first corner in Frame::extra, or kNone
     std::uint32_t extra_count;   ///< and its corner count
-    glm::vec3 flat;              ///< flat: its intensity; wireframe and Phong: its colour
     float facing;                ///< +1 if the eye sees the front, -1 the back
 };
+// 32 bytes: at 1M polygons the scan's and the sort's reads, and the set-up's fresh pages,
+// are 32 MB of these. Flat's intensity is kept apart (Frame::flat), a colour in the object.
+static_assert(sizeof(ScreenPolygon) == 32);
 
 /// ceil(v) clamped to [lo, hi] (0 <= lo <= hi), as clamping after std::ceil gives it —
 /// clamped first, so that an integer conversion rounds (SSE2 has no rounding instruction).
@@ -102,6 +104,7 @@ struct Frame {
     /// each copy's polygons its object's, in order; of two polygons the one of lower index
     /// here comes first, and wins a depth tie.
     BigArray<ScreenPolygon> screen;
+    BigArray<glm::vec3> flat;                ///< Flat: per screen polygon, its intensity (else empty)
     BigArray<SVtx> extra;                    ///< the outlines of clipped polygons
     /// Per band b: the polygons reaching into it, by top row, ties in scene order:
     /// band_items[band_start[b] .. band_start[b + 1]) are indices in `screen`.
@@ -127,6 +130,10 @@ struct Frame {
     const glm::dvec3& smooth_normal(std::uint32_t placement, std::uint32_t c) const {
         if (!crease.none()) return corner_normals[corner_base[placement] + c];
         return normals[vertex_base[placement] + scene.objects()[scene.placements()[placement].object].corners[c]];
+    }
+    /// Its polygon's colour (the object's).
+    const glm::vec3& color(const ScreenPolygon& sp) const {
+        return scene.objects()[scene.placements()[sp.placement].object].colors[sp.local];
     }
     std::uint32_t corner_count(const ScreenPolygon& sp) const {
         const StoredObject& o = scene.objects()[scene.placements()[sp.placement].object];

@@ -62,10 +62,11 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
         // Two-sided lighting: the side the eye sees decides which way normals turn.
         const double facing = facing_of(plane);
         const glm::vec3& color = o.colors[k];
-        ScreenPolygon sp{0, 0, r.placement, k, kNone, kNone, 0, color, static_cast<float>(facing)};
+        ScreenPolygon sp{0, 0, r.placement, k, kNone, kNone, 0, static_cast<float>(facing)};
         const bool clip = any_behind || beyond;
+        glm::vec3 flat(0.0f);
         if (shading_ == Mode::Flat) {
-            sp.flat = f_.shade_point(centre, facing * plane.normal, color, c.shade);
+            flat = f_.shade_point(centre, facing * plane.normal, color, c.shade);
         } else if (shading_ == Mode::Gouraud) {
             // Values of its own only where a vertex's does not serve (and not for a
             // clipped polygon: its outline carries them).
@@ -119,7 +120,10 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
         sp.top = g_.row_of(y_lo);
         sp.bottom = g_.row_of(y_hi);
         if (sp.top < sp.bottom) {
-            f_.screen[out.drawn.begin + out.drawn.count++] = sp;
+            const std::uint32_t slot = out.drawn.begin + out.drawn.count++;
+            if (sp.extra != kNone || sp.corner_base != kNone) out.indexing.push_back(slot);
+            f_.screen[slot] = sp;
+            if (shading_ == Mode::Flat) f_.flat[slot] = flat;
             ++c.work[Count::Drawn];
         } else {
             out.extra.resize(extra_size);

@@ -105,6 +105,7 @@ void SetUp::run(Counts& c) {
     const bool smooth = shading_ == Mode::Gouraud || shading_ == Mode::Phong, gouraud = shading_ == Mode::Gouraud;
     if (smooth) attributes_set_up();
     f_.screen.resize(plane_count_);
+    if (shading_ == Mode::Flat) f_.flat.resize(plane_count_);
     std::vector<Part> parts(pranges.size());
     std::uint32_t at = 0;
     for (std::size_t k = 0; k < pranges.size(); ++k) {
@@ -290,18 +291,19 @@ void SetUp::join(std::vector<Part>& parts, Counts& c) {
         throw std::length_error("more than 2^32 corners of clipped or shaded polygons");
     f_.extra.resize(extra_at[np]);
     f_.corner_values.resize(values_at[np]);
-    // A pass over the drawn polygons and a copy of the few outlines and values: at 100k
-    // polygons about a millisecond, less than a wait for a worker that has lost its core.
-    std::uint64_t drawn = 0;
-    for (const Part& part : parts) drawn += part.drawn.count;
+    // Only the polygons that index the few outlines and values are visited, and those
+    // copied: at 1M polygons a pass over all drawn ones would read 42 MB.
+    std::uint64_t moved = 0;
+    for (const Part& part : parts) moved += part.indexing.size() + part.extra.size() + part.corner_values.size();
     constexpr std::uint64_t kJoinedAlone = 1u << 18;
-    parallel_for(static_cast<int>(np), drawn < kJoinedAlone ? 1 : f_.opt.threads, [&](int k, int) {
+    parallel_for(static_cast<int>(np), moved < kJoinedAlone ? 1 : f_.opt.threads, [&](int k, int) {
         Part& part = parts[k];
-        for (std::uint32_t i = part.drawn.begin; i < part.drawn.begin + part.drawn.count; ++i) {
+        for (const std::uint32_t i : part.indexing) {
             ScreenPolygon& sp = f_.screen[i];
             if (sp.extra != kNone) sp.extra += static_cast<std::uint32_t>(extra_at[k]);
             if (sp.corner_base != kNone) sp.corner_base += static_cast<std::uint32_t>(values_at[k]);
         }
+        part.indexing = {};
         std::copy(part.extra.begin(), part.extra.end(), f_.extra.begin() + static_cast<std::ptrdiff_t>(extra_at[k]));
         std::copy(part.corner_values.begin(), part.corner_values.end(),
                   f_.corner_values.begin() + static_cast<std::ptrdiff_t>(values_at[k]));

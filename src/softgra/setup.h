@@ -26,6 +26,7 @@ struct Part {
     Slots drawn{0, 0};
     std::vector<SVtx> extra;
     std::vector<glm::vec3> corner_values;
+    std::vector<std::uint32_t> indexing;  ///< its drawn polygons with an outline or values in the two above
     Counts counts;
 };
 
