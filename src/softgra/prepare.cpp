@@ -38,24 +38,18 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
             ++c.work[Count::CulledDegenerate];
             continue;
         }
-        in.clear();
-        bool any_front = false, any_behind = false, beyond = false;
-        bool out_l = true, out_r = true, out_t = true, out_b = true;
+        // The corners' view codes: culled if none is in front, or all lie beyond one side.
+        std::uint8_t all = 0xff, any = 0;
         for (std::uint32_t i = 0; i < n; ++i) {
-            const glm::dvec3 q = f_.cam.to_camera(a.world[local(i)]);
-            (q.z >= near_ ? any_front : any_behind) = true;
-            beyond = beyond || (q.z >= near_ && beyond_guard(q, guard_));
-            out_r = out_r && q.x > right_ * q.z;
-            out_l = out_l && q.x < left_ * q.z;
-            out_t = out_t && q.y > top_ * q.z;
-            out_b = out_b && q.y < bottom_ * q.z;
-            in.push_back({q, glm::dvec3(0.0)});
+            const std::uint8_t code = a.codes[local(i)];
+            all &= code;
+            any |= code;
         }
-        if (!any_front) {
+        if (!(any & kInFront)) {
             ++c.work[Count::CulledBehind];
             continue;
         }
-        if (out_l || out_r || out_t || out_b) {
+        if (all & (kRightOf | kLeftOf | kAbove | kBelow)) {
             ++c.work[Count::CulledOutside];
             continue;
         }
@@ -63,25 +57,42 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
         const double facing = facing_of(plane);
         const glm::vec3& color = o.colors[k];
         ScreenPolygon sp{0, 0, r.placement, k, kNone, kNone, 0, static_cast<float>(facing)};
-        const bool clip = any_behind || beyond;
+        // Clipped where a corner is behind the near plane or beyond the guard band: its
+        // outline is made from the corners in camera space.
+        const bool clip = !(all & kInFront) || (any & kBeyond);
+        if (clip) {
+            in.clear();
+            for (std::uint32_t i = 0; i < n; ++i) in.push_back({f_.cam.to_camera(a.world[local(i)]), glm::dvec3(0.0)});
+        }
         glm::vec3 flat(0.0f);
         if (shading_ == Mode::Flat) {
             flat = f_.shade_point(centre, facing * plane.normal, color, c.shade);
         } else if (shading_ == Mode::Gouraud) {
             // Values of its own only where a vertex's does not serve (and not for a
             // clipped polygon: its outline carries them).
-            bool own = false;
-            for (std::uint32_t i = 0; i < n; ++i) {
+            auto normal = [&](std::uint32_t i) -> const glm::dvec3& {
+                return f_.crease.none() ? a.normals[local(i)] : f_.smooth_normal(r.placement, corner(i));
+            };
+            auto kept = [&](std::uint32_t i) {
                 const std::uint32_t v = local(i);
-                const glm::dvec3& vn = f_.crease.none() ? a.normals[v] : f_.smooth_normal(r.placement, corner(i));
-                const bool kept = vn != glm::dvec3(0.0) && vn == a.normals[v] && keeps_value(a, v, color, facing, o);
-                in[i].attr = glm::dvec3(kept ? f_.vertex_value[vb + v]
-                                             : corner_value(a, v, vb, vn, color, facing, plane, o, c.shade));
-                own = own || !kept;
-            }
+                const glm::dvec3& vn = normal(i);
+                return vn != glm::dvec3(0.0) && vn == a.normals[v] && keeps_value(a, v, color, facing, o);
+            };
+            bool own = false;
+            for (std::uint32_t i = 0; i < n && !own; ++i) own = !kept(i);
             if (own && !clip) {
                 sp.corner_base = static_cast<std::uint32_t>(out.corner_values.size());
-                for (std::uint32_t i = 0; i < n; ++i) out.corner_values.push_back(glm::vec3(in[i].attr));
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    const std::uint32_t v = local(i);
+                    out.corner_values.push_back(kept(i) ? f_.vertex_value[vb + v]
+                                                        : corner_value(a, v, vb, normal(i), color, facing, plane, o, c.shade));
+                }
+            } else if (clip) {
+                for (std::uint32_t i = 0; i < n; ++i) {
+                    const std::uint32_t v = local(i);
+                    in[i].attr = glm::dvec3(kept(i) ? f_.vertex_value[vb + v]
+                                                    : corner_value(a, v, vb, normal(i), color, facing, plane, o, c.shade));
+                }
             }
         } else if (shading_ == Mode::Phong && clip) {  // the normals are read at the scan, but for clipping
             for (std::uint32_t i = 0; i < n; ++i) in[i].attr = f_.corner_normal(sp, i);
@@ -89,7 +100,7 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
         double y_lo, y_hi;
         std::size_t extra_size = out.extra.size();
         if (clip) {
-            if (any_behind) clip_near(in, near_, clipped);
+            if (!(all & kInFront)) clip_near(in, near_, clipped);
             else clipped = in;
             if (std::any_of(clipped.begin(), clipped.end(), [&](const CamVertex& v) { return beyond_guard(v.cam, guard_); }))
                 clip_guard(clipped, guard_, in);

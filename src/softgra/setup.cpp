@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "clip.h"
 #include "setup.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/util/numerics.h"
@@ -101,6 +102,7 @@ void SetUp::run(Counts& c) {
     const std::vector<Range> vranges = ranges(visible_, s_, false, 16384);
     const std::vector<Range> pranges = ranges(visible_, s_, true, 8192);
     world_.resize(vertex_count_);
+    codes_.resize(vertex_count_);
     f_.projected.resize(vertex_count_);
     const bool smooth = shading_ == Mode::Gouraud || shading_ == Mode::Phong, gouraud = shading_ == Mode::Gouraud;
     if (smooth) attributes_set_up();
@@ -168,6 +170,7 @@ void SetUp::run(Counts& c) {
     join(parts, c);
     // What the scan does not read.
     world_ = {};
+    codes_ = {};
     f_.vertex_polygon = {};
     f_.vertex_facing = {};
     if (shading_ != Mode::Phong) {
@@ -227,6 +230,7 @@ CopyArrays SetUp::frame_arrays(std::uint32_t pi) {
     const std::uint64_t vb = f_.vertex_base[pi], pb = f_.plane_base[pi];
     CopyArrays a;
     a.world = world_.data() + vb;
+    a.codes = codes_.data() + vb;
     if (!f_.planes.empty()) a.planes = f_.planes.data() + pb;
     if (!f_.normals.empty()) a.normals = f_.normals.data() + vb;
     if (!f_.vertex_polygon.empty()) a.vertex_polygon = f_.vertex_polygon.data() + vb;
@@ -239,7 +243,9 @@ CopyArrays SetUp::scratch_arrays(std::uint32_t pi, CopyScratch& s) {
     const StoredObject& o = s_.objects()[s_.placements()[pi].object];
     CopyArrays a = frame_arrays(pi);
     s.world.resize(o.positions.size());
+    s.codes.resize(o.positions.size());
     a.world = s.world.data();
+    a.codes = s.codes.data();
     if (shading_ == Mode::Gouraud) {
         s.planes.resize(o.polygon_count());
         s.normals.resize(o.positions.size());
@@ -261,7 +267,11 @@ void SetUp::place(const Range& r, const CopyArrays& a) {
         const glm::dvec3 w = place_point(pl.matrix, o.positions[v]);
         a.world[v] = w;
         const glm::dvec3 q = f_.cam.to_camera(w);
-        if (!(q.z >= near_)) continue;
+        const bool front = q.z >= near_;
+        a.codes[v] = static_cast<std::uint8_t>((front ? kInFront : 0) | (front && beyond_guard(q, guard_) ? kBeyond : 0) |
+                                               (q.x > right_ * q.z ? kRightOf : 0) | (q.x < left_ * q.z ? kLeftOf : 0) |
+                                               (q.y > top_ * q.z ? kAbove : 0) | (q.y < bottom_ * q.z ? kBelow : 0));
+        if (!front) continue;
         const glm::dvec2 sxy = f_.cam.to_image(q) * static_cast<double>(g_.ss);
         f_.projected[base + v] = {sxy.x, sxy.y, 1.0 / q.z};
     }

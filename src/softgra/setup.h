@@ -40,6 +40,19 @@ struct CopyArrays {
     glm::dvec3* normals = nullptr;            ///< Gouraud, Phong: unit vertex normals (zero where they cancel)
     std::uint32_t* vertex_polygon = nullptr;  ///< Gouraud: Frame::vertex_polygon
     std::int8_t* vertex_facing = nullptr;     ///< Gouraud: Frame::vertex_facing
+    std::uint8_t* codes = nullptr;            ///< where each placed vertex lies against the view (ViewCode bits)
+};
+
+/// Where a placed vertex lies against the view, as place() finds it in camera space: each
+/// polygon's culling and clipping then combine its corners' bits instead of placing them
+/// again.
+enum ViewCode : std::uint8_t {
+    kInFront = 1,   ///< at or beyond the near plane
+    kBeyond = 2,    ///< in front and beyond the guard band
+    kRightOf = 4,   ///< right of the view (x > right·z), and so on
+    kLeftOf = 8,
+    kAbove = 16,
+    kBelow = 32,
 };
 
 /// A worker's room for the CopyArrays of the copies it sets up, reused copy after copy.
@@ -48,6 +61,7 @@ struct CopyScratch {
     std::vector<Plane> planes;
     std::vector<std::uint32_t> vertex_polygon;
     std::vector<std::int8_t> vertex_facing;
+    std::vector<std::uint8_t> codes;
 };
 
 class SetUp {
@@ -69,7 +83,8 @@ private:
     /// Copy `pi`'s arrays in `s` where the scan does not read them, else in the frame's.
     CopyArrays scratch_arrays(std::uint32_t pi, CopyScratch& s);
 
-    /// The vertices of range `r` placed in the world and projected onto the sample grid.
+    /// The vertices of range `r` placed in the world, projected onto the sample grid and
+    /// given their view codes.
     void place(const Range& r, const CopyArrays& a);
 
     /// The corners of polygon `k` of a copy placed at `world`, in drawing order.
@@ -132,6 +147,7 @@ private:
     std::vector<VertexPolygons> around_;  // with a crease: per object in view, the polygons at each vertex
     std::uint64_t vertex_count_ = 0, plane_count_ = 0;
     BigArray<glm::dvec3> world_;          // per vertex of a copy in view (the frame's arrays: only large copies touch it)
+    BigArray<std::uint8_t> codes_;        // likewise
 };
 
 }  // namespace sr::softgra
