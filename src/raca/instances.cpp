@@ -194,11 +194,13 @@ const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placemen
 template <WalkOrder kOrder, class Visit>
 [[gnu::always_inline]] inline bool InstanceTracer::walk_copy(const RayFrame& rs, double origin_norm,
                                                              const Instance& in, const double& tmax,
-                                                             PlacedPolygons& memory, Visit& visit,
-                                                             std::uint64_t& boxes, std::uint64_t& tests) const {
+                                                             std::int64_t skip, PlacedPolygons& memory,
+                                                             Visit& visit, std::uint64_t& boxes,
+                                                             std::uint64_t& tests) const {
     const Placement& pl = scene_.placements()[in.placement];
     bool go_on = true;
     auto test = [&](std::uint32_t k) {
+        if (static_cast<std::int64_t>(pl.first_polygon + k) == skip) return true;  // not even tested
         ++tests;
         double t;
         if (!meets(rs, in.placement, k, memory, t)) return true;
@@ -217,14 +219,14 @@ template <WalkOrder kOrder, class Visit>
 }
 
 template <WalkOrder kOrder, class Visit>
-void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit,
-                          TraceCounts& c) const {
+void InstanceTracer::walk(const Ray& ray, const double& tmax, std::int64_t skip, PlacedPolygons& memory,
+                          Visit&& visit, TraceCounts& c) const {
     const RaySpace rs(ray);
     const double origin_norm = numerics::max_abs(ray.origin);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
     walk_bvh<kOrder>(top_, rs.slab, tmax, 0.0, boxes, [&](std::uint32_t i) __attribute__((always_inline)) {
         ++entries;
-        return walk_copy<kOrder>(rs, origin_norm, instances_[i], tmax, memory, visit, boxes, tests);
+        return walk_copy<kOrder>(rs, origin_norm, instances_[i], tmax, skip, memory, visit, boxes, tests);
     }, lanes_);
     c[TraceCount::BoxTests] += boxes;
     c[TraceCount::InstanceEntries] += entries;
@@ -234,7 +236,7 @@ void InstanceTracer::walk(const Ray& ray, const double& tmax, PlacedPolygons& me
 Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory, TraceCounts& c) const {
     Hit best;
     double tmax = std::numeric_limits<double>::infinity();
-    walk<WalkOrder::NearestFirst>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
+    walk<WalkOrder::NearestFirst>(ray, tmax, -1, memory, [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
         keep_nearer(tmin, index, placement, local, t, best, tmax);
         return true;
     }, c);
@@ -242,8 +244,8 @@ Hit InstanceTracer::nearest(const Ray& ray, double tmin, PlacedPolygons& memory,
 }
 
 template <WalkOrder kOrder, class Offer>
-bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, PlacedPolygons& memory, Offer&& offer,
-                          TraceCounts& c) const {
+bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_t* skip, unsigned n,
+                          PlacedPolygons& memory, Offer&& offer, TraceCounts& c) const {
     PacketRays world;
     double origin_norm[kPacketRays];
     const double pads[kPacketRays] = {};
@@ -286,10 +288,18 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, Place
             if (set_packet(bvh, local, local_pads, p)) {
                 PacketMask left = lanes;  // the rays that still want hits
                 walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t k, PacketMask m) {
-                    // meets() for the rays of m together: inside first, then the plane.
-                    tests += ray_count(m);
+                    // meets() for the rays of m together (but a shadow ray and the polygon
+                    // it leaves): inside first, then the plane.
+                    PacketMask tested = m;
+                    if constexpr (kOrder == WalkOrder::Any)  // the shadow rays' walk: the one with a skip
+                        for (PacketMask r = m; r != 0; r &= r - 1) {
+                            const unsigned ray = static_cast<unsigned>(__builtin_ctz(r));
+                            if (skip[ray] == static_cast<std::int64_t>(pl.first_polygon + k)) tested &= ~(1u << ray);
+                        }
+                    if (tested == 0) return m & left;
+                    tests += ray_count(tested);
                     const PlacedPolygons::Polygon& poly = placed(in.placement, k, false, memory);
-                    const PacketMask inside = passes_inside(frames, m, poly.count,
+                    const PacketMask inside = passes_inside(frames, tested, poly.count,
                                                             [&](std::uint32_t j) -> const glm::dvec3& { return poly.corners[j]; });
                     if (inside == 0) return m & left;
                     placed(in.placement, k, true, memory);
@@ -312,7 +322,8 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, unsigned n, Place
             auto visit = [&](std::uint64_t index, std::uint32_t placement, std::uint32_t local, double t) {
                 return offer(ray, index, placement, local, t);
             };
-            if (!walk_copy<kOrder>(rs[ray], origin_norm[ray], in, tmax[ray], memory, visit, boxes, tests))
+            if (!walk_copy<kOrder>(rs[ray], origin_norm[ray], in, tmax[ray], skip ? skip[ray] : -1, memory, visit,
+                                   boxes, tests))
                 left &= ~(1u << ray);
         }
         return left;
@@ -334,7 +345,7 @@ void InstanceTracer::nearest(const Ray* rays, unsigned n, double tmin, Hit* hits
         keep_nearer(tmin, index, placement, local, t, hits[k], tmax[k]);
         return true;
     };
-    if (!walk<WalkOrder::NearestFirst>(rays, tmax, n, memory, offer, c))
+    if (!walk<WalkOrder::NearestFirst>(rays, tmax, nullptr, n, memory, offer, c))
         for (unsigned k = 0; k < n; ++k) hits[k] = nearest(rays[k], tmin, memory, c);
 }
 
@@ -350,14 +361,14 @@ void InstanceTracer::blocked(const Ray* rays, unsigned n, double tmin, const dou
         out[k] = blocks(index, t, skip[k], tmin, tmax[k]);
         return !out[k];
     };
-    if (!walk<WalkOrder::Any>(rays, limit, n, memory, offer, c))
+    if (!walk<WalkOrder::Any>(rays, limit, skip, n, memory, offer, c))
         for (unsigned k = 0; k < n; ++k) out[k] = blocked(rays[k], tmin, tmax[k], skip[k], memory, c);
 }
 
 bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
                              TraceCounts& c) const {
     bool found = false;
-    walk<WalkOrder::Any>(ray, tmax, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
+    walk<WalkOrder::Any>(ray, tmax, skip, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
         found = blocks(index, t, skip, tmin, tmax);
         return !found;
     }, c);

@@ -131,19 +131,22 @@ private:
     /// The ray in copy `in`'s own coordinates, as its box tests see it.
     SlabRay object_ray(const Instance& in, const Ray& ray) const;
     /// The ray through copy `in` alone: visit(index, placement, local, t) for each hit, until
-    /// it returns false (then false).
+    /// it returns false (then false). Placed polygon `skip` (a shadow ray's own; -1: none) is
+    /// not tested.
     template <WalkOrder kOrder, class Visit>
-    bool walk_copy(const RayFrame& rs, double origin_norm, const Instance& in, const double& tmax,
+    bool walk_copy(const RayFrame& rs, double origin_norm, const Instance& in, const double& tmax, std::int64_t skip,
                    PlacedPolygons& memory, Visit& visit, std::uint64_t& boxes, std::uint64_t& tests) const;
     template <WalkOrder kOrder, class Visit>
-    void walk(const Ray& ray, const double& tmax, PlacedPolygons& memory, Visit&& visit, TraceCounts& c) const;
+    void walk(const Ray& ray, const double& tmax, std::int64_t skip, PlacedPolygons& memory, Visit&& visit,
+              TraceCounts& c) const;
     /// The packet's walk: offer(k, index, placement, local, t) for each hit of ray k, whose
     /// boxes are cut at tmax[k] (all kPacketRays of them, read again after each leaf: an
-    /// offer may lower them); offer returns whether ray k wants more. False where the rays
-    /// cannot travel together (nothing walked).
+    /// offer may lower them); offer returns whether ray k wants more. In the any-hit walk
+    /// (shadow rays) ray k does not test placed polygon skip[k]; the nearest-hit walk reads
+    /// no skip (null). False where the rays cannot travel together (nothing walked).
     template <WalkOrder kOrder, class Offer>
-    bool walk(const Ray* rays, const double* tmax, unsigned n, PlacedPolygons& memory, Offer&& offer,
-              TraceCounts& c) const;
+    bool walk(const Ray* rays, const double* tmax, const std::int64_t* skip, unsigned n, PlacedPolygons& memory,
+              Offer&& offer, TraceCounts& c) const;
 
     const PlacedScene& scene_;
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
