@@ -302,7 +302,7 @@ void SetUp::join(std::vector<Part>& parts, Counts& c) {
     f_.extra.resize(extra_at[np]);
     f_.corner_values.resize(values_at[np]);
     // Only the polygons that index the few outlines and values are visited, and those
-    // copied: at 1M polygons a pass over all drawn ones would read 42 MB.
+    // copied: at 1M polygons a pass over all drawn ones would read 30 MB.
     std::uint64_t moved = 0;
     for (const Part& part : parts) moved += part.indexing.size() + part.extra.size() + part.corner_values.size();
     constexpr std::uint64_t kJoinedAlone = 1u << 18;
