@@ -11,7 +11,11 @@ namespace sr::softgra {
 
 void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     const Grid& g = f.grid;
-    const int threads = f.opt.threads;
+    // Below 2^18 polygons the sort takes a few milliseconds: on the calling thread, where a
+    // worker that has lost its core cannot hold it up (as the set-up's join).
+    std::uint64_t polygons = 0;
+    for (const Slots& s : drawn) polygons += s.count;
+    const int threads = polygons < (std::uint64_t{1} << 18) ? 1 : f.opt.threads;
     const std::size_t rows = static_cast<std::size_t>(g.sh) + 1, np = drawn.size();
 
     // The ranges in a few groups of consecutive ones (a few per thread, for balance): a
@@ -30,33 +34,51 @@ void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
         each_drawn(k, [&](std::uint32_t i) { ++at[k * rows + static_cast<std::size_t>(f.screen[i].top)]; });
     });
     std::uint32_t total = 0;
-    for (std::size_t r = 0; r < rows; ++r)
+    std::vector<std::uint32_t> row_first(rows + 1);  // where the polygons of top row r start in `order`
+    for (std::size_t r = 0; r < rows; ++r) {
+        row_first[r] = total;
         for (std::size_t k = 0; k < groups; ++k) {
             const std::uint32_t n = at[k * rows + r];
             at[k * rows + r] = total;
             total += n;
         }
+    }
+    row_first[rows] = total;
+    // Each entry's bottom row beside it, so the passes below read in order rather than
+    // each polygon through its index (at 1M, random reads all over 30 MB).
     BigArray<std::uint32_t> order(total);
+    BigArray<std::int32_t> bottom(total);
     parallel_for(static_cast<int>(groups), threads, [&](int k, int) {
-        each_drawn(k, [&](std::uint32_t i) { order[at[k * rows + static_cast<std::size_t>(f.screen[i].top)]++] = i; });
+        each_drawn(k, [&](std::uint32_t i) {
+            const ScreenPolygon& sp = f.screen[i];
+            const std::uint32_t at_row = at[k * rows + static_cast<std::size_t>(sp.top)]++;
+            order[at_row] = i;
+            bottom[at_row] = sp.bottom;
+        });
     });
     at = {};
 
     // Bands: kBandRows pixel rows of the window each.
     const int bands = (g.win.height() + kBandRows - 1) / kBandRows;
     const int band_rows = kBandRows * g.ss;
-    auto each_band = [&](const ScreenPolygon& sp, auto&& fn) {
-        const int last_row = sp.bottom - 1 + (f.opt.wireframe ? g.ss : 0);
-        if (last_row < g.sy0) return;  // wholly above the window
-        const int first = std::max(0, sp.top - g.sy0) / band_rows, last = (last_row - g.sy0) / band_rows;
-        for (int b = first; b <= std::min(last, bands - 1); ++b) fn(b);
+    // The bands entries [first, end) of `order` reach into: fn(i, b) for each.
+    auto each_band = [&](std::size_t first, std::size_t end, auto&& fn) {
+        std::size_t top = static_cast<std::size_t>(
+            std::upper_bound(row_first.begin(), row_first.end(), static_cast<std::uint32_t>(first)) - row_first.begin() - 1);
+        for (std::size_t i = first; i < end; ++i) {
+            while (row_first[top + 1] <= i) ++top;
+            const int last_row = bottom[i] - 1 + (f.opt.wireframe ? g.ss : 0);
+            if (last_row < g.sy0) continue;  // wholly above the window
+            const int b0 = std::max(0, static_cast<int>(top) - g.sy0) / band_rows, b1 = (last_row - g.sy0) / band_rows;
+            for (int b = b0; b <= std::min(b1, bands - 1); ++b) fn(i, b);
+        }
     };
     constexpr std::size_t kChunk = 16384;
     const std::size_t chunks = (total + kChunk - 1) / kChunk;
     // slot[k · bands + b]: where chunk k's first entry in band b goes.
     std::vector<std::size_t> slot(chunks * static_cast<std::size_t>(bands), 0);
     parallel_chunks(total, kChunk, threads, [&](std::size_t first, std::size_t end, int k, int) {
-        for (std::size_t i = first; i < end; ++i) each_band(f.screen[order[i]], [&](int b) { ++slot[k * bands + b]; });
+        each_band(first, end, [&](std::size_t, int b) { ++slot[k * bands + b]; });
     });
     f.band_start.assign(static_cast<std::size_t>(bands) + 1, 0);
     std::size_t entries = 0;
@@ -71,8 +93,7 @@ void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     f.band_start[bands] = entries;
     f.band_items.resize(entries);
     parallel_chunks(total, kChunk, threads, [&](std::size_t first, std::size_t end, int k, int) {
-        for (std::size_t i = first; i < end; ++i)
-            each_band(f.screen[order[i]], [&](int b) { f.band_items[slot[k * bands + b]++] = order[i]; });
+        each_band(first, end, [&](std::size_t i, int b) { f.band_items[slot[k * bands + b]++] = order[i]; });
     });
 }
 
