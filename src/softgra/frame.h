@@ -154,6 +154,10 @@ struct Frame {
 
 constexpr int kBandRows = 8;  // pixel rows per band: the unit of parallel work of the scan
 
+/// The set-up's join and the sort run on the calling thread below this many items (2^18):
+/// a few milliseconds, less than a wait for a worker that has lost its core.
+constexpr std::uint64_t kAloneBelow = std::uint64_t{1} << 18;
+
 /// Makes the frame's screen polygons, their attributes and the bands' lists (setup.cpp).
 void set_up(Frame& f, Counts& counts);
 

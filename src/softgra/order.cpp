@@ -11,11 +11,11 @@ namespace sr::softgra {
 
 void make_band_lists(Frame& f, const std::vector<Slots>& drawn) {
     const Grid& g = f.grid;
-    // Below 2^18 polygons the sort takes a few milliseconds: on the calling thread, where a
-    // worker that has lost its core cannot hold it up (as the set-up's join).
+    // A small sort takes a few milliseconds: on the calling thread, where a worker that has
+    // lost its core cannot hold it up (as the set-up's join).
     std::uint64_t polygons = 0;
     for (const Slots& s : drawn) polygons += s.count;
-    const int threads = polygons < (std::uint64_t{1} << 18) ? 1 : f.opt.threads;
+    const int threads = polygons < kAloneBelow ? 1 : f.opt.threads;
     const std::size_t rows = static_cast<std::size_t>(g.sh) + 1, np = drawn.size();
 
     // The ranges in a few groups of consecutive ones (a few per thread, for balance): a

@@ -49,7 +49,7 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
             ++c.work[Count::CulledBehind];
             continue;
         }
-        if (all & (kRightOf | kLeftOf | kAbove | kBelow)) {
+        if (all & kOutside) {
             ++c.work[Count::CulledOutside];
             continue;
         }
@@ -78,21 +78,17 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
                 const glm::dvec3& vn = normal(i);
                 return vn != glm::dvec3(0.0) && vn == a.normals[v] && keeps_value(a, v, color, facing, o);
             };
+            auto value = [&](std::uint32_t i) {
+                const std::uint32_t v = local(i);
+                return kept(i) ? f_.vertex_value[vb + v] : corner_value(a, v, vb, normal(i), color, facing, plane, o, c.shade);
+            };
             bool own = false;
             for (std::uint32_t i = 0; i < n && !own; ++i) own = !kept(i);
-            if (own && !clip) {
+            if (clip) {
+                for (std::uint32_t i = 0; i < n; ++i) in[i].attr = glm::dvec3(value(i));
+            } else if (own) {
                 sp.corner_base = static_cast<std::uint32_t>(out.corner_values.size());
-                for (std::uint32_t i = 0; i < n; ++i) {
-                    const std::uint32_t v = local(i);
-                    out.corner_values.push_back(kept(i) ? f_.vertex_value[vb + v]
-                                                        : corner_value(a, v, vb, normal(i), color, facing, plane, o, c.shade));
-                }
-            } else if (clip) {
-                for (std::uint32_t i = 0; i < n; ++i) {
-                    const std::uint32_t v = local(i);
-                    in[i].attr = glm::dvec3(kept(i) ? f_.vertex_value[vb + v]
-                                                    : corner_value(a, v, vb, normal(i), color, facing, plane, o, c.shade));
-                }
+                for (std::uint32_t i = 0; i < n; ++i) out.corner_values.push_back(value(i));
             }
         } else if (shading_ == Mode::Phong && clip) {  // the normals are read at the scan, but for clipping
             for (std::uint32_t i = 0; i < n; ++i) in[i].attr = f_.corner_normal(sp, i);

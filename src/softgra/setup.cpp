@@ -11,7 +11,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "clip.h"
 #include "setup.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/util/numerics.h"
@@ -195,18 +194,15 @@ void SetUp::visible_copies(Counts& c) {
             const StoredObject& o = s_.objects()[pl[i].object];
             if (o.polygon_count() == 0) continue;
             const Box b = s_.world_box(i);
-            bool behind = true, out_l = true, out_r = true, out_t = true, out_b = true;
+            std::uint8_t all = 0xff, any = 0;  // the box corners' view codes, as a polygon's
             for (int corner = 0; corner < 8; ++corner) {
-                const glm::dvec3 q = f_.cam.to_camera(glm::dvec3(corner & 1 ? b.hi.x : b.lo.x,
-                                                                 corner & 2 ? b.hi.y : b.lo.y,
-                                                                 corner & 4 ? b.hi.z : b.lo.z));
-                behind = behind && !(q.z >= near_);
-                out_r = out_r && q.x > right_ * q.z;
-                out_l = out_l && q.x < left_ * q.z;
-                out_t = out_t && q.y > top_ * q.z;
-                out_b = out_b && q.y < bottom_ * q.z;
+                const std::uint8_t code = view_code(f_.cam.to_camera(glm::dvec3(corner & 1 ? b.hi.x : b.lo.x,
+                                                                                corner & 2 ? b.hi.y : b.lo.y,
+                                                                                corner & 4 ? b.hi.z : b.lo.z)));
+                all &= code;
+                any |= code;
             }
-            keep[i] = behind ? 2 : (out_l || out_r || out_t || out_b) ? 3 : 1;
+            keep[i] = !(any & kInFront) ? 2 : (all & kOutside) ? 3 : 1;
         }
     });
     f_.vertex_base.assign(pl.size(), 0);
@@ -267,11 +263,8 @@ void SetUp::place(const Range& r, const CopyArrays& a) {
         const glm::dvec3 w = place_point(pl.matrix, o.positions[v]);
         a.world[v] = w;
         const glm::dvec3 q = f_.cam.to_camera(w);
-        const bool front = q.z >= near_;
-        a.codes[v] = static_cast<std::uint8_t>((front ? kInFront : 0) | (front && beyond_guard(q, guard_) ? kBeyond : 0) |
-                                               (q.x > right_ * q.z ? kRightOf : 0) | (q.x < left_ * q.z ? kLeftOf : 0) |
-                                               (q.y > top_ * q.z ? kAbove : 0) | (q.y < bottom_ * q.z ? kBelow : 0));
-        if (!front) continue;
+        a.codes[v] = view_code(q);
+        if (!(a.codes[v] & kInFront)) continue;
         const glm::dvec2 sxy = f_.cam.to_image(q) * static_cast<double>(g_.ss);
         f_.projected[base + v] = {sxy.x, sxy.y, 1.0 / q.z};
     }
@@ -305,8 +298,7 @@ void SetUp::join(std::vector<Part>& parts, Counts& c) {
     // copied: at 1M polygons a pass over all drawn ones would read 30 MB.
     std::uint64_t moved = 0;
     for (const Part& part : parts) moved += part.indexing.size() + part.extra.size() + part.corner_values.size();
-    constexpr std::uint64_t kJoinedAlone = 1u << 18;
-    parallel_for(static_cast<int>(np), moved < kJoinedAlone ? 1 : f_.opt.threads, [&](int k, int) {
+    parallel_for(static_cast<int>(np), moved < kAloneBelow ? 1 : f_.opt.threads, [&](int k, int) {
         Part& part = parts[k];
         for (const std::uint32_t i : part.indexing) {
             ScreenPolygon& sp = f_.screen[i];

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "clip.h"
 #include "frame.h"
 #include "sr/geometry/vertex_normals.h"
 #include "sr/util/big_array.h"
@@ -53,6 +54,7 @@ enum ViewCode : std::uint8_t {
     kLeftOf = 8,
     kAbove = 16,
     kBelow = 32,
+    kOutside = kRightOf | kLeftOf | kAbove | kBelow,  ///< all corners beyond one of these: out of view
 };
 
 /// A worker's room for the CopyArrays of the copies it sets up, reused copy after copy.
@@ -113,6 +115,14 @@ private:
     /// With a crease: the normal at each corner of copy `pi` from its planes; for Gouraud,
     /// each vertex's normal becomes the one at its first polygon's corner.
     void crease_normals(std::uint32_t pi, const VertexPolygons& around, const CopyArrays& a);
+
+    /// The view code of camera-space point `q`.
+    std::uint8_t view_code(const glm::dvec3& q) const {
+        const bool front = q.z >= near_;
+        return static_cast<std::uint8_t>((front ? kInFront : 0) | (front && beyond_guard(q, guard_) ? kBeyond : 0) |
+                                         (q.x > right_ * q.z ? kRightOf : 0) | (q.x < left_ * q.z ? kLeftOf : 0) |
+                                         (q.y > top_ * q.z ? kAbove : 0) | (q.y < bottom_ * q.z ? kBelow : 0));
+    }
 
     /// Which side of a polygon the eye sees: +1 the front, -1 the back.
     double facing_of(const Plane& p) const { return glm::dot(p.normal, f_.user.eye) - p.offset >= 0 ? 1.0 : -1.0; }
