@@ -61,10 +61,9 @@ inline void keep_nearer(double tmin, std::uint64_t index, std::uint32_t placemen
     }
 }
 
-/// blocked()'s rule: whether a hit at t on placed polygon `index` blocks the segment.
-inline bool blocks(std::uint64_t index, double t, std::int64_t skip, double tmin, double tmax) {
-    return static_cast<std::int64_t>(index) != skip && t > tmin && t < tmax;
-}
+/// blocked()'s rule: whether a hit at t blocks the segment (the walks never offer the
+/// polygon the ray leaves: its skip is not tested).
+inline bool blocks(double t, double tmin, double tmax) { return t > tmin && t < tmax; }
 
 }  // namespace
 
@@ -357,8 +356,8 @@ void InstanceTracer::blocked(const Ray* rays, unsigned n, double tmin, const dou
         limit[k] = tmax[k];
     }
     // A hit on another polygon within the segment ends that ray's walk.
-    auto offer = [&](unsigned k, std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
-        out[k] = blocks(index, t, skip[k], tmin, tmax[k]);
+    auto offer = [&](unsigned k, std::uint64_t, std::uint32_t, std::uint32_t, double t) {
+        out[k] = blocks(t, tmin, tmax[k]);
         return !out[k];
     };
     if (!walk<WalkOrder::Any>(rays, limit, skip, n, memory, offer, c))
@@ -368,8 +367,8 @@ void InstanceTracer::blocked(const Ray* rays, unsigned n, double tmin, const dou
 bool InstanceTracer::blocked(const Ray& ray, double tmin, double tmax, std::int64_t skip, PlacedPolygons& memory,
                              TraceCounts& c) const {
     bool found = false;
-    walk<WalkOrder::Any>(ray, tmax, skip, memory, [&](std::uint64_t index, std::uint32_t, std::uint32_t, double t) {
-        found = blocks(index, t, skip, tmin, tmax);
+    walk<WalkOrder::Any>(ray, tmax, skip, memory, [&](std::uint64_t, std::uint32_t, std::uint32_t, double t) {
+        found = blocks(t, tmin, tmax);
         return !found;
     }, c);
     return found;
