@@ -178,6 +178,22 @@ void drop_dead_edges(BandScratch& sc) {
     sc.edges.resize(to);
 }
 
+// The band's polygons in the order they enter its active list, into sc.order: by top row,
+// ties in scene order (the paper's sorted polygon list). The band's list is in scene order:
+// a stable counting sort over the rows down to the band's last (those above the band too,
+// so that the polygons reaching in from above enter in that order as well).
+void order_band(const Frame& f, int band, BandScratch& sc) {
+    const std::uint32_t* list = f.band_items.data() + f.band_start[band];
+    const std::size_t size = f.band_start[band + 1] - f.band_start[band];
+    // Every polygon in the band's list has its top row above the band's end (band_span).
+    const std::size_t rows = static_cast<std::size_t>(f.grid.sy0 + (band + 1) * kBandRows * f.grid.ss);
+    sc.rows.assign(rows + 1, 0);
+    for (std::size_t k = 0; k < size; ++k) ++sc.rows[static_cast<std::size_t>(f.screen[list[k]].top) + 1];
+    for (std::size_t r = 1; r <= rows; ++r) sc.rows[r] += sc.rows[r - 1];
+    sc.order.resize(size);
+    for (std::size_t k = 0; k < size; ++k) sc.order[sc.rows[static_cast<std::size_t>(f.screen[list[k]].top)]++] = list[k];
+}
+
 // Rows and columns are those of the full image's sample grid; the scratch rows hold
 // columns [cbase, sx1), the image the window's pixels.
 template <Mode M, bool P = false>
@@ -196,8 +212,9 @@ void scan(const Frame& f, int band, BandScratch& sc, Image& img) {
     sc.active.clear();
     sc.edges.clear();
     if constexpr (M == Mode::Wire) sc.history.assign(static_cast<std::size_t>(g.ss) * cols, -1);
-    const std::uint32_t* list = f.band_items.data() + f.band_start[band];
-    const std::size_t size = f.band_start[band + 1] - f.band_start[band];
+    order_band(f, band, sc);
+    const std::uint32_t* list = sc.order.data();
+    const std::size_t size = sc.order.size();
     std::size_t next = 0;
     for (int row = row_begin - pre; row < row_end; ++row) {
         ++sc.counts.work[Count::SubLines];

@@ -106,8 +106,8 @@ struct Frame {
     BigArray<ScreenPolygon> screen;
     BigArray<glm::vec3> flat;                ///< Flat: per screen polygon, its intensity (else empty)
     BigArray<SVtx> extra;                    ///< the outlines of clipped polygons
-    /// Per band b: the polygons reaching into it, by top row, ties in scene order:
-    /// band_items[band_start[b] .. band_start[b + 1]) are indices in `screen`.
+    /// Per band b: the polygons reaching into it, in scene order (its scan orders them by
+    /// top row): band_items[band_start[b] .. band_start[b + 1]) are indices in `screen`.
     std::vector<std::size_t> band_start;
     BigArray<std::uint32_t> band_items;
 
@@ -154,6 +154,21 @@ struct Frame {
 
 constexpr int kBandRows = 8;  // pixel rows per band: the unit of parallel work of the scan
 
+inline int band_count(const Grid& g) { return (g.win.height() + kBandRows - 1) / kBandRows; }
+
+/// The bands screen polygon sp reaches into, [first, last] (none where last < first): those
+/// holding the rows its edges cross, and for the wireframe the ss rows below its last, whose
+/// samples compare with those above. Rows above the window count as the first band's.
+struct BandSpan {
+    int first, last;
+};
+inline BandSpan band_span(const Grid& g, const ScreenPolygon& sp, bool wireframe, int bands) {
+    const int band_rows = kBandRows * g.ss;
+    const int last_row = sp.bottom - 1 + (wireframe ? g.ss : 0);
+    if (last_row < g.sy0) return {0, -1};  // wholly above the window
+    return {std::max(0, sp.top - g.sy0) / band_rows, std::min((last_row - g.sy0) / band_rows, bands - 1)};
+}
+
 /// The set-up's join and the sort run on the calling thread below this many items (2^18):
 /// a few milliseconds, less than a wait for a worker that has lost its core.
 constexpr std::uint64_t kAloneBelow = std::uint64_t{1} << 18;
@@ -166,9 +181,27 @@ struct Slots {
     std::uint32_t begin, count;
 };
 
-/// Orders the drawn polygons by top row, ties in scene order, and makes each band's list
-/// of those reaching into it (order.cpp).
-void make_band_lists(Frame& f, const std::vector<Slots>& drawn);
+/// How many of one range's drawn polygons reach into each band, counted as the set-up
+/// makes them: count[b - first] for the bands from `first` on that any of them reaches.
+struct BandReach {
+    int first = 0;
+    std::vector<std::uint32_t> count;
+    void add(BandSpan s) {
+        if (s.last < s.first) return;
+        if (count.empty()) first = s.first;
+        if (s.first < first) {
+            count.insert(count.begin(), static_cast<std::size_t>(first - s.first), 0);
+            first = s.first;
+        }
+        const std::size_t end = static_cast<std::size_t>(s.last - first) + 1;
+        if (count.size() < end) count.resize(end, 0);
+        for (int b = s.first; b <= s.last; ++b) ++count[static_cast<std::size_t>(b - first)];
+    }
+};
+
+/// Makes each band's list of the drawn polygons reaching into it, in scene order: range k
+/// wrote drawn[k] and reaches the bands reach[k] counts (order.cpp).
+void make_band_lists(Frame& f, const std::vector<Slots>& drawn, std::vector<BandReach> reach);
 
 /// A polygon edge on the sample grid. Each quantity q at sample row centre yc is
 /// q0 + (yc - y0)·dq, evaluated from the edge's top each row rather than accumulated, so a
@@ -202,6 +235,8 @@ struct BandScratch {
         std::uint32_t left, right;
         int bottom;                       ///< the polygon's last row + 1
     };
+    std::vector<std::uint32_t> order;  ///< the band's polygons by top row, ties in scene order
+    std::vector<std::uint32_t> rows;   ///< the counting sort's counts per top row
     std::vector<Active> active;        ///< the active polygon list
     std::vector<Edge> edges;           ///< the active polygons' edges (this band's)
     std::vector<Crossing> crossings;   ///< the active edges of one polygon on this row

@@ -130,6 +130,7 @@ void SetUp::prepare(const Range& r, const CopyArrays& a, Part& out) {
             const std::uint32_t slot = out.drawn.begin + out.drawn.count++;
             if (sp.extra != kNone || sp.corner_base != kNone) out.indexing.push_back(slot);
             f_.screen[slot] = sp;
+            out.reach.add(band_span(g_, sp, f_.opt.wireframe, band_count(g_)));
             if (shading_ == Mode::Flat) f_.flat[slot] = flat;
             ++c.work[Count::Drawn];
         } else {

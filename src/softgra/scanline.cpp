@@ -20,7 +20,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     Counts c;
     set_up(f, c);
     const auto t1 = std::chrono::steady_clock::now();
-    const int bands = (f.grid.win.height() + kBandRows - 1) / kBandRows;
+    const int bands = band_count(f.grid);
     // Every pixel row is written by its band (the background where nothing covers it): the
     // image is not filled first, on one thread, in fresh pages.
     Image img = Image::unfilled(f.grid.win.width(), f.grid.win.height());
@@ -33,6 +33,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     for (BandScratch& sc : scratch) {
         sc.edges.reserve(4 * fullest);
         sc.active.reserve(fullest);
+        sc.order.reserve(fullest);
     }
     Progress progress("softgra", static_cast<std::uint64_t>(bands), opt.progress);
     parallel_for(bands, opt.threads, [&](int band, int worker) {

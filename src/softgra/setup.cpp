@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -179,8 +180,12 @@ void SetUp::run(Counts& c) {
     }
     const auto t0 = clock::now();
     std::vector<Slots> drawn(parts.size());
-    for (std::size_t k = 0; k < parts.size(); ++k) drawn[k] = parts[k].drawn;
-    make_band_lists(f_, drawn);
+    std::vector<BandReach> reach(parts.size());
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        drawn[k] = parts[k].drawn;
+        reach[k] = std::move(parts[k].reach);
+    }
+    make_band_lists(f_, drawn, std::move(reach));
     c.sort_seconds = std::chrono::duration<double>(clock::now() - t0).count();
 }
 

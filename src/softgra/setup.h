@@ -28,6 +28,7 @@ struct Part {
     std::vector<SVtx> extra;
     std::vector<glm::vec3> corner_values;
     std::vector<std::uint32_t> indexing;  ///< its drawn polygons with an outline or values in the two above
+    BandReach reach;                      ///< the bands its drawn polygons reach into
     Counts counts;
 };
 

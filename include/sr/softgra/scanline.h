@@ -58,7 +58,7 @@ struct Counts {
     Counters<Count> work;
     ShadeCounts shade;            ///< all evaluations of the illumination model
     double prepare_seconds = 0;   ///< placing, projection, culling, clipping, vertex shading
-    double sort_seconds = 0;      ///< sorting by top row, and the bands' lists
+    double sort_seconds = 0;      ///< the bands' lists (each band sorts its own by top row as its scan starts)
     double scan_seconds = 0;      ///< the scan lines
 
     Counts& operator+=(const Counts& o) {  // the per-thread counters; the times are set once
