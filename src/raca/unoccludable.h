@@ -41,8 +41,11 @@ struct Shadowed {
         const double x = glm::dot(lq, axis), y = glm::length(lq - x * axis);
         if (x >= 0 && x <= x_t && y <= x * tan_a) return 0;  // inside the cone
         // Else the nearest of the ball and the cone's side, the segment (0,0)-(x_t,y_t).
+        // (Coordinates are within 1e150: the squares cannot overflow, as in glm::length;
+        // std::hypot's care costs more than the rest of the test.)
         const double t = std::clamp((x * x_t + y * y_t) / (x_t * x_t + y_t * y_t), 0.0, 1.0);
-        return std::min(to_ball, std::hypot(x - t * x_t, y - t * y_t));
+        const double ex = x - t * x_t, ey = y - t * y_t;
+        return std::min(to_ball, std::sqrt(ex * ex + ey * ey));
     }
 };
 
