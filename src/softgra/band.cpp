@@ -179,19 +179,33 @@ void drop_dead_edges(BandScratch& sc) {
 }
 
 // The band's polygons in the order they enter its active list, into sc.order: by top row,
-// ties in scene order (the paper's sorted polygon list). The band's list is in scene order:
-// a stable counting sort over the rows down to the band's last (those above the band too,
-// so that the polygons reaching in from above enter in that order as well).
+// ties in scene order (the paper's sorted polygon list). The band's list is in scene order,
+// which is the order of their indices in `screen`: a stable counting sort over the rows
+// from the highest top down to the band's end, or, where those rows far outnumber the
+// polygons (a tall one from far above), a sort of the keys (top row, index).
 void order_band(const Frame& f, int band, BandScratch& sc) {
     const std::uint32_t* list = f.band_items.data() + f.band_start[band];
     const std::size_t size = f.band_start[band + 1] - f.band_start[band];
-    // Every polygon in the band's list has its top row above the band's end (band_span).
-    const std::size_t rows = static_cast<std::size_t>(f.grid.sy0 + (band + 1) * kBandRows * f.grid.ss);
-    sc.rows.assign(rows + 1, 0);
-    for (std::size_t k = 0; k < size; ++k) ++sc.rows[static_cast<std::size_t>(f.screen[list[k]].top) + 1];
-    for (std::size_t r = 1; r <= rows; ++r) sc.rows[r] += sc.rows[r - 1];
+    // Every top row in the list is above the band's end (band_span).
+    const std::uint32_t end = static_cast<std::uint32_t>(f.grid.sy0 + (band + 1) * kBandRows * f.grid.ss);
+    std::uint32_t lo = end;
+    sc.keys.resize(size);
+    for (std::size_t k = 0; k < size; ++k) {
+        const std::uint32_t top = static_cast<std::uint32_t>(f.screen[list[k]].top);
+        lo = std::min(lo, top);
+        sc.keys[k] = std::uint64_t(top) << 32 | list[k];
+    }
     sc.order.resize(size);
-    for (std::size_t k = 0; k < size; ++k) sc.order[sc.rows[static_cast<std::size_t>(f.screen[list[k]].top)]++] = list[k];
+    const std::size_t rows = end - lo;
+    if (rows > 4 * size + 1024) {
+        std::sort(sc.keys.begin(), sc.keys.end());
+        for (std::size_t k = 0; k < size; ++k) sc.order[k] = static_cast<std::uint32_t>(sc.keys[k]);
+        return;
+    }
+    sc.rows.assign(rows + 1, 0);
+    for (const std::uint64_t key : sc.keys) ++sc.rows[(key >> 32) - lo + 1];
+    for (std::size_t r = 1; r <= rows; ++r) sc.rows[r] += sc.rows[r - 1];
+    for (const std::uint64_t key : sc.keys) sc.order[sc.rows[(key >> 32) - lo]++] = static_cast<std::uint32_t>(key);
 }
 
 // Rows and columns are those of the full image's sample grid; the scratch rows hold

@@ -1,7 +1,8 @@
 #pragma once
 /// softgra's frame: what the set-up (setup.cpp) makes once and the band kernel (band.cpp)
-/// reads — the polygons on the sample grid, sorted by their top row, with the shared
-/// projections and attributes of their corners, and each band's list of polygons.
+/// reads — the polygons on the sample grid, in scene order, with the shared projections
+/// and attributes of their corners, and each band's list of the polygons reaching into it
+/// (which the band sorts by top row as its scan starts).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -169,8 +170,8 @@ inline BandSpan band_span(const Grid& g, const ScreenPolygon& sp, bool wireframe
     return {std::max(0, sp.top - g.sy0) / band_rows, std::min((last_row - g.sy0) / band_rows, bands - 1)};
 }
 
-/// The set-up's join and the sort run on the calling thread below this many items (2^18):
-/// a few milliseconds, less than a wait for a worker that has lost its core.
+/// The set-up's join and the band lists' pass run on the calling thread below this many
+/// items (2^18): a few milliseconds, less than a wait for a worker that has lost its core.
 constexpr std::uint64_t kAloneBelow = std::uint64_t{1} << 18;
 
 /// Makes the frame's screen polygons, their attributes and the bands' lists (setup.cpp).
@@ -236,7 +237,8 @@ struct BandScratch {
         int bottom;                       ///< the polygon's last row + 1
     };
     std::vector<std::uint32_t> order;  ///< the band's polygons by top row, ties in scene order
-    std::vector<std::uint32_t> rows;   ///< the counting sort's counts per top row
+    std::vector<std::uint64_t> keys;   ///< order_band's: top row << 32 | index in `screen`
+    std::vector<std::uint32_t> rows;   ///< order_band's counts per top row
     std::vector<Active> active;        ///< the active polygon list
     std::vector<Edge> edges;           ///< the active polygons' edges (this band's)
     std::vector<Crossing> crossings;   ///< the active edges of one polygon on this row

@@ -34,6 +34,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
         sc.edges.reserve(4 * fullest);
         sc.active.reserve(fullest);
         sc.order.reserve(fullest);
+        sc.keys.reserve(fullest);
     }
     Progress progress("softgra", static_cast<std::uint64_t>(bands), opt.progress);
     parallel_for(bands, opt.threads, [&](int band, int worker) {
