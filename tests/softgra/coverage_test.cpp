@@ -217,6 +217,47 @@ TEST(SoftgraNumerics, ManyPolygonsInOneBandEachCoverTheirOwnPixels) {
             }
 }
 
+TEST(SoftgraNumerics, EachBandOfATallImageEntersItsPolygonsByTopRow) {
+    // A tall image (16 × 800 pixels: 100 bands, 2,400 sample rows under 3×3) over a wall that
+    // every band's list holds from row 0, and in each band two small rectangles of their own
+    // colours, the lower one first in the scene. A band takes its polygons by top row, ties
+    // in scene order: counting rows from the highest top where they are few, sorting the
+    // polygons' (top row, index) keys where the rows far outnumber them (here from about the
+    // 45th band down, under 3×3). A rectangle taken in scene order would enter after the one
+    // below it and miss its first rows; every pixel shows its rectangle's colour or the wall's.
+    const int w = 16, h = 800;
+    Params s = unlit();
+    const Color wall = rgb(90, 90, 90);
+    auto lower = [](int b) { return rgb(b, 200, 40); };
+    auto upper = [](int b) { return rgb(b, 40, 200); };
+    Mesh m;
+    auto rect = [&](const Color& c, int x0, int y0, int x1, int y1) {  // pixels [x0, x1) × [y0, y1)
+        const dvec3 a = at_pixel(s, w, h, x0, y1), b = at_pixel(s, w, h, x1, y0);
+        m.rect_z(c, a.x, a.y, b.x, b.y, 0);
+    };
+    for (int b = 0; b < h / 8; ++b) {
+        rect(lower(b), 2, 8 * b + 5, 6, 8 * b + 7);
+        rect(upper(b), 8, 8 * b + 1, 12, 8 * b + 3);
+    }
+    // The wall behind, past the image on every side (at z = -1 the view is 1.2 times wider).
+    const dvec3 lo = at_pixel(s, w, h, -1, h + 1) * 1.3, hi = at_pixel(s, w, h, w + 1, -1) * 1.3;
+    m.rect_z(wall, lo.x, lo.y, hi.x, hi.y, -1);
+    for (int ss : {1, 3})
+        for (int threads : {1, 2}) {
+            const sr::Image img = softgra(m, s, w, h, soft_opts(Shading::Flat, ss, threads));
+            int wrong = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const int b = y / 8, r = y % 8;
+                    const Color c = x >= 2 && x < 6 && r >= 5 && r < 7     ? lower(b)
+                                     : x >= 8 && x < 12 && r >= 1 && r < 3 ? upper(b)
+                                                                           : wall;
+                    wrong += glm::length(img.at(x, y) - glm::vec3(c.value)) > 1e-5f;
+                }
+            EXPECT_EQ(wrong, 0) << "ss " << ss << " threads " << threads;
+        }
+}
+
 TEST(SoftgraNumerics, SuperSamplingGivesTheCoveredFraction) {
     // A white square whose left edge is at x = 10.4 and top edge at y = 6.7 (pixel units):
     // of the sample columns at 10 + 1/6, 1/2, 5/6 it covers two, of the sample rows at
