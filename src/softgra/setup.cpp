@@ -1,8 +1,9 @@
 // softgra's set-up: each copy in view placed and projected, its polygons measured, culled,
 // clipped and shaded at their corners, then each band's list of the polygons reaching into
-// it (order.cpp; each band sorts its own by top row as its scan starts). Every step runs on the worker pool in chunks, in the scene's order, so the
-// result does not depend on the thread count. Only the copies in view are placed, and
-// their world positions are dropped once the set-up is done.
+// it (order.cpp; each band sorts its own by top row as its scan starts). Every step runs
+// on the worker pool in chunks, in the scene's order, so the result does not depend on the
+// thread count. Only the copies in view are placed, and their world positions are dropped
+// once the set-up is done.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
