@@ -1,5 +1,5 @@
 #pragma once
-// raca's hierarchy build, its arithmetic (bvh_binary.cpp): a box corner as SIMD lanes in
+// raca's hierarchy build, its arithmetic (bvh_build.cpp): a box corner as SIMD lanes in
 // the precision the build works in, an item's lanes for both kinds of item, and the bins
 // of the binned surface-area heuristic.
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 #include <emmintrin.h>
 
-#include "bvh_binary.h"
+#include "sr/raca/bvh.h"
 
 namespace sr::raca::bvh_detail {
 

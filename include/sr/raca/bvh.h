@@ -1,10 +1,11 @@
 #pragma once
 /// A bounding-volume hierarchy over boxes, for raca's tracers: built by the binned surface-
-/// area heuristic as a binary tree, then collapsed to nodes of up to eight children whose
-/// float boxes a ray tests at once — in one AVX2 register where the processor has AVX2,
-/// else in SSE2 halves (the same arithmetic, the same results). The float boxes are rounded
-/// outward from the exact corners and the test allows for its own rounding, so it never
-/// culls what the exact polygon test would hit (bvh_box_float.h). A scene that floats
+/// area heuristic, splitting in two, into nodes of up to eight children (the tree that
+/// collapsing the binary one would give, src/raca/bvh_build.h) whose float boxes a ray
+/// tests at once — in one AVX2 register where the processor has AVX2, else in SSE2 halves
+/// (the same arithmetic, the same results). The float boxes are rounded outward from the
+/// exact corners and the test allows for its own rounding, so it never culls what the
+/// exact polygon test would hit (bvh_box_float.h). A scene that floats
 /// cannot hold gets four-wide double nodes instead (bvh_box_double.h).
 #include <algorithm>
 #include <cmath>
