@@ -96,14 +96,9 @@ public:
         const int axis = best_axis < 0 ? 0 : best_axis;
         auto centre = [](const Item& it) { return I::lo(it) + I::hi(it); };
         if (best_axis >= 0 && depth < 48) {
-            // The sides' bounds are gathered as the range is partitioned: std::partition
-            // applies its predicate exactly once to each item ([alg.partitions]).
-            s.mid = static_cast<std::uint32_t>(std::partition(items + begin, items + end, [&](const Item& it) {
-                                                   const bool left = set.bin_of(centre(it), axis) < best_split;
-                                                   (left ? s.left : s.right).add(it);
-                                                   return left;
-                                               }) -
-                                               items);
+            auto left_of = [&](const Item& it) { return set.bin_of(centre(it), axis) < best_split; };
+            s.mid = count >= kParallelBins ? partition_chunks(begin, end, left_of, s.left, s.right)
+                                           : partition(items + begin, items + end, left_of, s.left, s.right);
             return s;
         }
         if (best_axis >= 0) {
@@ -118,6 +113,78 @@ public:
     }
 
 private:
+    /// std::partition of [first, last) by `left_of`, the sides' bounds gathered into `lb` and
+    /// `rb` on the way (it applies its predicate exactly once to each item,
+    /// [alg.partitions]); returns the split point's index.
+    template <class LeftOf>
+    std::uint32_t partition(Item* first, Item* last, LeftOf& left_of, Bounds<Item>& lb, Bounds<Item>& rb) const {
+        return static_cast<std::uint32_t>(std::partition(first, last, [&](const Item& it) {
+                                              const bool left = left_of(it);
+                                              (left ? lb : rb).add(it);
+                                              return left;
+                                          }) -
+                                          items_.data());
+    }
+
+    /// The same sides for a range of the top levels, on every thread: each chunk of
+    /// kBinChunk items partitioned in place, then the right items before the split point
+    /// swapped with the left items after it, the k-th with the k-th. The order within a
+    /// side is not std::partition's, but the same at any thread count (it is taken for
+    /// every range this long, whatever the threads).
+    template <class LeftOf>
+    std::uint32_t partition_chunks(std::uint32_t begin, std::uint32_t end, LeftOf& left_of, Bounds<Item>& lb,
+                                   Bounds<Item>& rb) const {
+        Item* items = items_.data();
+        const std::uint32_t count = end - begin;
+        struct Part {
+            std::uint32_t split;  ///< the chunk's first right item
+            Bounds<Item> left, right;
+        };
+        std::vector<Part> part((count + kBinChunk - 1) / kBinChunk);
+        parallel_chunks(count, kBinChunk, threads_, [&](std::size_t c0, std::size_t c1, int c, int) {
+            Part& p = part[static_cast<std::size_t>(c)];
+            p.split = partition(items + begin + c0, items + begin + c1, left_of, p.left, p.right);
+        });
+        std::uint32_t mid = begin;
+        for (std::size_t c = 0; c < part.size(); ++c) {
+            mid += part[c].split - (begin + static_cast<std::uint32_t>(c) * kBinChunk);
+            lb.merge(part[c].left);
+            rb.merge(part[c].right);
+        }
+        // The misplaced items as runs in order: the right ones before mid, the left ones from
+        // mid on (as many of each).
+        struct Runs {
+            std::vector<std::uint32_t> from, n, before;  ///< a run's first index, length, items before it
+            void add(std::uint32_t a, std::uint32_t b) {
+                if (b <= a) return;
+                before.push_back(before.empty() ? 0 : before.back() + n.back());
+                from.push_back(a);
+                n.push_back(b - a);
+            }
+            std::uint32_t total() const { return before.empty() ? 0 : before.back() + n.back(); }
+            std::size_t run_of(std::size_t k) const {
+                return static_cast<std::size_t>(std::upper_bound(before.begin(), before.end(), k) - before.begin()) - 1;
+            }
+        } rights, lefts;
+        for (std::size_t c = 0; c < part.size(); ++c) {
+            const std::uint32_t c0 = begin + static_cast<std::uint32_t>(c) * kBinChunk;
+            const std::uint32_t c1 = std::min(end, c0 + kBinChunk), split = part[c].split;
+            rights.add(split, std::min(c1, mid));
+            lefts.add(std::max(c0, mid), split);
+        }
+        parallel_chunks(rights.total(), kBinChunk, threads_, [&](std::size_t k0, std::size_t k1, int, int) {
+            std::size_t r = rights.run_of(k0), l = lefts.run_of(k0);
+            std::uint32_t ri = static_cast<std::uint32_t>(k0 - rights.before[r]);
+            std::uint32_t li = static_cast<std::uint32_t>(k0 - lefts.before[l]);
+            for (std::size_t k = k0; k < k1; ++k) {
+                if (ri == rights.n[r]) ++r, ri = 0;
+                if (li == lefts.n[l]) ++l, li = 0;
+                std::swap(items[rights.from[r] + ri++], items[lefts.from[l] + li++]);
+            }
+        });
+        return mid;
+    }
+
     BigArray<Item>& items_;
     std::uint32_t leaf_items_;
     int threads_;

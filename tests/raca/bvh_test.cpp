@@ -170,6 +170,35 @@ TEST(RacaBvh, AnyOrderVisitsTheSameItems) {
     }
 }
 
+/// Whether every item lies in the box of each lane above it and in no other leaf: the
+/// order holds each item once, and a child's box holds the boxes of all its items.
+template <class Nodes>
+bool holds_its_items(const Nodes& nodes, const Bvh& bvh, const Boxes& b) {
+    std::vector<int> seen(b.lo.size(), 0);
+    // The items under lane k of node i, checked against that lane's box and those above.
+    std::vector<std::pair<dvec3, dvec3>> above;
+    bool ok = true;
+    auto visit = [&](auto&& self, std::uint32_t i) -> void {
+        const auto& n = nodes[i];
+        for (std::uint32_t k = 0; k < n.children; ++k) {
+            above.push_back({dvec3(n.lo[0][k], n.lo[1][k], n.lo[2][k]), dvec3(n.hi[0][k], n.hi[1][k], n.hi[2][k])});
+            if (n.count[k] == 0) {
+                self(self, n.first[k]);
+            } else {
+                for (std::uint32_t j = n.first[k]; j < n.first[k] + n.count[k]; ++j) {
+                    const std::uint32_t item = bvh.order[j];
+                    ++seen[item];
+                    for (const auto& [lo, hi] : above)
+                        ok = ok && glm::all(glm::lessThanEqual(lo, b.lo[item])) && glm::all(glm::lessThanEqual(b.hi[item], hi));
+                }
+            }
+            above.pop_back();
+        }
+    };
+    visit(visit, 0);
+    return ok && std::all_of(seen.begin(), seen.end(), [](int v) { return v == 1; });
+}
+
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
     // Enough boxes for the top levels to be split first (the two largest ranges binned on
     // every thread, in chunks) and the subtrees built at once.
@@ -188,6 +217,8 @@ TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
     };
     for (BvhBoxes kind : kKinds) {
         const Bvh one = build(b, kind, 1);
+        // The top ranges are partitioned in chunks, then their misplaced items swapped.
+        EXPECT_TRUE(one.wide.empty() ? holds_its_items(one.nodes, one, b) : holds_its_items(one.wide, one, b));
         for (int threads : {2, 3, 8}) {
             const Bvh many = build(b, kind, threads);
             ASSERT_EQ(one.nodes.size(), many.nodes.size()) << threads;
