@@ -159,6 +159,20 @@ std::size_t find_control_byte(std::string_view text, std::size_t from) {
     return std::string_view::npos;
 }
 
+std::size_t count_line_ends(std::string_view text) {
+    // As find_control_byte: 64 bytes at a time into a byte counter, which the compiler
+    // vectorises (std::count widens every byte's count to 64 bits: 4 times slower here).
+    constexpr std::size_t kBlock = 64;
+    std::size_t n = 0, i = 0;
+    for (; i + kBlock <= text.size(); i += kBlock) {
+        unsigned char block = 0;
+        for (std::size_t k = 0; k < kBlock; ++k) block = static_cast<unsigned char>(block + (text[i + k] == '\n'));
+        n += block;
+    }
+    for (; i < text.size(); ++i) n += text[i] == '\n';
+    return n;
+}
+
 std::string input_name(const std::string& path) { return path == "-" ? kStdinName : path; }
 
 std::string input_folder(const std::string& path) {
@@ -258,7 +272,7 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
             const std::size_t last = held.rfind('\n');
             const std::size_t n = end ? held.size() : last == std::string_view::npos ? 0 : last + 1;
             if (n > 0) {
-                const int lines = static_cast<int>(std::count(held.begin(), held.begin() + static_cast<std::ptrdiff_t>(n), '\n'));
+                const int lines = static_cast<int>(count_line_ends(held.substr(0, n)));
                 sink->take(held.substr(0, n), checks.first_line);
                 checks.taken(n, lines);
                 bytes.erase(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));

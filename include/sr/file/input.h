@@ -104,4 +104,7 @@ FileLoc locate(std::string_view text, std::size_t offset, const std::string& fil
 /// npos if none.
 std::size_t find_control_byte(std::string_view text, std::size_t from = 0);
 
+/// The line ends ('\n') in `text`.
+std::size_t count_line_ends(std::string_view text);
+
 }  // namespace sr
