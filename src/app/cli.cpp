@@ -189,7 +189,8 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         if (needs_image_module(opt.output)) preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits,
-                               renderer.polygon_limit ? renderer.polygon_limit() : PlacedScene::PolygonLimit::Placed);
+                               renderer.polygon_limit ? renderer.polygon_limit() : PlacedScene::PolygonLimit::Placed,
+                               resolve_threads(opt.threads));
         if (auto status = frame(app, opt, job)) return *status;
         if (opt.crease) job.input.user.crease = opt.crease;
         job.options = opt;

@@ -13,6 +13,7 @@
 #include "sr/file/lexer.h"
 #include "sr/file/mesh_import.h"
 #include "sr/util/big_array.h"
+#include "sr/util/parallel.h"
 
 namespace sr {
 
@@ -27,6 +28,13 @@ constexpr std::array<bool, 256> kWordEnd = [] {
     for (unsigned char c : {' ', '\t', '\r', '\f', '\v', '\n', '#'}) t[c] = true;
     return t;
 }();
+
+/// A face corner's vertex index as written: what stands before its first '/'. False where
+/// that is not an integer.
+bool corner_index(std::string_view w, long long& index) {
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), index);
+    return ec == std::errc() && (end == w.data() + w.size() || *end == '/');
+}
 
 /// A cursor over OBJ-like text (OBJ and MTL files): statements are lines, words are
 /// separated by blanks, `#` starts a comment.
@@ -83,6 +91,13 @@ public:
         fail(at, std::isnan(loose) || std::isinf(loose)
                      ? std::string(what) + " '" + std::string(w) + "' is not a finite number"
                      : "expected " + std::string(what) + ", found '" + std::string(w) + "'");
+    }
+
+    /// A vertex statement's three coordinates.
+    glm::dvec3 point() {
+        glm::dvec3 p;
+        for (int i = 0; i < 3; ++i) p[i] = number("a coordinate");
+        return p;
     }
 
     [[noreturn]] void fail(std::size_t offset, const std::string& what) const {
@@ -170,8 +185,80 @@ Room estimate_room(std::uint64_t size, Window&& window) {
 
 }  // namespace
 
-ObjReader::ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes)
-    : name_(std::move(name)), folder_(std::move(folder)), max_file_bytes_(max_file_bytes) {}
+/// A later part of a run of lines, read apart from the mesh: its vertices, its faces'
+/// indices (from 0; one written as a negative index counts back from the part's own
+/// vertices and is listed to be moved by those before the part), where its faces end, the
+/// materials it switches to, and how many vertices must come before it for every index to
+/// name one.
+struct ObjReader::Part {
+    std::vector<glm::dvec3> positions;
+    std::vector<std::int64_t> corners;
+    std::vector<std::uint32_t> ends;       ///< face k's corners end at corners[ends[k]]
+    std::vector<std::uint32_t> backward;   ///< the corners written as negative indices
+    std::vector<std::pair<std::uint32_t, std::string>> materials;  ///< (first face, name)
+    std::int64_t need = 0;
+    std::string_view text;
+    bool read = false;  ///< read; false: the part needs the reader of the whole (a material
+                        ///< file, an error, an index too large), from its first line on
+
+    void clear(std::string_view lines) {
+        positions.clear();
+        corners.clear();
+        ends.clear();
+        backward.clear();
+        materials.clear();
+        need = 0;
+        text = lines;
+        read = false;
+    }
+};
+
+/// Reads a later part of a run into `p`; false where it needs the reader of the whole. It
+/// reads as read() does, but knows neither how many vertices come before it nor the
+/// material files: what it cannot decide it leaves to append() or to read().
+bool ObjReader::read_part(Part& p) {
+    Lines lines(p.text, std::string());
+    try {
+        while (lines.next_statement()) {
+            const std::string_view key = lines.word();
+            if (key == "v") {
+                p.positions.push_back(lines.point());
+            } else if (key == "f") {
+                const std::size_t first = p.corners.size(), backward = p.backward.size();
+                const auto here = static_cast<std::int64_t>(p.positions.size());
+                for (std::string_view w = lines.word(); !w.empty(); w = lines.word()) {
+                    long long index = 0;
+                    if (!corner_index(w, index) || index == 0 || index > UINT32_MAX || index < -static_cast<long long>(UINT32_MAX))
+                        return false;
+                    // Index i > 0 names vertex i - 1: there must be i - here before the part;
+                    // i < 0 names here + i of the part's, from before it where negative.
+                    const std::int64_t at = index > 0 ? index - 1 : here + index;
+                    p.need = std::max<std::int64_t>(p.need, index > 0 ? index - here : -at);
+                    if (index < 0) p.backward.push_back(static_cast<std::uint32_t>(p.corners.size()));
+                    p.corners.push_back(at);
+                }
+                if (p.corners.size() - first < 3) {  // a point or a line: nothing to render
+                    p.corners.resize(first);
+                    p.backward.resize(backward);
+                    continue;
+                }
+                p.ends.push_back(static_cast<std::uint32_t>(p.corners.size()));
+            } else if (key == "usemtl") {
+                p.materials.emplace_back(static_cast<std::uint32_t>(p.ends.size()), std::string(lines.rest()));
+            } else if (key == "mtllib") {
+                return false;
+            }
+        }
+    } catch (const InputError&) {
+        return false;
+    }
+    return true;
+}
+
+ObjReader::ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes, int threads)
+    : name_(std::move(name)), folder_(std::move(folder)), max_file_bytes_(max_file_bytes), threads_(threads) {}
+
+ObjReader::~ObjReader() = default;
 
 void ObjReader::plan(std::uint64_t size, const std::function<std::string(std::uint64_t, std::size_t)>& sample) {
     reserve(estimate_room(size, sample));
@@ -185,14 +272,67 @@ void ObjReader::reserve(const Room& room) {
 }
 
 void ObjReader::take(std::string_view text, int first_line) {
+    // Parts of 256 KiB at least, cut at line ends, one a thread; the first read into the
+    // mesh as the whole is, the later ones apart, at once, then appended in order. From the
+    // first part that cannot be appended on, the rest is read as the whole is: its errors
+    // are then found in order, at their lines.
+    constexpr std::size_t kPartBytes = std::size_t(1) << 18;
+    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads_, 1)), text.size() / kPartBytes);
+    if (n <= 1) return read(text, first_line);
+    parts_.resize(n - 1);
+    std::size_t cut = 0;
+    std::vector<std::size_t> starts(n, 0);
+    for (std::size_t k = 1; k < n; ++k) {
+        const std::size_t at = text.find('\n', std::max(cut, k * text.size() / n));
+        cut = at == std::string_view::npos ? text.size() : at + 1;
+        starts[k] = cut;
+    }
+    for (std::size_t k = 1; k < n; ++k)
+        parts_[k - 1].clear(text.substr(starts[k], (k + 1 < n ? starts[k + 1] : text.size()) - starts[k]));
+    parallel_for(static_cast<int>(n), threads_, [&](int k, int) {
+        if (k == 0) read(text.substr(0, starts[1]), first_line);
+        else parts_[static_cast<std::size_t>(k - 1)].read = read_part(parts_[static_cast<std::size_t>(k - 1)]);
+    });
+    for (std::size_t k = 1; k < n; ++k) {
+        if (parts_[k - 1].read && append(parts_[k - 1])) continue;
+        const std::string_view before = text.substr(0, starts[k]);
+        return read(text.substr(starts[k]), first_line + static_cast<int>(count_line_ends(before)));
+    }
+}
+
+bool ObjReader::append(const Part& p) {
+    MeshData& mesh = mesh_;
+    const auto base = static_cast<std::int64_t>(mesh.positions.size());
+    if (p.need > base) return false;  // an index names no vertex: the whole's reader says which
+    // The materials first (a name no material file gave is white, as in read()).
+    std::vector<glm::vec3> colours;
+    colours.reserve(p.materials.size());
+    for (const auto& [face, name] : p.materials) {
+        auto it = materials_.find(name);
+        colours.push_back(it != materials_.end() ? it->second : glm::vec3(1.0f));
+    }
+    mesh.positions.insert(mesh.positions.end(), p.positions.begin(), p.positions.end());
+    const std::size_t first = mesh.corners.size();
+    mesh.corners.resize(first + p.corners.size());
+    for (std::size_t c = 0; c < p.corners.size(); ++c) mesh.corners[first + c] = static_cast<std::uint32_t>(p.corners[c]);
+    for (std::uint32_t c : p.backward) mesh.corners[first + c] = static_cast<std::uint32_t>(base + p.corners[c]);
+    std::size_t next = 0;
+    for (std::uint32_t k = 0; k < p.ends.size(); ++k) {
+        for (; next < p.materials.size() && p.materials[next].first == k; ++next) color_ = colours[next];
+        mesh.starts.push_back(static_cast<std::uint32_t>(first + p.ends[k]));
+        mesh.colors.push_back(color_);
+    }
+    for (; next < p.materials.size(); ++next) color_ = colours[next];
+    return true;
+}
+
+void ObjReader::read(std::string_view text, int first_line) {
     Lines lines(text, name_, first_line);
     MeshData& mesh = mesh_;
     while (lines.next_statement()) {
         const std::string_view key = lines.word();
         if (key == "v") {
-            glm::dvec3 p;
-            for (int i = 0; i < 3; ++i) p[i] = lines.number("a coordinate");
-            mesh.positions.push_back(p);
+            mesh.positions.push_back(lines.point());
         } else if (key == "f") {
             const std::size_t first = mesh.corners.size();  // the face's indices go straight into the mesh
             for (;;) {
@@ -201,10 +341,8 @@ void ObjReader::take(std::string_view text, int first_line) {
                 if (w.empty()) break;
                 // The vertex index is what stands before the first '/'.
                 long long index = 0;
-                const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), index);
                 const std::size_t count = mesh.positions.size();
-                if (ec != std::errc() || (end != w.data() + w.size() && *end != '/'))
-                    lines.fail(at, "expected a vertex index, found '" + std::string(w) + "'");
+                if (!corner_index(w, index)) lines.fail(at, "expected a vertex index, found '" + std::string(w) + "'");
                 const long long resolved = index < 0 ? static_cast<long long>(count) + index : index - 1;
                 if (index == 0 || resolved < 0 || resolved >= static_cast<long long>(count))
                     lines.fail(at, "vertex index " + std::to_string(index) + " names no vertex (" +

@@ -43,9 +43,9 @@ std::string object_name_of(const std::string& file) {
 
 }  // namespace
 
-void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes) {
+void read_objects(const std::string& path, ObjectBuilder& builder, std::uint64_t max_file_bytes, int threads) {
     // A Wavefront OBJ is read as its lines arrive: a large mesh is never held as text.
-    ObjReader obj(input_name(path), input_folder(path), max_file_bytes);
+    ObjReader obj(input_name(path), input_folder(path), max_file_bytes, threads);
     bool streamed = false;
     const InputFile in = read_input(path, max_file_bytes, [&](std::string_view head, bool regular) {
         Reading r = object_reading(head, regular, max_file_bytes);
@@ -91,9 +91,9 @@ void read_objects(const InputFile& in, ObjectBuilder& builder, std::uint64_t max
     builder.mesh(object_name_of(in.name), std::move(mesh), FileLoc{in.name, 1, 1});
 }
 
-ObjectLibrary read_objects(const std::string& path, const Limits& limits) {
+ObjectLibrary read_objects(const std::string& path, const Limits& limits, int threads) {
     ObjectLibrary lib(limits);
-    read_objects(path, lib, limits.max_file_bytes);
+    read_objects(path, lib, limits.max_file_bytes, threads);
     return lib;
 }
 

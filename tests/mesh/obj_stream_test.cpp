@@ -136,3 +136,41 @@ TEST(ObjStream, ErrorsPastTheFirstReadsAreAtTheirLineAndColumn) {
     EXPECT_EQ(error_of("# fine\nv 0 0\x01 0\n"),
               path + ":" + std::to_string(lines + 2) + ":6: error: unexpected control character (byte 0x01)");
 }
+
+TEST(ObjStream, OnSeveralThreadsTheMeshAndTheErrorsAreThoseOfOne) {
+    // Each read of 1 MiB is cut into parts read at once, the later ones apart from the mesh
+    // (their materials and negative indices settled as they are appended, in order).
+    srtest::TempDir dir;
+    dir.write("grid.mtl", "newmtl red\nKd 1 0 0\nnewmtl green\nKd 0 0.5 0\n");
+    const std::string text = grid_obj(300);
+    const std::string path = dir.write("grid.obj", text);
+    const sr::ObjectLibrary one = sr::read_objects(path, sr::Limits{}, 1);
+    ASSERT_EQ(one.definitions().size(), 1u);
+    for (int threads : {2, 3, 4}) {
+        const sr::ObjectLibrary many = sr::read_objects(path, sr::Limits{}, threads);
+        ASSERT_EQ(many.definitions().size(), 1u);
+        const sr::Definition& a = one.definitions()[0];
+        const sr::Definition& b = many.definitions()[0];
+        EXPECT_TRUE(std::equal(a.positions.begin(), a.positions.end(), b.positions.begin(), b.positions.end())) << threads;
+        EXPECT_TRUE(std::equal(a.corners.begin(), a.corners.end(), b.corners.begin(), b.corners.end())) << threads;
+        EXPECT_TRUE(std::equal(a.starts.begin(), a.starts.end(), b.starts.begin(), b.starts.end())) << threads;
+        EXPECT_TRUE(std::equal(a.colors.begin(), a.colors.end(), b.colors.begin(), b.colors.end())) << threads;
+    }
+    // Errors three quarters into a read (in a later part), among the vertices and among the
+    // faces: each where one thread finds it, with its line and column.
+    auto with_line_at = [&](std::size_t offset, const std::string& line) {
+        const std::size_t at = text.find('\n', offset) + 1;
+        return dir.write("bad.obj", text.substr(0, at) + line + text.substr(at));
+    };
+    const std::size_t mib = std::size_t(1) << 20, last_full = text.size() / mib - 1;
+    ASSERT_GE(last_full, 2u);
+    for (std::size_t offset : {mib + 3 * mib / 4, last_full * mib + 3 * mib / 4}) {
+        const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find('\n', offset) + 1), '\n')) + 1;
+        for (const std::string bad : {"v 1 2 y\n", "f 1 2 99999999\n", "f 1 2 -99999999\n", "f 0 1 2\n", "mtllib grid.mtl\nf 1 2 x\n"}) {
+            const std::string p = with_line_at(offset, bad);
+            const std::string expected = srtest::object_input_error(p, 1);
+            EXPECT_EQ(expected.rfind(p + ":" + std::to_string(line + (bad[0] == 'm' ? 1 : 0)) + ":", 0), 0u) << expected;
+            for (int threads : {2, 3}) EXPECT_EQ(srtest::object_input_error(p, threads), expected) << bad << threads;
+        }
+    }
+}

@@ -30,9 +30,9 @@ std::string object_file_error(const std::string& path, sr::Limits limits) {
     return "no error";
 }
 
-std::string object_input_error(const std::string& path) {
+std::string object_input_error(const std::string& path, int threads) {
     try {
-        sr::read_objects(path, sr::Limits{});
+        sr::read_objects(path, sr::Limits{}, threads);
     } catch (const sr::InputError& e) {
         return e.headline();
     }

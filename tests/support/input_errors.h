@@ -17,7 +17,7 @@ std::string object_file_error(const std::string& path, sr::Limits limits = {});
 /// The headline of the InputError that reading `path` as the renderers read their object
 /// input throws (sr::read_objects: the paper's format or a mesh, told by content), or
 /// "no error".
-std::string object_input_error(const std::string& path);
+std::string object_input_error(const std::string& path, int threads = 1);
 
 /// The headline of the InputError that parsing `text` as a user file (user.txt) throws, or
 /// "no error".

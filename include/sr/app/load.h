@@ -15,9 +15,9 @@ struct SceneInput {
     double place_seconds = 0;  ///< walking the calls into placed copies
 };
 
-/// Parses both files and places the scene's copies, counting polygons for --max-polygons
-/// as `limit` says; throws InputError on any bad input.
+/// Parses both files (a mesh on `threads`) and places the scene's copies, counting polygons
+/// for --max-polygons as `limit` says; throws InputError on any bad input.
 SceneInput load_scene(const std::string& object_path, const std::string& user_path, const Limits& limits,
-                      PlacedScene::PolygonLimit limit = PlacedScene::PolygonLimit::Placed);
+                      PlacedScene::PolygonLimit limit = PlacedScene::PolygonLimit::Placed, int threads = 1);
 
 }  // namespace sr

@@ -48,14 +48,18 @@ MeshData read_obj(const InputFile& in, std::uint64_t max_file_bytes);
 
 /// The same reader taking the OBJ's lines as they arrive (read_input's LineSink), so that
 /// a large mesh is never held as text: `take` each run of lines in turn, then `finish`.
+/// On several threads a long run is cut into parts read at once, the later ones into
+/// parts of their own, appended in order: the same mesh and the same errors as on one.
 class ObjReader : public LineSink {
 public:
     /// What a mesh holds, as room reserved for it beforehand (none: its arrays grow).
     struct Room {
         std::size_t vertices = 0, faces = 0, corners = 0;
     };
-    /// `name` as messages give the file, `folder` where its material files are.
-    ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes);
+    /// `name` as messages give the file, `folder` where its material files are; `threads`
+    /// to read on.
+    ObjReader(std::string name, std::string folder, std::uint64_t max_file_bytes, int threads = 1);
+    ~ObjReader() override;
     void reserve(const Room& room);
     /// Reserves room from samples of the file, spread over it.
     void plan(std::uint64_t size, const std::function<std::string(std::uint64_t, std::size_t)>& sample) override;
@@ -64,11 +68,21 @@ public:
     MeshData finish();
 
 private:
+    struct Part;
+    /// Reads `lines` into the mesh, on this thread.
+    void read(std::string_view lines, int first_line);
+    /// Reads a later part apart; false where it needs read() (obj_reader.cpp).
+    static bool read_part(Part& part);
+    /// Appends a part read apart; false where it cannot be (the mesh unchanged).
+    bool append(const Part& part);
+
     std::string name_, folder_;
     std::uint64_t max_file_bytes_;
+    int threads_;
     MeshData mesh_;
     std::unordered_map<std::string, glm::vec3> materials_;
     glm::vec3 color_{1.0f};  ///< the faces' colour: the material in use
+    std::vector<Part> parts_;  ///< the later parts of a run, their room kept for the next
 };
 
 /// Whether `bytes` are a binary STL file: at least one triangle, and exactly the size its
