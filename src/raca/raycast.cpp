@@ -53,7 +53,7 @@ Image render(const PlacedScene& scene, const UserSettings& user, int width, int 
     Caster<PlacedView> caster(view, user, width, height, opt);
     Image img = caster.run(counts, depth_map);
     if (counts) {
-        counts->degenerate_polygons = view.degenerate_polygons();
+        counts->degenerate_polygons = view.degenerate_polygons(opt.threads);
         counts->build_seconds = seconds;
     }
     return img;

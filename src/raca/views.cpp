@@ -9,6 +9,7 @@
 #include "convex.h"
 #include "sr/geometry/interpolate.h"
 #include "sr/util/numerics.h"
+#include "sr/util/parallel.h"
 
 namespace sr::raca {
 
@@ -251,17 +252,23 @@ bool PlacedView::own_polygons_convex(std::size_t k, double tol) const {
         tol, 1e7);
 }
 
-std::uint64_t PlacedView::degenerate_polygons() const {
+std::uint64_t PlacedView::degenerate_polygons(int threads) const {
+    // Each object's polygons in chunks on `threads`, the chunks' counts summed.
     const std::vector<StoredObject>& objects = scene_.objects();
     std::vector<std::uint64_t> own(objects.size(), 0);
-    std::vector<glm::dvec3> pts;
+    constexpr std::size_t kChunk = 1 << 14;
     for (std::size_t oi = 0; oi < objects.size(); ++oi) {
         const StoredObject& o = objects[oi];
-        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
-            pts.clear();
-            for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
-            if (polygon_shape(pts.data(), pts.size(), false).degenerate()) ++own[oi];
-        }
+        std::vector<std::uint64_t> part((o.polygon_count() + kChunk - 1) / kChunk, 0);
+        parallel_chunks(o.polygon_count(), kChunk, threads, [&](std::size_t b, std::size_t e, int c, int) {
+            std::vector<glm::dvec3> pts;
+            for (std::size_t k = b; k < e; ++k) {
+                pts.clear();
+                for (std::uint32_t i = o.starts[k]; i < o.starts[k + 1]; ++i) pts.push_back(o.positions[o.corners[i]]);
+                if (polygon_shape(pts.data(), pts.size(), false).degenerate()) ++part[static_cast<std::size_t>(c)];
+            }
+        });
+        for (std::uint64_t p : part) own[oi] += p;
     }
     std::uint64_t n = 0;
     for (const Placement& p : scene_.placements()) n += own[p.object];

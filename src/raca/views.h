@@ -144,8 +144,8 @@ public:
             if (!shape.degenerate() && !f(shape.sphere)) return;
         }
     }
-    /// The zero-area polygons: each object's own, counted once per copy of it.
-    std::uint64_t degenerate_polygons() const;
+    /// The zero-area polygons: each object's own (counted on `threads`), once per copy of it.
+    std::uint64_t degenerate_polygons(int threads = 1) const;
 
 private:
     /// The shape (plane, and sphere where asked) of polygon `local` of copy `placement`.
