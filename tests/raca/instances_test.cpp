@@ -119,6 +119,37 @@ TEST(RacaInstances, TheSameBitsAsTheFlattenedScene) {
             }
 }
 
+TEST(RacaInstances, TheZeroAreaPolygonsAreCountedAsFlatteningCountsThem) {
+    // 20,000 triangles (more than one chunk of the count on several threads), every 7th
+    // with its third corner midway between the other two; placed three times.
+    std::string text = "define strip\n";
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+        const double x = i % 200, z = i / 200;
+        const double top = i % 7 == 0 ? 0 : 1;
+        text += "  V" + std::to_string(3 * i + 1) + " " + std::to_string(x) + " 0 " + std::to_string(z) + "; V" +
+                std::to_string(3 * i + 2) + " " + std::to_string(x + 1) + " 0 " + std::to_string(z) + "; V" +
+                std::to_string(3 * i + 3) + " " + std::to_string(x + 0.5) + " " + std::to_string(top) + " " +
+                std::to_string(z) + ";\n";
+        if (i % 7 == 0) text += "  V" + std::to_string(3 * i + 3) + "b " + std::to_string(x + 0.5) + " 0 " + std::to_string(z) + ";\n";
+        text += "  P #808080 V" + std::to_string(3 * i + 1) + " V" + std::to_string(3 * i + 2) + " V" + std::to_string(3 * i + 3) +
+                (i % 7 == 0 ? "b" : "") + ";\n";
+    }
+    text += "defend;\ndefine scene\n  call strip scale 0.05 0.05 0.05;\n  call strip scale 0.05 0.05 0.05 translate 0 1 0;\n"
+            "  call strip mirror x scale 0.05 0.05 0.05;\ndefend;\n";
+    const sr::PlacedScene scene = srtest::placed_from_text(text);
+    const sr::UserSettings user = srtest::user_from_text(kUser);
+    const std::uint64_t expected = 3 * ((n + 6) / 7);
+    sr::raca::Counts flat;
+    sr::raca::render(scene, user, 8, 6, options(Antialias::None, Accel::Spheres, false, 1), &flat);
+    EXPECT_EQ(flat.degenerate_polygons, expected);
+    for (int threads : {1, 2, 3}) {
+        sr::raca::Counts kept;
+        sr::raca::render(scene, user, 8, 6, options(Antialias::None, Accel::Bvh, false, threads), &kept);
+        EXPECT_EQ(kept.degenerate_polygons, expected) << threads;
+    }
+}
+
 TEST(RacaInstances, AFarAndTinyCopyIsHitWhereTheFlattenedOneIs) {
     // Copies 1e6 away and 1e-4 in size: the object-space rays and boxes must still meet
     // exactly the polygons the world-space test hits.
