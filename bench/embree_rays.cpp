@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
     double t0 = bench::now_seconds();
     std::optional<sr::raca::InstanceTracer> instances;
     std::optional<sr::raca::Tracer> flat;
-    if (accel_name == "instances") instances.emplace(in.scene);
-    else flat.emplace(scene, accel_name == "bvh" ? sr::raca::Accel::Bvh : sr::raca::Accel::Spheres);
+    // On the threads Embree builds on (it is given them below), as raca builds.
+    if (accel_name == "instances") instances.emplace(in.scene, threads);
+    else flat.emplace(scene, accel_name == "bvh" ? sr::raca::Accel::Bvh : sr::raca::Accel::Spheres, threads);
     const double our_build = bench::now_seconds() - t0;
     // Each worker's memory of the placed polygons it tested (the instance tracer's).
     std::vector<sr::raca::PlacedPolygons> memory(static_cast<std::size_t>(threads));

@@ -273,6 +273,15 @@ if [ "$report_only" = 0 ] && [ "$busy" = 0 ]; then
       "$bin/embree_rays" "$d/scene.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s" --table "$res/embree.md" \
         > "$work/data/$s/embree.txt" || say "note: $s: embree_rays reports an agreement below 99.9% (see $work/data/$s/embree.txt)"
     done
+    # The same rays on the scenes written out (one object of every polygon: no copies).
+    for s in 100k 1m; do
+      case " $sizes " in *" $s "*) ;; *) continue ;; esac
+      d=$work/scenes/$s
+      [ -f "$d/mesh.obj" ] || continue
+      say "$s: raca Tracer vs Embree, the scene written out"
+      "$bin/embree_rays" "$d/mesh.obj" "$d/user.txt" --threads "$threads" --runs "$runs" --label "$s written out" --table "$res/embree.md" \
+        > "$work/data/$s/embree_flat.txt" || say "note: $s written out: embree_rays reports an agreement below 99.9% (see $work/data/$s/embree_flat.txt)"
+    done
   fi
   # --- softgra against llvmpipe --------------------------------------------------------
   echo "| scene | polygons | AA | samples | softgra render ms | llvmpipe draw + readback + 3x3 filter = total ms | softgra / llvmpipe | RMSE softgra vs llvmpipe |" > "$res/osmesa.md"
@@ -475,12 +484,13 @@ fi
         t = a + b + c + d; v = t > 0 ? 100 * (c + d) / t : 0
         printf "| work not tracing, share of raca'"'"'s render phase (thread time) | 100k | %.0f %% | ≤ 30 %% | %s |\n", v, (v <= 30 ? "met" : sprintf("short by %.1f×", v / 30)) }'
     fi
-    if [ -f "$data/embree.txt" ]; then
+    for e in "embree:" "embree_flat:, the scene written out"; do
+      [ -f "$data/${e%%:*}.txt" ] || continue
       for k in primary shadow; do
-        v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/embree.txt")
-        awk -v s="$s" -v k="$k" -v v="$v" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s | %s | %.2f | ≥ 0.8 | %s |\n", k, (k == "primary" ? "Intersect" : "Occluded"), s, v, (v >= 0.8 ? "met" : sprintf("short by %.1f×", 0.8 / v)) }'
+        v=$(awk -v k="$k.ratio_ours_embree:" '$1 == k { print $2 }' "$data/${e%%:*}.txt")
+        awk -v s="$s" -v k="$k" -v v="$v" -v w="${e#*:}" 'BEGIN { printf "| raca %s rays/s / Embree rtc%s1 rays/s%s | %s | %.2f | ≥ 0.8 | %s |\n", k, (k == "primary" ? "Intersect" : "Occluded"), w, s, v, (v >= 0.8 ? "met" : sprintf("short by %.1f×", 0.8 / v)) }'
       done
-    fi
+    done
     if [ -f "$data/osmesa.txt" ]; then
       sgr=$(awk '$1 == "3x3.softgra_render_s:" { print $2 }' "$data/osmesa.txt")
       glt=$(awk '$1 == "3x3.mesa_total_s:" { print $2 }' "$data/osmesa.txt")
