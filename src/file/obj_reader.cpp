@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -51,7 +52,7 @@ public:
                 if (!end) return false;
                 pos_ = static_cast<std::size_t>(static_cast<const char*>(end) - text_.data());
                 ++pos_;
-                ++line_;
+                if (line_ < INT_MAX) ++line_;  // past 2^31 lines, the last (as read_input counts)
                 line_start_ = pos_;
             }
             started_ = true;
@@ -249,7 +250,7 @@ bool ObjReader::read_part(Part& p) {
                 return false;
             }
         }
-    } catch (const InputError&) {
+    } catch (...) {  // an error, or memory: the reader of the whole meets it again, in order
         return false;
     }
     return true;
@@ -296,7 +297,8 @@ void ObjReader::take(std::string_view text, int first_line) {
     for (std::size_t k = 1; k < n; ++k) {
         if (parts_[k - 1].read && append(parts_[k - 1])) continue;
         const std::string_view before = text.substr(0, starts[k]);
-        return read(text.substr(starts[k]), first_line + static_cast<int>(count_line_ends(before)));
+        const std::size_t line = static_cast<std::size_t>(first_line) + count_line_ends(before);
+        return read(text.substr(starts[k]), static_cast<int>(std::min<std::size_t>(line, INT_MAX)));
     }
 }
 

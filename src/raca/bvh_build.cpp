@@ -101,12 +101,12 @@ public:
                                            : partition(items + begin, items + end, left_of, s.left, s.right);
             return s;
         }
-        if (best_axis >= 0) {
-            std::nth_element(items + begin, items + s.mid, items + end, [&](const Item& p, const Item& q) {
-                const double cp = centre(p)[axis], cq = centre(q)[axis];
-                return cp != cq ? cp < cq : I::index(p) < I::index(q);
-            });
-        }
+        // The middle by (centre, number): the halves depend on the range's items, not on the
+        // order the partitions above left them in.
+        std::nth_element(items + begin, items + s.mid, items + end, [&](const Item& p, const Item& q) {
+            const double cp = centre(p)[axis], cq = centre(q)[axis];
+            return cp != cq ? cp < cq : I::index(p) < I::index(q);
+        });
         s.left = Bounds<Item>::of(items + begin, items + s.mid);
         s.right = Bounds<Item>::of(items + s.mid, items + end);
         return s;
@@ -168,7 +168,8 @@ private:
         } rights, lefts;
         for (std::size_t c = 0; c < part.size(); ++c) {
             const std::uint32_t c0 = begin + static_cast<std::uint32_t>(c) * kBinChunk;
-            const std::uint32_t c1 = std::min(end, c0 + kBinChunk), split = part[c].split;
+            const auto c1 = static_cast<std::uint32_t>(std::min<std::uint64_t>(end, std::uint64_t(c0) + kBinChunk));
+            const std::uint32_t split = part[c].split;
             rights.add(split, std::min(c1, mid));
             lefts.add(std::max(c0, mid), split);
         }

@@ -164,13 +164,27 @@ TEST(ObjStream, OnSeveralThreadsTheMeshAndTheErrorsAreThoseOfOne) {
     };
     const std::size_t mib = std::size_t(1) << 20, last_full = text.size() / mib - 1;
     ASSERT_GE(last_full, 2u);
-    for (std::size_t offset : {mib + 3 * mib / 4, last_full * mib + 3 * mib / 4}) {
+    // In the first part of a read, in a middle one (of four), in the last; among the
+    // vertices and among the faces.
+    for (std::size_t offset : {mib + mib / 8, mib + 3 * mib / 8, mib + 3 * mib / 4, last_full * mib + 3 * mib / 8,
+                               last_full * mib + 3 * mib / 4}) {
         const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find('\n', offset) + 1), '\n')) + 1;
         for (const std::string bad : {"v 1 2 y\n", "f 1 2 99999999\n", "f 1 2 -99999999\n", "f 0 1 2\n", "mtllib grid.mtl\nf 1 2 x\n"}) {
             const std::string p = with_line_at(offset, bad);
             const std::string expected = srtest::object_input_error(p, 1);
             EXPECT_EQ(expected.rfind(p + ":" + std::to_string(line + (bad[0] == 'm' ? 1 : 0)) + ":", 0), 0u) << expected;
-            for (int threads : {2, 3}) EXPECT_EQ(srtest::object_input_error(p, threads), expected) << bad << threads;
+            for (int threads : {2, 3, 4}) EXPECT_EQ(srtest::object_input_error(p, threads), expected) << bad << threads;
         }
+    }
+    // Faces that count back to vertices of their own part, and a material switch with no
+    // face after it in its part: the same mesh on any thread count.
+    const std::string good = with_line_at(mib + 3 * mib / 4, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nusemtl green\n");
+    const sr::ObjectLibrary good_one = sr::read_objects(good, sr::Limits{}, 1);
+    for (int threads : {2, 3, 4}) {
+        const sr::ObjectLibrary many = sr::read_objects(good, sr::Limits{}, threads);
+        const sr::Definition& a = good_one.definitions()[0];
+        const sr::Definition& b = many.definitions()[0];
+        EXPECT_TRUE(std::equal(a.corners.begin(), a.corners.end(), b.corners.begin(), b.corners.end())) << threads;
+        EXPECT_TRUE(std::equal(a.colors.begin(), a.colors.end(), b.colors.begin(), b.colors.end())) << threads;
     }
 }
