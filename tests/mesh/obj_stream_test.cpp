@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <random>
 #include <string>
 #include <thread>
 
@@ -186,5 +187,66 @@ TEST(ObjStream, OnSeveralThreadsTheMeshAndTheErrorsAreThoseOfOne) {
         const sr::Definition& b = many.definitions()[0];
         EXPECT_TRUE(std::equal(a.corners.begin(), a.corners.end(), b.corners.begin(), b.corners.end())) << threads;
         EXPECT_TRUE(std::equal(a.colors.begin(), a.colors.end(), b.colors.begin(), b.colors.end())) << threads;
+    }
+}
+
+TEST(ObjStream, RandomTextsReadTheSameOnOneThreadAndOnSeveral) {
+    // Texts of 1.5 MiB of random statements — vertices, faces by positive and negative
+    // indices in every '/' form, points and lines, material switches, comments, blank and
+    // CRLF lines — some with one error somewhere: the mesh, or the message, of one thread.
+    srtest::TempDir dir;
+    dir.write("m.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 0 1\n");
+    std::mt19937 rng(7);
+    auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+    for (int round = 0; round < 8; ++round) {
+        std::string text = "mtllib m.mtl\n";
+        int vertices = 0;
+        const bool with_error = round % 2 == 1;
+        const std::size_t error_at = (std::size_t(1) << 20) / 4 * (1 + static_cast<std::size_t>(pick(5)));
+        bool erred = false;
+        while (text.size() < 3 * (std::size_t(1) << 19)) {
+            if (with_error && !erred && text.size() > error_at) {
+                const char* bad[] = {"v 1 x 2\n", "f 1 2 0\n", "f 1 2 -999999\n", "f 1 2 999999\n", "f 1 q 2\n"};
+                text += bad[pick(5)];
+                erred = true;
+                continue;
+            }
+            const int kind = vertices < 3 ? 0 : pick(10);
+            if (kind <= 4) {
+                text += "v " + std::to_string(pick(1000)) + "." + std::to_string(pick(100)) + " " + std::to_string(pick(50)) +
+                        " -" + std::to_string(pick(70)) + (pick(7) == 0 ? "\r\n" : "\n");
+                ++vertices;
+            } else if (kind <= 7) {
+                text += "f";
+                const int corners = 1 + pick(5);
+                for (int c = 0; c < corners; ++c) {
+                    const int v = 1 + pick(vertices);
+                    const std::string index = std::to_string(pick(3) == 0 ? -(vertices - v + 1) : v);
+                    const char* forms[] = {"", "/1", "//2", "/3/4"};
+                    text += " " + index + forms[pick(4)];
+                }
+                text += pick(9) == 0 ? " # a comment\n" : "\n";
+            } else if (kind == 8) {
+                const char* names[] = {"a", "b", "none"};
+                text += std::string("usemtl ") + names[pick(3)] + "\n";
+            } else {
+                text += pick(2) == 0 ? "\n" : "# a comment line\n";
+            }
+        }
+        const std::string path = dir.write("r.obj", text);
+        const std::string one_error = srtest::object_input_error(path, 1);
+        EXPECT_EQ(one_error == "no error", !with_error) << one_error;
+        for (int threads : {2, 3, 4}) {
+            EXPECT_EQ(srtest::object_input_error(path, threads), one_error) << "round " << round << ", " << threads;
+            if (with_error) continue;
+            const sr::ObjectLibrary one = sr::read_objects(path, sr::Limits{}, 1);
+            const sr::ObjectLibrary many = sr::read_objects(path, sr::Limits{}, threads);
+            const sr::Definition& a = one.definitions()[0];
+            const sr::Definition& b = many.definitions()[0];
+            EXPECT_TRUE(std::equal(a.positions.begin(), a.positions.end(), b.positions.begin(), b.positions.end()));
+            EXPECT_TRUE(std::equal(a.corners.begin(), a.corners.end(), b.corners.begin(), b.corners.end()));
+            EXPECT_TRUE(std::equal(a.starts.begin(), a.starts.end(), b.starts.begin(), b.starts.end()));
+            EXPECT_TRUE(std::equal(a.colors.begin(), a.colors.end(), b.colors.begin(), b.colors.end()));
+        }
     }
 }
