@@ -188,13 +188,13 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
         auto t0 = std::chrono::steady_clock::now();
         if (needs_image_module(opt.output)) preload_image_io();  // on a thread of its own, while the scene loads
         RenderJob job;
+        job.threads = resolve_threads(opt.threads);  // the mesh is read on them too
         job.input = load_scene(opt.scene_path, opt.user_path, opt.limits,
                                renderer.polygon_limit ? renderer.polygon_limit() : PlacedScene::PolygonLimit::Placed,
-                               resolve_threads(opt.threads));
+                               job.threads);
         if (auto status = frame(app, opt, job)) return *status;
         if (opt.crease) job.input.user.crease = opt.crease;
         job.options = opt;
-        job.threads = resolve_threads(opt.threads);
         job.progress = !opt.quiet;
         Stats stats;
         stats.set_seconds("time.parse", job.input.parse_seconds);

@@ -199,8 +199,8 @@ struct ObjReader::Part {
     std::vector<std::pair<std::uint32_t, std::string>> materials;  ///< (first face, name)
     std::int64_t need = 0;
     std::string_view text;
-    bool read = false;  ///< read; false: the part needs the reader of the whole (a material
-                        ///< file, an error, an index too large), from its first line on
+    bool whole = false;  ///< read to its end; false: it needs the reader of the whole (a
+                         ///< material file, an error, an index too large), from its first line on
 
     void clear(std::string_view lines) {
         positions.clear();
@@ -210,7 +210,7 @@ struct ObjReader::Part {
         materials.clear();
         need = 0;
         text = lines;
-        read = false;
+        whole = false;
     }
 };
 
@@ -292,10 +292,10 @@ void ObjReader::take(std::string_view text, int first_line) {
         parts_[k - 1].clear(text.substr(starts[k], (k + 1 < n ? starts[k + 1] : text.size()) - starts[k]));
     parallel_for(static_cast<int>(n), threads_, [&](int k, int) {
         if (k == 0) read(text.substr(0, starts[1]), first_line);
-        else parts_[static_cast<std::size_t>(k - 1)].read = read_part(parts_[static_cast<std::size_t>(k - 1)]);
+        else parts_[static_cast<std::size_t>(k - 1)].whole = read_part(parts_[static_cast<std::size_t>(k - 1)]);
     });
     for (std::size_t k = 1; k < n; ++k) {
-        if (parts_[k - 1].read && append(parts_[k - 1])) continue;
+        if (parts_[k - 1].whole && append(parts_[k - 1])) continue;
         const std::string_view before = text.substr(0, starts[k]);
         const std::size_t line = static_cast<std::size_t>(first_line) + count_line_ends(before);
         return read(text.substr(starts[k]), static_cast<int>(std::min<std::size_t>(line, INT_MAX)));
