@@ -189,6 +189,7 @@ template <class Isa, class Visit>
                     m &= packet_enters<Isa>(p, n, c, tmaxf);
                     if (m == 0) continue;
                 }
+                prefetch_child(nodes, order, n.first[c], n.count[c]);
                 entered[found++] = {n.first[c], n.count[c], m, t[c]};
             }
             if (found > 0) {

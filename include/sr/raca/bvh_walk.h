@@ -1,6 +1,7 @@
 #pragma once
 /// The traversal of raca's hierarchy, one body for every node kind and box test (see
 /// bvh_box_double.h and bvh_box_float.h), compiled into one entry point per instruction set.
+#include <cstddef>
 #include <cstdint>
 
 #include "sr/raca/bvh_types.h"
@@ -10,6 +11,20 @@ namespace sr::raca::bvh_detail {
 /// The binary tree the nodes come from is at most 80 deep (bvh.cpp), and each node on the
 /// way down pushes at most its children but one.
 constexpr int kMaxBinaryDepth = 80;
+
+/// Asks for a child a walk has entered before it gets there: an inner node's lines, or a
+/// leaf's first item numbers. On a hierarchy far larger than the caches a node is mostly a
+/// miss; asked for together, the children's misses overlap instead of coming one by one.
+template <class Node>
+[[gnu::always_inline]] inline void prefetch_child(const Node* nodes, const std::uint32_t* order, std::uint32_t first,
+                                                  std::uint32_t count) {
+    if (count == 0) {
+        const char* n = reinterpret_cast<const char*>(nodes + first);
+        for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(n + line);
+    } else {
+        __builtin_prefetch(order + first);
+    }
+}
 
 }  // namespace sr::raca::bvh_detail
 
@@ -64,6 +79,7 @@ template <WalkOrder kOrder, class Test, class Visit>
                     do {
                         k = static_cast<unsigned>(__builtin_ctz(hits));
                         hits &= hits - 1;
+                        prefetch_child(nodes, order, n.first[k], n.count[k]);
                         stack[top++] = {n.first[k], n.count[k], t[k]};
                     } while (hits != 0);
                     first = n.first[go];
@@ -74,6 +90,7 @@ template <WalkOrder kOrder, class Test, class Visit>
                 // nearer), then the nearest taken.
                 const int base = top;
                 for (;;) {
+                    prefetch_child(nodes, order, n.first[k], n.count[k]);
                     int j = top++;
                     while (j > base && stack[j - 1].t < t[k]) {
                         stack[j] = stack[j - 1];
