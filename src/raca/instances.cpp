@@ -73,6 +73,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     // decided by the exact test, in world space.
     const std::vector<StoredObject>& objects = scene.objects();
     objects_.resize(objects.size());
+    candidates_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
         auto keep = [&](std::uint32_t k) { return o.starts[k + 1] - o.starts[k] >= 3; };
@@ -83,7 +84,22 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
                 hi = glm::max(hi, o.positions[o.corners[c]]);
             }
         };
-        objects_[oi] = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
+        Bvh& bvh = objects_[oi];
+        bvh = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
+        // The candidates in leaf order; the walks then visit them by place.
+        const BigArray<std::uint32_t> order = bvh.take_order();
+        BigArray<Candidate>& list = candidates_[oi];
+        list.resize(order.size());
+        bvh.records = {nullptr, reinterpret_cast<const char*>(list.data()), sizeof(Candidate)};
+        parallel_chunks(order.size(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
+            for (std::size_t i = b; i < e; ++i) {
+                const std::uint32_t k = order[i], first = o.starts[k], n = o.starts[k + 1] - first;
+                Candidate& c = list[i];
+                c.local = k;
+                if (n == 3) c.vertex[0] = o.corners[first], c.vertex[1] = o.corners[first + 1], c.vertex[2] = o.corners[first + 2];
+                else c.vertex[0] = Candidate::kRun, c.vertex[1] = first, c.vertex[2] = n;
+            }
+        });
     };
     // A large object is built on every thread, one after another; the others at once, one
     // object a thread.
@@ -130,32 +146,32 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     top_ = build_bvh(std::move(tops), threads, BvhBoxes::Auto, 1);
 }
 
-std::uint32_t InstanceTracer::place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const {
-    const Placement& pl = scene_.placements()[placement];
+std::uint32_t InstanceTracer::place_into(const Placement& pl, const CornerRun& run, glm::dvec3* out) const {
     const StoredObject& o = scene_.objects()[pl.object];
-    const std::uint32_t b = o.starts[local], e = o.starts[local + 1], n = e - b;
+    const std::uint32_t n = run.count;
     for (std::uint32_t i = 0; i < n; ++i)
-        out[i] = place_point(pl.matrix, o.positions[o.corners[pl.mirrored ? e - 1 - i : b + i]]);
+        out[i] = place_point(pl.matrix, o.positions[run.vertices[pl.mirrored ? n - 1 - i : i]]);
     return n;
 }
 
 std::uint32_t InstanceTracer::place_corners(std::uint32_t placement, std::uint32_t local, CornerBuffer& buf,
                                             glm::dvec3*& corners) const {
-    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
-    corners = buf.reserve(o.starts[local + 1] - o.starts[local]);
-    return place_into(placement, local, corners);
+    const Placement& pl = scene_.placements()[placement];
+    const CornerRun run = corners_of(scene_.objects()[pl.object], local);
+    corners = buf.reserve(run.count);
+    return place_into(pl, run, corners);
 }
 
-const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placement, std::uint32_t local, bool plane,
+const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placement, std::uint32_t local,
+                                                          const CornerRun& run, bool plane,
                                                           PlacedPolygons& memory) const {
-    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
-    const std::uint32_t n = o.starts[local + 1] - o.starts[local];
+    const std::uint32_t n = run.count;
     const std::uint64_t key = PlacedPolygons::key(placement, local);
     const bool wide = n > std::size(memory.wide_.own);
     PlacedPolygons::Polygon& p = wide ? memory.wide_ : memory.slot(key);
     if (p.key != key) {  // a wide polygon has the one slot, its corners in wide_corners_
         glm::dvec3* corners = wide ? memory.wide_corners_.reserve(n) : p.own;
-        p.count = place_into(placement, local, corners);
+        p.count = place_into(scene_.placements()[placement], run, corners);
         p.corners = corners;
         p.key = key;
         p.planed = false;
@@ -174,13 +190,14 @@ const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placemen
 }
 
 [[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement,
-                                                        std::uint32_t local, PlacedPolygons& memory, double& t) const {
+                                                        const Candidate& c, PlacedPolygons& memory, double& t) const {
     // The exact test, on the corners placed as flatten places them: inside first (it needs
     // no plane), then the plane of those corners.
-    const PlacedPolygons::Polygon& p = placed(placement, local, false, memory);
+    const CornerRun run = corners_of(scene_.objects()[scene_.placements()[placement].object], c);
+    const PlacedPolygons::Polygon& p = placed(placement, c.local, run, false, memory);
     if (!passes_inside(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }))
         return false;
-    placed(placement, local, true, memory);
+    placed(placement, c.local, run, true, memory);
     return p.normal != glm::dvec3(0.0) && meets_plane(rs, p.normal, p.offset, 0.0, t);
 }
 
@@ -197,19 +214,21 @@ template <WalkOrder kOrder, class Visit>
                                                              Visit& visit, std::uint64_t& boxes,
                                                              std::uint64_t& tests) const {
     const Placement& pl = scene_.placements()[in.placement];
+    const BigArray<Candidate>& candidates = candidates_[pl.object];
     bool go_on = true;
-    auto test = [&](std::uint32_t k) {
-        if (static_cast<std::int64_t>(pl.first_polygon + k) == skip) return true;  // not even tested
+    auto test = [&](std::uint32_t i) {
+        const Candidate& c = candidates[i];
+        if (static_cast<std::int64_t>(pl.first_polygon + c.local) == skip) return true;  // not even tested
         ++tests;
         double t;
-        if (!meets(rs, in.placement, k, memory, t)) return true;
-        go_on = visit(pl.first_polygon + k, in.placement, k, t);
+        if (!meets(rs, in.placement, c, memory, t)) return true;
+        go_on = visit(pl.first_polygon + c.local, in.placement, c.local, t);
         return go_on;
     };
     const Bvh& bvh = objects_[pl.object];
     if (!in.invertible) {  // a copy flattened by a zero scale: every polygon is a candidate
-        for (std::uint32_t k : bvh.order)
-            if (!test(k)) break;
+        for (std::uint32_t i = 0; i < candidates.size(); ++i)
+            if (!test(i)) break;
         return go_on;
     }
     walk_bvh<kOrder>(bvh, object_ray(in, rs.ray), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes,
@@ -264,6 +283,8 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         const Instance& in = instances_[i];
         const Placement& pl = scene_.placements()[in.placement];
         const Bvh& bvh = objects_[pl.object];
+        const BigArray<Candidate>& candidates = candidates_[pl.object];
+        const StoredObject& o = scene_.objects()[pl.object];
         entries += ray_count(lanes);
         bvh_detail::FloatPacket p;
         if (in.invertible && (lanes & (lanes - 1)) != 0) {  // one ray alone goes alone: cheaper
@@ -286,9 +307,11 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
             if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
             if (set_packet(bvh, local, local_pads, p)) {
                 PacketMask left = lanes;  // the rays that still want hits
-                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t k, PacketMask m) {
+                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t i, PacketMask m) {
                     // meets() for the rays of m together (but a shadow ray and the polygon
                     // it leaves): inside first, then the plane.
+                    const Candidate& c = candidates[i];
+                    const std::uint32_t k = c.local;
                     PacketMask tested = m;
                     if constexpr (kOrder == WalkOrder::Any)  // the shadow rays' walk: the one with a skip
                         for (PacketMask r = m; r != 0; r &= r - 1) {
@@ -297,11 +320,12 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                         }
                     if (tested == 0) return m & left;
                     tests += ray_count(tested);
-                    const PlacedPolygons::Polygon& poly = placed(in.placement, k, false, memory);
+                    const CornerRun run = corners_of(o, c);
+                    const PlacedPolygons::Polygon& poly = placed(in.placement, k, run, false, memory);
                     const PacketMask inside = passes_inside(frames, tested, poly.count,
                                                             [&](std::uint32_t j) -> const glm::dvec3& { return poly.corners[j]; });
                     if (inside == 0) return m & left;
-                    placed(in.placement, k, true, memory);
+                    placed(in.placement, k, run, true, memory);
                     if (poly.normal == glm::dvec3(0.0)) return m & left;
                     for (PacketMask r = inside; r != 0; r &= r - 1) {
                         const unsigned ray = static_cast<unsigned>(__builtin_ctz(r));

@@ -163,7 +163,7 @@ template <WalkOrder kOrder, class Visit>
 void walk_floats(const Bvh& bvh, const FloatRay& fr, const double& tmax, std::uint64_t& boxes, Visit& visit,
                  Lanes4 lanes, bool generic = false) {
     const WideNode* nodes = bvh.wide.data();
-    const std::uint32_t* order = bvh.order.data();
+    const LeafItems order = bvh.leaf_items();
     if (fr.any_flat || generic) {
         if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(nodes, order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
         else walk_sse2<kOrder>(nodes, order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);

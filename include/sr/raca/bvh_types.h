@@ -32,15 +32,35 @@ struct alignas(32) WideNode {
 /// either kind forced (the tests).
 enum class BvhBoxes { Auto, Double, Float };
 
+/// How a walk names the items of a leaf (Bvh::leaf_items): by their numbers in `order`, or
+/// (order null) by their places in leaf order, whose records, `stride` bytes each from
+/// `records`, a walk asks for as it enters the leaf.
+struct LeafItems {
+    const std::uint32_t* order = nullptr;
+    const char* records = nullptr;
+    std::uint32_t stride = 0;
+};
+
 /// Its arrays are BigArrays: at a million items they are tens of MiB, touched once. Exactly
 /// one of `nodes` and `wide` is filled (none: empty).
 struct Bvh {
     BigArray<BvhNode> nodes;        ///< nodes[0] is the root, when the boxes are doubles
     BigArray<WideNode> wide;        ///< wide[0] is the root, when they are floats
-    BigArray<std::uint32_t> order;  ///< the items in leaf order
+    BigArray<std::uint32_t> order;  ///< the items in leaf order (empty once taken: see take_order)
     glm::dvec3 lo{0.0}, hi{0.0};    ///< the box of every item (when not empty)
     double bound = 0;               ///< the largest |coordinate| of lo and hi
     bool empty() const { return nodes.empty() && wide.empty(); }
+    /// Hands the item numbers over, in leaf order, to an owner that keeps what it tests of
+    /// its items in that order: the walks then visit each item by its place in leaf order
+    /// (set `records` to the owner's records then).
+    BigArray<std::uint32_t> take_order() {
+        BigArray<std::uint32_t> taken;
+        taken.swap(order);
+        return taken;
+    }
+    LeafItems records;  ///< where the owner that took the order keeps its items' records
+    /// What the walks name a leaf's items by.
+    LeafItems leaf_items() const { return order.empty() ? records : LeafItems{order.data()}; }
 };
 
 /// A ray as the box tests see it: its origin, the inverses of its direction's components

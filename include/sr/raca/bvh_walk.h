@@ -13,17 +13,26 @@ namespace sr::raca::bvh_detail {
 constexpr int kMaxBinaryDepth = 80;
 
 /// Asks for a child a walk has entered before it gets there: an inner node's lines, or a
-/// leaf's first item numbers. On a hierarchy far larger than the caches a node is mostly a
-/// miss; asked for together, the children's misses overlap instead of coming one by one.
+/// leaf's first item numbers or records. On a hierarchy far larger than the caches a node
+/// is mostly a miss; asked for together, the children's misses overlap instead of coming
+/// one by one.
 template <class Node>
-[[gnu::always_inline]] inline void prefetch_child(const Node* nodes, const std::uint32_t* order, std::uint32_t first,
+[[gnu::always_inline]] inline void prefetch_child(const Node* nodes, const LeafItems& items, std::uint32_t first,
                                                   std::uint32_t count) {
     if (count == 0) {
         const char* n = reinterpret_cast<const char*>(nodes + first);
         for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(n + line);
-    } else {
-        __builtin_prefetch(order + first);
+    } else if (items.order != nullptr) {
+        __builtin_prefetch(items.order + first);
+    } else if (items.records != nullptr) {
+        __builtin_prefetch(items.records + static_cast<std::size_t>(first) * items.stride);
     }
+}
+
+/// The item at place i of the leaf order: its number, or (a hierarchy whose order was
+/// taken, Bvh::take_order) the place itself.
+[[gnu::always_inline]] inline std::uint32_t leaf_item(const LeafItems& items, std::uint32_t i) {
+    return items.order != nullptr ? items.order[i] : i;
 }
 
 }  // namespace sr::raca::bvh_detail
@@ -40,7 +49,7 @@ namespace sr::raca::bvh_detail {
 
 /// walk_bvh's body (see there): `nodes` are the hierarchy's, `test` the box test on them.
 template <WalkOrder kOrder, class Test, class Visit>
-[[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, const std::uint32_t* order,
+[[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, LeafItems order,
                                         const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
     using Dist = typename Test::Dist;
     constexpr unsigned kWidth = Test::kWidth;
@@ -57,7 +66,7 @@ template <WalkOrder kOrder, class Test, class Visit>
     for (;;) {
         if (count > 0) {
             for (std::uint32_t i = first; i < first + count; ++i)
-                if (!visit(order[i])) {
+                if (!visit(leaf_item(order, i))) {
                     boxes += tested;
                     return;
                 }
@@ -120,13 +129,13 @@ template <WalkOrder kOrder, class Test, class Visit>
 }
 
 template <WalkOrder kOrder, class Test, class Visit>
-[[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, const std::uint32_t* order,
+[[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, LeafItems order,
                                        const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
     walk<kOrder>(nodes, order, test, tmax, boxes, visit);
 }
 
 template <WalkOrder kOrder, class Test, class Visit>
-void walk_sse2(const typename Test::Node* nodes, const std::uint32_t* order, const Test& test, const double& tmax,
+void walk_sse2(const typename Test::Node* nodes, LeafItems order, const Test& test, const double& tmax,
                std::uint64_t& boxes, Visit& visit) {
     walk<kOrder>(nodes, order, test, tmax, boxes, visit);
 }

@@ -74,6 +74,9 @@ public:
     /// builds its hierarchies on `threads`.
     explicit InstanceTracer(const PlacedScene& scene, int threads = 1);
     explicit InstanceTracer(const PlacedScene&&, int = 1) = delete;
+    /// Not copied: each object's hierarchy points at the tracer's own candidates.
+    InstanceTracer(const InstanceTracer&) = delete;
+    InstanceTracer& operator=(const InstanceTracer&) = delete;
 
     /// As Tracer::nearest: the nearest hit with t in (tmin, ∞), ties to the lower index
     /// among all placed polygons (flatten's order).
@@ -106,7 +109,8 @@ public:
         const std::uint64_t key = PlacedPolygons::key(placement, local);
         const PlacedPolygons::Polygon& p = memory.slot(key);
         if (p.key == key && (p.planed || !plane)) return p;
-        return place_anew(placement, local, plane, memory);
+        const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
+        return place_anew(placement, local, corners_of(o, local), plane, memory);
     }
 
     const PlacedScene& scene() const { return scene_; }
@@ -114,19 +118,49 @@ public:
     std::size_t instance_count() const { return instances_.size(); }
 
 private:
+    /// A stored polygon as the walks meet it, in its object's leaf order (the hierarchy's
+    /// items are these, by place): its number and, for a triangle, its vertices in drawing
+    /// order — what its test reads, next to its leaf's other polygons'. Another polygon holds
+    /// kRun, then where its corners start in the object's list, and their count.
+    struct Candidate {
+        static constexpr std::uint32_t kRun = ~std::uint32_t(0);  ///< no vertex has this number
+        std::uint32_t local;
+        std::uint32_t vertex[3];
+    };
+    /// A polygon's vertex numbers, in drawing order: `count` of them from `vertices`.
+    struct CornerRun {
+        const std::uint32_t* vertices;
+        std::uint32_t count;
+    };
+    static CornerRun corners_of(const StoredObject& o, const Candidate& c) {
+        if (c.vertex[0] != Candidate::kRun) return {c.vertex, 3};
+        return {o.corners.data() + c.vertex[1], c.vertex[2]};
+    }
+    static CornerRun corners_of(const StoredObject& o, std::uint32_t local) {
+        return {o.corners.data() + o.starts[local], o.starts[local + 1] - o.starts[local]};
+    }
     struct Instance {
         glm::dmat4 inverse;       ///< object = inverse · world
         double pad_fixed, pad_per_origin;  ///< the object-space box padding: fixed + per |origin|
         std::uint32_t placement;
         bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
     };
-    std::uint32_t place_into(std::uint32_t placement, std::uint32_t local, glm::dvec3* out) const;
+    /// The world corners of the polygon with vertices `run` in copy `placement`.
+    std::uint32_t place_into(const Placement& pl, const CornerRun& run, glm::dvec3* out) const;
+    /// placed() for the polygon with vertices `run` (it is polygon `local`), from its slot.
+    const PlacedPolygons::Polygon& placed(std::uint32_t placement, std::uint32_t local, const CornerRun& run,
+                                          bool plane, PlacedPolygons& memory) const {
+        const std::uint64_t key = PlacedPolygons::key(placement, local);
+        const PlacedPolygons::Polygon& p = memory.slot(key);
+        if (p.key == key && (p.planed || !plane)) return p;
+        return place_anew(placement, local, run, plane, memory);
+    }
     /// placed() where the slot does not hold the polygon, or not yet its plane.
-    const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, bool plane,
-                                              PlacedPolygons& memory) const;
-    /// The exact test of the ray against placed polygon `local` of copy `placement`: whether
-    /// it hits, and where (t).
-    bool meets(const RayFrame& rs, std::uint32_t placement, std::uint32_t local, PlacedPolygons& memory,
+    const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, const CornerRun& run,
+                                              bool plane, PlacedPolygons& memory) const;
+    /// The exact test of the ray against candidate `c` of copy `placement`: whether it hits,
+    /// and where (t).
+    bool meets(const RayFrame& rs, std::uint32_t placement, const Candidate& c, PlacedPolygons& memory,
                double& t) const;
     /// The ray in copy `in`'s own coordinates, as its box tests see it.
     SlabRay object_ray(const Instance& in, const Ray& ray) const;
@@ -149,7 +183,8 @@ private:
               Offer&& offer, TraceCounts& c) const;
 
     const PlacedScene& scene_;
-    std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners
+    std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners, by place
+    std::vector<BigArray<Candidate>> candidates_;  ///< per stored object, its hierarchy's items in leaf order
     std::vector<Instance> instances_;
     Bvh top_;                   ///< over instances_, by their world boxes
     Lanes4 lanes_ = native_lanes();  ///< asked once, not per walk
