@@ -25,11 +25,11 @@ bool float_boxes_fit(const glm::dvec3& lo, const glm::dvec3& hi) {
 
 void walk_doubles(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes,
                   VisitRef visit, Lanes4 lanes) {
-    const LeafItems order = bvh.leaf_items();
+    const ItemLookup items = bvh.lookup();
     constexpr WalkOrder kNearest = WalkOrder::NearestFirst;
-    if (!bvh.wide.empty()) walk_sse2<kNearest>(bvh.wide.data(), order, WideDoubleBoxes{r, pad}, tmax, boxes, visit);
-    else if (lanes == Lanes4::Avx2) walk_avx2<kNearest>(bvh.nodes.data(), order, DoubleBoxes{r, pad}, tmax, boxes, visit);
-    else walk_sse2<kNearest>(bvh.nodes.data(), order, DoubleBoxes{r, pad}, tmax, boxes, visit);
+    if (!bvh.wide.empty()) walk_sse2<kNearest>(bvh.wide.data(), items, WideDoubleBoxes{r, pad}, tmax, boxes, visit);
+    else if (lanes == Lanes4::Avx2) walk_avx2<kNearest>(bvh.nodes.data(), items, DoubleBoxes{r, pad}, tmax, boxes, visit);
+    else walk_sse2<kNearest>(bvh.nodes.data(), items, DoubleBoxes{r, pad}, tmax, boxes, visit);
 }
 
 }  // namespace bvh_detail

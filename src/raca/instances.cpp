@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
@@ -30,7 +31,7 @@ double box_norm(const Box& b) { return std::max(numerics::max_abs(b.lo), numeric
 
 /// The inverse of the affine map `m`, computed on its linear part scaled by a power of two
 /// (exactly), so that a copy scaled by 1e120 has no determinant overflow; false where the
-/// map is singular (a zero scale flattens the copy).
+/// map is singular (nested scales small enough to underflow flatten the copy).
 bool affine_inverse(const glm::dmat4& m, glm::dmat4& out) {
     double big = 0;
     for (int c = 0; c < 3; ++c)
@@ -72,6 +73,8 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     // A polygon of fewer than 3 corners has no area anywhere; whether a placed one has is
     // decided by the exact test, in world space.
     const std::vector<StoredObject>& objects = scene.objects();
+    for (const StoredObject& o : objects)  // a candidate's kRun is no vertex's number
+        if (o.positions.size() >= Candidate::kRun) throw std::length_error("raca: an object of 2^32 - 1 vertices or more");
     objects_.resize(objects.size());
     candidates_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
@@ -87,10 +90,9 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         Bvh& bvh = objects_[oi];
         bvh = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
         // The candidates in leaf order; the walks then visit them by place.
-        const BigArray<std::uint32_t> order = bvh.take_order();
         BigArray<Candidate>& list = candidates_[oi];
-        list.resize(order.size());
-        bvh.records = {nullptr, reinterpret_cast<const char*>(list.data()), sizeof(Candidate)};
+        list.resize(bvh.order.size());
+        const BigArray<std::uint32_t> order = bvh.take_order(list.data(), sizeof(Candidate));
         parallel_chunks(order.size(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
             for (std::size_t i = b; i < e; ++i) {
                 const std::uint32_t k = order[i], first = o.starts[k], n = o.starts[k + 1] - first;
@@ -126,7 +128,8 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         world.lo -= kUlps * placing;
         world.hi += kUlps * placing;
         Instance in;
-        // A zero scale flattens a copy: it has no inverse (and its polygons may still show).
+        // A singular map (scales that underflow) flattens a copy: it has no inverse (and its
+        // polygons may still show).
         in.inverse = glm::dmat4(0.0);
         in.invertible = affine_inverse(pl.matrix, in.inverse);
         in.placement = pi;
@@ -216,8 +219,8 @@ template <WalkOrder kOrder, class Visit>
     const Placement& pl = scene_.placements()[in.placement];
     const BigArray<Candidate>& candidates = candidates_[pl.object];
     bool go_on = true;
-    auto test = [&](std::uint32_t i) {
-        const Candidate& c = candidates[i];
+    auto test = [&](std::uint32_t place) {
+        const Candidate& c = candidates[place];
         if (static_cast<std::int64_t>(pl.first_polygon + c.local) == skip) return true;  // not even tested
         ++tests;
         double t;
@@ -226,9 +229,9 @@ template <WalkOrder kOrder, class Visit>
         return go_on;
     };
     const Bvh& bvh = objects_[pl.object];
-    if (!in.invertible) {  // a copy flattened by a zero scale: every polygon is a candidate
-        for (std::uint32_t i = 0; i < candidates.size(); ++i)
-            if (!test(i)) break;
+    if (!in.invertible) {  // no usable inverse (scales that underflow): every polygon is tested
+        for (std::uint32_t place = 0; place < candidates.size(); ++place)
+            if (!test(place)) break;
         return go_on;
     }
     walk_bvh<kOrder>(bvh, object_ray(in, rs.ray), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes,
@@ -307,10 +310,10 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
             if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
             if (set_packet(bvh, local, local_pads, p)) {
                 PacketMask left = lanes;  // the rays that still want hits
-                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t i, PacketMask m) {
+                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t place, PacketMask m) {
                     // meets() for the rays of m together (but a shadow ray and the polygon
                     // it leaves): inside first, then the plane.
-                    const Candidate& c = candidates[i];
+                    const Candidate& c = candidates[place];
                     const std::uint32_t k = c.local;
                     PacketMask tested = m;
                     if constexpr (kOrder == WalkOrder::Any)  // the shadow rays' walk: the one with a skip

@@ -265,7 +265,9 @@ TEST(RacaInstances, AHundredMillionPlacedPolygonsTakeTheMemoryOfTheStoredOnes) {
 TEST(RacaInstances, TheWorkersMemoryHoldsWhatPlacingAnewGives) {
     // A triangle, a quad and a 10-gon (too wide for a slot) placed 300 times, some copies
     // mirrored: 900 polygons through 512 slots, asked in random order, with and without
-    // their plane. Every answer is what a fresh memory gives, corner for corner.
+    // their plane, between rays and packets that fill the slots through the walks (which
+    // read a triangle's corners from the hierarchy's candidates, another polygon's from the
+    // object). Every answer is what a fresh memory gives, corner for corner.
     std::string text = "define shape\n  V1 0 0 0; V2 1 0 0; V3 1 1 0.2; V4 0 1 0.1;\n";
     for (int k = 0; k < 10; ++k)
         text += "  V" + std::to_string(10 + k) + " " + std::to_string(std::cos(k * 0.628) + 3) + " " +
@@ -288,7 +290,22 @@ TEST(RacaInstances, TheWorkersMemoryHoldsWhatPlacingAnewGives) {
     sr::raca::PlacedPolygons memory;
     std::mt19937 rng(17);
     std::uniform_int_distribution<std::uint32_t> placement(0, 299), local(0, 2), coin(0, 1);
+    std::uniform_real_distribution<double> across(-2.0, 22.0);
+    sr::raca::TraceCounts counts;
+    std::uint64_t hits = 0;
     for (int q = 0; q < 20000; ++q) {
+        if (q % 4 == 0) {  // a ray down onto the copies, or a row of 8 as a packet
+            const glm::dvec3 o(across(rng), across(rng) - 1.0, 5.0), d(0.01, 0.02, -1.0);
+            if (coin(rng)) {
+                hits += tracer.nearest(sr::Ray{o, d}, 0.0, memory, counts).polygon >= 0;
+            } else {
+                sr::Ray row[8];
+                sr::raca::Hit found[8];
+                for (int k = 0; k < 8; ++k) row[k] = sr::Ray{o + glm::dvec3(0.03 * k, 0, 0), d};
+                tracer.nearest(row, 8, 0.0, found, memory, counts);
+                for (const sr::raca::Hit& h : found) hits += h.polygon >= 0;
+            }
+        }
         const std::uint32_t pl = copies[placement(rng)], k = local(rng);
         const bool plane = coin(rng);
         const sr::raca::PlacedPolygons::Polygon& got = tracer.placed(pl, k, plane, memory);
@@ -304,6 +321,8 @@ TEST(RacaInstances, TheWorkersMemoryHoldsWhatPlacingAnewGives) {
             ASSERT_NE(got.normal, glm::dvec3(0.0)) << q;
         }
     }
+    EXPECT_GT(hits, 1000u) << "the rays met the copies";
+    EXPECT_GT(counts[sr::raca::TraceCount::PolygonTests], hits);
 }
 
 // Packets of neighbouring rays walk the hierarchies together (the corner grid's rows): each

@@ -77,7 +77,8 @@ struct BvhItems {
     std::size_t size() const { return floats.size() + exact.size(); }
 };
 
-/// The hierarchy over `items` (their numbers then in Bvh::order, in leaf order), built on
+/// The hierarchy over `items` (their numbers then in Bvh::order, in leaf order, until an
+/// owner takes them: Bvh::take_order), built on
 /// `threads` (the same hierarchy at any count), its nodes of the kind `boxes` asks for, its
 /// leaves of at most `leaf_items` (1 to 8: 1 where an item costs far more than a box test,
 /// as a placed copy does). Exact items are rounded to floats first where float boxes fit.
@@ -163,14 +164,14 @@ template <WalkOrder kOrder, class Visit>
 void walk_floats(const Bvh& bvh, const FloatRay& fr, const double& tmax, std::uint64_t& boxes, Visit& visit,
                  Lanes4 lanes, bool generic = false) {
     const WideNode* nodes = bvh.wide.data();
-    const LeafItems order = bvh.leaf_items();
+    const ItemLookup items = bvh.lookup();
     if (fr.any_flat || generic) {
-        if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(nodes, order, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
-        else walk_sse2<kOrder>(nodes, order, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
+        if (lanes == Lanes4::Avx2) walk_avx2<kOrder>(nodes, items, FloatBoxes<Avx2>{fr}, tmax, boxes, visit);
+        else walk_sse2<kOrder>(nodes, items, FloatBoxes<Sse2>{fr}, tmax, boxes, visit);
     } else if (lanes == Lanes4::Avx2) {
-        walk_avx2<kOrder>(nodes, order, FloatBoxes<Avx2, false>{fr}, tmax, boxes, visit);
+        walk_avx2<kOrder>(nodes, items, FloatBoxes<Avx2, false>{fr}, tmax, boxes, visit);
     } else {
-        walk_sse2<kOrder>(nodes, order, FloatBoxes<Sse2, false>{fr}, tmax, boxes, visit);
+        walk_sse2<kOrder>(nodes, items, FloatBoxes<Sse2, false>{fr}, tmax, boxes, visit);
     }
 }
 
@@ -178,8 +179,9 @@ void walk_floats(const Bvh& bvh, const FloatRay& fr, const double& tmax, std::ui
 
 /// Visits the items of every leaf whose box the ray enters before `tmax` (read again at each
 /// step: a visit may lower it), nearer boxes first (kOrder NearestFirst) or in any order;
-/// stops when `visit(item)` returns false. Every box is widened by `pad`. Counts the box
-/// tests into `boxes`.
+/// stops when `visit(item)` returns false (`item`: its number, or its place in leaf order
+/// where the order was taken). Every box is widened by `pad`. Counts the box tests into
+/// `boxes`.
 template <WalkOrder kOrder = WalkOrder::NearestFirst, class Visit>
 void walk_bvh(const Bvh& bvh, const SlabRay& r, const double& tmax, double pad, std::uint64_t& boxes, Visit&& visit,
               Lanes4 lanes = native_lanes()) {

@@ -142,7 +142,7 @@ template <class Isa>
 /// a ray meets the items of exactly the leaves whose boxes it enters itself (and, for a
 /// spread packet, every child box ray by ray: FloatPacket::spread).
 template <class Isa, class Visit>
-[[gnu::always_inline]] inline void packet_walk(const WideNode* nodes, LeafItems order,
+[[gnu::always_inline]] inline void packet_walk(const WideNode* nodes, ItemLookup items,
                                                const FloatPacket& p, const double* tmax, PacketMask alive,
                                                std::uint64_t& boxes, Visit& visit) {
     struct Pending {
@@ -167,7 +167,7 @@ template <class Isa, class Visit>
     for (;;) {
         if (count > 0) {
             for (std::uint32_t i = first; i < first + count && mask != 0; ++i) {
-                const PacketMask left = visit(leaf_item(order, i), mask);
+                const PacketMask left = visit(leaf_item(items, i), mask);
                 alive &= ~(mask & ~left);
                 mask &= left;
             }
@@ -189,7 +189,7 @@ template <class Isa, class Visit>
                     m &= packet_enters<Isa>(p, n, c, tmaxf);
                     if (m == 0) continue;
                 }
-                prefetch_child(nodes, order, n.first[c], n.count[c]);
+                prefetch_child(nodes, items, n.first[c], n.count[c]);
                 entered[found++] = {n.first[c], n.count[c], m, t[c]};
             }
             if (found > 0) {
@@ -231,16 +231,16 @@ template <class Isa, class Visit>
 }
 
 template <class Visit>
-[[gnu::target("avx2")]] void packet_walk_avx2(const WideNode* nodes, LeafItems order,
+[[gnu::target("avx2")]] void packet_walk_avx2(const WideNode* nodes, ItemLookup items,
                                               const FloatPacket& p, const double* tmax, PacketMask alive,
                                               std::uint64_t& boxes, Visit& visit) {
-    packet_walk<Avx2>(nodes, order, p, tmax, alive, boxes, visit);
+    packet_walk<Avx2>(nodes, items, p, tmax, alive, boxes, visit);
 }
 
 template <class Visit>
-void packet_walk_sse2(const WideNode* nodes, LeafItems order, const FloatPacket& p, const double* tmax,
+void packet_walk_sse2(const WideNode* nodes, ItemLookup items, const FloatPacket& p, const double* tmax,
                       PacketMask alive, std::uint64_t& boxes, Visit& visit) {
-    packet_walk<Sse2>(nodes, order, p, tmax, alive, boxes, visit);
+    packet_walk<Sse2>(nodes, items, p, tmax, alive, boxes, visit);
 }
 
 }  // namespace sr::raca::bvh_detail
@@ -325,9 +325,9 @@ template <class Visit>
 void walk_packet(const Bvh& bvh, const bvh_detail::FloatPacket& p, const double* tmax, PacketMask alive,
                  std::uint64_t& boxes, Visit&& visit, Lanes4 lanes = native_lanes()) {
     if (lanes == Lanes4::Avx2)
-        bvh_detail::packet_walk_avx2(bvh.wide.data(), bvh.leaf_items(), p, tmax, alive, boxes, visit);
+        bvh_detail::packet_walk_avx2(bvh.wide.data(), bvh.lookup(), p, tmax, alive, boxes, visit);
     else
-        bvh_detail::packet_walk_sse2(bvh.wide.data(), bvh.leaf_items(), p, tmax, alive, boxes, visit);
+        bvh_detail::packet_walk_sse2(bvh.wide.data(), bvh.lookup(), p, tmax, alive, boxes, visit);
 }
 
 }  // namespace sr::raca

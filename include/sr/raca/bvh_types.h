@@ -32,11 +32,11 @@ struct alignas(32) WideNode {
 /// either kind forced (the tests).
 enum class BvhBoxes { Auto, Double, Float };
 
-/// How a walk names the items of a leaf (Bvh::leaf_items): by their numbers in `order`, or
-/// (order null) by their places in leaf order, whose records, `stride` bytes each from
-/// `records`, a walk asks for as it enters the leaf.
-struct LeafItems {
-    const std::uint32_t* order = nullptr;
+/// How a walk names the items of a leaf (Bvh::lookup): by their numbers, or (numbers null:
+/// a hierarchy whose order was taken) by their places in leaf order, whose owner's records,
+/// `stride` bytes each from `records`, a walk asks for as it enters the leaf.
+struct ItemLookup {
+    const std::uint32_t* numbers = nullptr;
     const char* records = nullptr;
     std::uint32_t stride = 0;
 };
@@ -46,21 +46,25 @@ struct LeafItems {
 struct Bvh {
     BigArray<BvhNode> nodes;        ///< nodes[0] is the root, when the boxes are doubles
     BigArray<WideNode> wide;        ///< wide[0] is the root, when they are floats
-    BigArray<std::uint32_t> order;  ///< the items in leaf order (empty once taken: see take_order)
+    BigArray<std::uint32_t> order;  ///< the items' numbers in leaf order (empty once taken: take_order)
     glm::dvec3 lo{0.0}, hi{0.0};    ///< the box of every item (when not empty)
     double bound = 0;               ///< the largest |coordinate| of lo and hi
     bool empty() const { return nodes.empty() && wide.empty(); }
     /// Hands the item numbers over, in leaf order, to an owner that keeps what it tests of
-    /// its items in that order: the walks then visit each item by its place in leaf order
-    /// (set `records` to the owner's records then).
-    BigArray<std::uint32_t> take_order() {
+    /// its items in that order, one record of `stride` bytes an item from `records`: the
+    /// walks then visit each item by its place in leaf order. The records stay the owner's
+    /// (a copy of this hierarchy points at the same ones).
+    BigArray<std::uint32_t> take_order(const void* records, std::uint32_t stride) {
         BigArray<std::uint32_t> taken;
         taken.swap(order);
+        taken_ = {nullptr, static_cast<const char*>(records), stride};
         return taken;
     }
-    LeafItems records;  ///< where the owner that took the order keeps its items' records
     /// What the walks name a leaf's items by.
-    LeafItems leaf_items() const { return order.empty() ? records : LeafItems{order.data()}; }
+    ItemLookup lookup() const { return order.empty() ? taken_ : ItemLookup{order.data()}; }
+
+private:
+    ItemLookup taken_;  ///< the records of the owner that took the order
 };
 
 /// A ray as the box tests see it: its origin, the inverses of its direction's components

@@ -17,22 +17,23 @@ constexpr int kMaxBinaryDepth = 80;
 /// is mostly a miss; asked for together, the children's misses overlap instead of coming
 /// one by one.
 template <class Node>
-[[gnu::always_inline]] inline void prefetch_child(const Node* nodes, const LeafItems& items, std::uint32_t first,
+[[gnu::always_inline]] inline void prefetch_child(const Node* nodes, const ItemLookup& items, std::uint32_t first,
                                                   std::uint32_t count) {
     if (count == 0) {
         const char* n = reinterpret_cast<const char*>(nodes + first);
         for (std::size_t line = 0; line < sizeof(Node); line += 64) __builtin_prefetch(n + line);
-    } else if (items.order != nullptr) {
-        __builtin_prefetch(items.order + first);
-    } else if (items.records != nullptr) {
+    } else if (items.numbers != nullptr) {
+        __builtin_prefetch(items.numbers + first);
+    } else {  // the first and the last record's lines (a leaf's are at most 8 of them)
         __builtin_prefetch(items.records + static_cast<std::size_t>(first) * items.stride);
+        __builtin_prefetch(items.records + (static_cast<std::size_t>(first) + count) * items.stride - 1);
     }
 }
 
 /// The item at place i of the leaf order: its number, or (a hierarchy whose order was
 /// taken, Bvh::take_order) the place itself.
-[[gnu::always_inline]] inline std::uint32_t leaf_item(const LeafItems& items, std::uint32_t i) {
-    return items.order != nullptr ? items.order[i] : i;
+[[gnu::always_inline]] inline std::uint32_t leaf_item(const ItemLookup& items, std::uint32_t i) {
+    return items.numbers != nullptr ? items.numbers[i] : i;
 }
 
 }  // namespace sr::raca::bvh_detail
@@ -49,7 +50,7 @@ namespace sr::raca::bvh_detail {
 
 /// walk_bvh's body (see there): `nodes` are the hierarchy's, `test` the box test on them.
 template <WalkOrder kOrder, class Test, class Visit>
-[[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, LeafItems order,
+[[gnu::always_inline]] inline void walk(const typename Test::Node* nodes, ItemLookup items,
                                         const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
     using Dist = typename Test::Dist;
     constexpr unsigned kWidth = Test::kWidth;
@@ -66,7 +67,7 @@ template <WalkOrder kOrder, class Test, class Visit>
     for (;;) {
         if (count > 0) {
             for (std::uint32_t i = first; i < first + count; ++i)
-                if (!visit(leaf_item(order, i))) {
+                if (!visit(leaf_item(items, i))) {
                     boxes += tested;
                     return;
                 }
@@ -88,7 +89,7 @@ template <WalkOrder kOrder, class Test, class Visit>
                     do {
                         k = static_cast<unsigned>(__builtin_ctz(hits));
                         hits &= hits - 1;
-                        prefetch_child(nodes, order, n.first[k], n.count[k]);
+                        prefetch_child(nodes, items, n.first[k], n.count[k]);
                         stack[top++] = {n.first[k], n.count[k], t[k]};
                     } while (hits != 0);
                     first = n.first[go];
@@ -99,7 +100,7 @@ template <WalkOrder kOrder, class Test, class Visit>
                 // nearer), then the nearest taken.
                 const int base = top;
                 for (;;) {
-                    prefetch_child(nodes, order, n.first[k], n.count[k]);
+                    prefetch_child(nodes, items, n.first[k], n.count[k]);
                     int j = top++;
                     while (j > base && stack[j - 1].t < t[k]) {
                         stack[j] = stack[j - 1];
@@ -129,15 +130,15 @@ template <WalkOrder kOrder, class Test, class Visit>
 }
 
 template <WalkOrder kOrder, class Test, class Visit>
-[[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, LeafItems order,
+[[gnu::target("avx2")]] void walk_avx2(const typename Test::Node* nodes, ItemLookup items,
                                        const Test& test, const double& tmax, std::uint64_t& boxes, Visit& visit) {
-    walk<kOrder>(nodes, order, test, tmax, boxes, visit);
+    walk<kOrder>(nodes, items, test, tmax, boxes, visit);
 }
 
 template <WalkOrder kOrder, class Test, class Visit>
-void walk_sse2(const typename Test::Node* nodes, LeafItems order, const Test& test, const double& tmax,
+void walk_sse2(const typename Test::Node* nodes, ItemLookup items, const Test& test, const double& tmax,
                std::uint64_t& boxes, Visit& visit) {
-    walk<kOrder>(nodes, order, test, tmax, boxes, visit);
+    walk<kOrder>(nodes, items, test, tmax, boxes, visit);
 }
 
 }  // namespace sr::raca::bvh_detail

@@ -143,7 +143,7 @@ private:
         glm::dmat4 inverse;       ///< object = inverse · world
         double pad_fixed, pad_per_origin;  ///< the object-space box padding: fixed + per |origin|
         std::uint32_t placement;
-        bool invertible;          ///< else (a zero scale) every polygon of the copy is tested
+        bool invertible;          ///< else (a singular map) every polygon of the copy is tested
     };
     /// The world corners of the polygon with vertices `run` in copy `placement`.
     std::uint32_t place_into(const Placement& pl, const CornerRun& run, glm::dvec3* out) const;
