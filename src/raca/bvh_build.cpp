@@ -35,7 +35,8 @@ public:
     /// `threads`: those a split of a range of kParallelBins items or more bins on;
     /// `leaf_items`: the most items a leaf holds (1 to 8).
     Splitter(BigArray<Item>& items, std::uint32_t leaf_items, int threads)
-        : items_(items), leaf_items_(leaf_items), threads_(threads) {}
+        : items_(items), leaf_items_(leaf_items), threads_(threads),
+          node_cost_(items.size() >= kOutOfCache ? 2.0 : 0.5) {}
 
     /// Where to split items[begin, end), of bounds `b`, the range partitioned there.
     Split split(std::uint32_t begin, std::uint32_t end, int depth, const Bounds<Item>& b) const {
@@ -87,11 +88,13 @@ public:
                 }
             }
         }
-        // A leaf costs about one polygon test per item; a split one box test more. Past
+        // A leaf costs about one polygon test per item; a split one box test more (see
+        // node_cost_). Past
         // depth 48 (or when the centres coincide) split at the middle instead, which keeps
         // the depth, and so the traversal stack, bounded.
         const double leaf_cost = count * area(b.lo, b.hi);
-        if (count <= leaf_items_ && (best_axis < 0 || best_cost + 0.5 * area(b.lo, b.hi) >= leaf_cost)) return leaf;
+        if (count <= leaf_items_ && (best_axis < 0 || best_cost + node_cost_ * area(b.lo, b.hi) >= leaf_cost))
+            return leaf;
         Split s{begin + count / 2, {}, {}};
         const int axis = best_axis < 0 ? 0 : best_axis;
         auto centre = [](const Item& it) { return I::lo(it) + I::hi(it); };
@@ -186,9 +189,17 @@ private:
         return mid;
     }
 
+    /// From this many items a hierarchy's nodes (some 35 MB and more) far outgrow the
+    /// caches, and a node visited is mostly a miss.
+    static constexpr std::size_t kOutOfCache = std::size_t(1) << 20;
+
     BigArray<Item>& items_;
     std::uint32_t leaf_items_;
     int threads_;
+    /// What a box test costs against a polygon test, to the heuristic: half of one where the
+    /// nodes stay in the caches; two where they do not (measured: at 2M triangles bigger
+    /// leaves make fewer nodes to miss, at 200k they only add polygon tests).
+    double node_cost_;
 };
 
 /// A child's box into a node: copied into a BvhNode, rounded outward into a WideNode.
