@@ -102,15 +102,11 @@ public:
                                 glm::dvec3*& corners) const;
     /// The same corners through the worker's `memory`, and with `plane` the polygon's plane
     /// as flatten makes it. Valid until the next call with the same `memory`.
-    /// Inline where the worker's slot holds it already (most tests): a wide polygon never
-    /// sits in a slot, so a slot that holds the key answers without the polygon's size.
+    /// The walks' own lookup (below), the polygon's corners found by its number.
     const PlacedPolygons::Polygon& placed(std::uint32_t placement, std::uint32_t local, bool plane,
                                           PlacedPolygons& memory) const {
-        const std::uint64_t key = PlacedPolygons::key(placement, local);
-        const PlacedPolygons::Polygon& p = memory.slot(key);
-        if (p.key == key && (p.planed || !plane)) return p;
         const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
-        return place_anew(placement, local, corners_of(o, local), plane, memory);
+        return placed(placement, local, corners_of(o, local), plane, memory);
     }
 
     const PlacedScene& scene() const { return scene_; }
