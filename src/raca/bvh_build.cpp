@@ -36,7 +36,7 @@ public:
     /// `leaf_items`: the most items a leaf holds (1 to 8).
     Splitter(BigArray<Item>& items, std::uint32_t leaf_items, int threads)
         : items_(items), leaf_items_(leaf_items), threads_(threads),
-          node_cost_(items.size() >= kOutOfCache ? 2.0 : 0.5) {}
+          node_cost_(items.size() >= kOutOfCacheItems ? 2.0 : 0.5) {}
 
     /// Where to split items[begin, end), of bounds `b`, the range partitioned there.
     Split split(std::uint32_t begin, std::uint32_t end, int depth, const Bounds<Item>& b) const {
@@ -188,10 +188,6 @@ private:
         });
         return mid;
     }
-
-    /// From this many items a hierarchy's nodes (some 35 MB and more) far outgrow the
-    /// caches, and a node visited is mostly a miss.
-    static constexpr std::size_t kOutOfCache = std::size_t(1) << 20;
 
     BigArray<Item>& items_;
     std::uint32_t leaf_items_;

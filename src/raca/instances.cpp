@@ -66,6 +66,37 @@ inline void keep_nearer(double tmin, std::uint64_t index, std::uint32_t placemen
 /// polygon the ray leaves: its skip is not tested).
 inline bool blocks(double t, double tmin, double tmax) { return t > tmin && t < tmax; }
 
+/// A walk's visit that, as the walk enters a leaf of an object too large for the caches,
+/// first asks for the vertices of the leaf's triangles (bvh_walk.h's AsksAhead): the
+/// leaf's tests then wait on them together, not one after another.
+template <class Test, class Candidate>
+struct VerticesAhead {
+    Test& test;
+    const StoredObject& object;
+    const Candidate* candidates;
+    bool far;
+    template <class... A>
+    [[gnu::always_inline]] auto operator()(A... a) {
+        return test(a...);
+    }
+    [[gnu::always_inline]] void ahead(std::uint32_t first, std::uint32_t count) const {
+        if (!far) return;
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            const Candidate& c = candidates[i];
+            if (c.vertex[0] == Candidate::kRun) continue;
+            for (const std::uint32_t v : c.vertex) {  // a vertex may straddle two lines
+                const char* at = reinterpret_cast<const char*>(object.positions.data() + v);
+                __builtin_prefetch(at);
+                __builtin_prefetch(at + sizeof(glm::dvec3) - 1);
+            }
+        }
+    }
+};
+template <class Test, class Candidate>
+VerticesAhead<Test, Candidate> vertices_ahead(Test& test, const StoredObject& o, const BigArray<Candidate>& list) {
+    return {test, o, list.data(), list.size() >= kOutOfCacheItems};
+}
+
 }  // namespace
 
 InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(scene) {
@@ -235,7 +266,7 @@ template <WalkOrder kOrder, class Visit>
         return go_on;
     }
     walk_bvh<kOrder>(bvh, object_ray(in, rs.ray), tmax, in.pad_fixed + in.pad_per_origin * origin_norm, boxes,
-                     test, lanes_);
+                     vertices_ahead(test, scene_.objects()[pl.object], candidates), lanes_);
     return go_on;
 }
 
@@ -310,7 +341,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
             if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
             if (set_packet(bvh, local, local_pads, p)) {
                 PacketMask left = lanes;  // the rays that still want hits
-                walk_packet(bvh, p, tmax, lanes, boxes, [&](std::uint32_t place, PacketMask m) {
+                auto test = [&](std::uint32_t place, PacketMask m) {
                     // meets() for the rays of m together (but a shadow ray and the polygon
                     // it leaves): inside first, then the plane.
                     const Candidate& c = candidates[place];
@@ -338,7 +369,8 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                             left &= ~(1u << ray);
                     }
                     return m & left;
-                }, lanes_);
+                };
+                walk_packet(bvh, p, tmax, lanes, boxes, vertices_ahead(test, o, candidates), lanes_);
                 return left;
             }
         }

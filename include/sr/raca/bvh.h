@@ -86,6 +86,11 @@ Bvh build_bvh(BvhItems items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto, 
 Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxes::Auto,
               std::uint32_t leaf_items = 8);
 
+/// From this many items a hierarchy's nodes (some 35 MB and more), and its items' data,
+/// far outgrow the caches: a node or a vertex visited is mostly a miss. The build then
+/// makes bigger leaves (fewer nodes), and the walks ask for a leaf's vertices ahead.
+constexpr std::size_t kOutOfCacheItems = std::size_t(1) << 20;
+
 /// The build's unit of parallel work over items: passes over them go in chunks of this many
 /// (the same chunks at any thread count, merged in chunk order).
 constexpr std::size_t kBuildChunk = std::size_t(1) << 14;

@@ -166,6 +166,7 @@ template <class Isa, class Visit>
     std::uint64_t tested = 0;
     for (;;) {
         if (count > 0) {
+            enter_leaf(visit, first, count);
             for (std::uint32_t i = first; i < first + count && mask != 0; ++i) {
                 const PacketMask left = visit(leaf_item(items, i), mask);
                 alive &= ~(mask & ~left);

@@ -30,6 +30,17 @@ template <class Node>
     }
 }
 
+/// A visit that also asks, as a walk enters a leaf, for what its items' tests will read:
+/// visit.ahead(first, count) before visit(i) for i in [first, first + count). (A leaf's
+/// items then wait on their data together rather than one after another.)
+template <class Visit>
+concept AsksAhead = requires(Visit& v, std::uint32_t i) { v.ahead(i, i); };
+
+template <class Visit>
+[[gnu::always_inline]] inline void enter_leaf(Visit& visit, std::uint32_t first, std::uint32_t count) {
+    if constexpr (AsksAhead<Visit>) visit.ahead(first, count);
+}
+
 /// The item at place i of the leaf order: its number, or (a hierarchy whose order was
 /// taken, Bvh::take_order) the place itself.
 [[gnu::always_inline]] inline std::uint32_t leaf_item(const ItemLookup& items, std::uint32_t i) {
@@ -66,6 +77,7 @@ template <WalkOrder kOrder, class Test, class Visit>
     std::uint64_t tested = 0;
     for (;;) {
         if (count > 0) {
+            enter_leaf(visit, first, count);
             for (std::uint32_t i = first; i < first + count; ++i)
                 if (!visit(leaf_item(items, i))) {
                     boxes += tested;
