@@ -105,7 +105,7 @@ endif()
 add_library(srsoftgra src/softgra/scanline.cpp src/softgra/setup.cpp src/softgra/vertex_shading.cpp src/softgra/prepare.cpp src/softgra/clip.cpp src/softgra/order.cpp
             src/softgra/band.cpp)
 target_link_libraries(srsoftgra PUBLIC srgeometry)
-add_library(srraca src/raca/bvh.cpp src/raca/bvh_build.cpp src/raca/tracer.cpp src/raca/instances.cpp src/raca/views.cpp src/raca/raycast.cpp)
+add_library(srraca src/raca/bvh.cpp src/raca/bvh_build.cpp src/raca/tracer.cpp src/raca/instances.cpp src/raca/instance_build.cpp src/raca/views.cpp src/raca/raycast.cpp)
 target_link_libraries(srraca PUBLIC srgeometry)
 
 # The application layer. Image files are read and written by a module loaded at run time
