@@ -1,14 +1,16 @@
 /// InstanceTracer's two levels, built: each stored object's hierarchy and its candidates in
 /// leaf order, then each placed copy's inverse, box padding and world box, and the
 /// hierarchy over the copies. instances.cpp walks them.
+#include "sr/raca/instances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "sr/raca/instances.h"
 #include "sr/util/numerics.h"
 #include "sr/util/parallel.h"
 

@@ -28,9 +28,10 @@ inline void keep_nearer(double tmin, std::uint64_t index, std::uint32_t placemen
 /// polygon the ray leaves: its skip is not tested).
 inline bool blocks(double t, double tmin, double tmax) { return t > tmin && t < tmax; }
 
-/// A walk's visit that, as the walk enters a leaf of an object too large for the caches,
-/// first asks for the vertices of the leaf's triangles (bvh_walk.h's AsksAhead): the
-/// leaf's tests then wait on them together, not one after another.
+/// A walk's visit that, as the walk enters a leaf of an object of kOutOfCacheItems
+/// candidates or more (too large for the caches), first asks for the vertices of the
+/// leaf's triangles (bvh_walk.h's AsksAhead): the leaf's tests then wait on them together,
+/// not one after another.
 template <class Test, class Candidate>
 struct VerticesAhead {
     Test& test;
@@ -45,7 +46,7 @@ struct VerticesAhead {
         if (!far) return;
         for (std::uint32_t i = first; i < first + count; ++i) {
             const Candidate& c = candidates[i];
-            if (c.vertex[0] == Candidate::kRun) continue;
+            if (!c.triangle()) continue;
             for (const std::uint32_t v : c.vertex) {  // a vertex may straddle two lines
                 const char* at = reinterpret_cast<const char*>(object.positions.data() + v);
                 __builtin_prefetch(at);

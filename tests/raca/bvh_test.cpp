@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bvh_test_util.h"
+#include "sr/raca/bvh_packet.h"
 
 namespace {
 
@@ -197,6 +198,69 @@ bool holds_its_items(const Nodes& nodes, const Bvh& bvh, const Boxes& b) {
     };
     visit(visit, 0);
     return ok && std::all_of(seen.begin(), seen.end(), [](int v) { return v == 1; });
+}
+
+/// A visit that asks ahead (AsksAhead): the leaves it is told of, and the items it visits.
+struct AheadLog {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> leaves;  ///< (first, count) as told
+    std::vector<std::uint32_t> items;                             ///< as visited
+    void ahead(std::uint32_t first, std::uint32_t count) { leaves.emplace_back(first, count); }
+    bool operator()(std::uint32_t i) {
+        items.push_back(i);
+        return true;
+    }
+    sr::raca::PacketMask operator()(std::uint32_t i, sr::raca::PacketMask m) {
+        items.push_back(i);
+        return m;
+    }
+    /// Whether the items visited are the leaves told of, each whole, in the order told.
+    bool told_first() const {
+        std::vector<std::uint32_t> expect;
+        for (const auto& [first, count] : leaves)
+            for (std::uint32_t i = first; i < first + count; ++i) expect.push_back(i);
+        return expect == items;
+    }
+};
+
+TEST(RacaBvh, AVisitThatAsksAheadIsToldOfEachLeafBeforeItsItems) {
+    static_assert(sr::raca::bvh_detail::AsksAhead<AheadLog>);
+    std::mt19937 rng(23);
+    const Boxes b = random_boxes(3000, rng);
+    const Bvh numbered = build(b, BvhBoxes::Float);
+    Bvh placed = numbered;  // its items then named by place in leaf order
+    const std::vector<char> records(b.lo.size() * 16);
+    const sr::BigArray<std::uint32_t> order = placed.take_order(records.data(), 16);
+    std::uniform_real_distribution<double> pos(-14, 14), dir(-1, 1);
+    std::uint64_t boxes = 0;
+    int told = 0;
+    for (int r = 0; r < 200; ++r) {
+        const dvec3 o(pos(rng), pos(rng), pos(rng)), d(dir(rng), dir(rng), dir(rng));
+        const double tmax = r % 2 ? 8.0 : std::numeric_limits<double>::infinity();
+        const auto plain = visits(numbered, o, d, tmax, sr::raca::native_lanes(), boxes);
+        AheadLog one, any;
+        sr::raca::walk_bvh(placed, SlabRay(o, d), tmax, 0.0, boxes, one);
+        sr::raca::walk_bvh<sr::raca::WalkOrder::Any>(placed, SlabRay(o, d), tmax, 0.0, boxes, any);
+        ASSERT_TRUE(one.told_first()) << "ray " << r;
+        ASSERT_TRUE(any.told_first()) << "ray " << r;
+        // The places are those of the items a walk of the numbered hierarchy visits.
+        std::vector<std::uint32_t> named;
+        for (std::uint32_t i : one.items) named.push_back(order[i]);
+        ASSERT_EQ(plain, named) << "ray " << r;
+        told += static_cast<int>(one.leaves.size());
+
+        // A packet of eight rays from one origin, fanned about d.
+        sr::raca::PacketRays rays;
+        const double pads[sr::raca::kPacketRays] = {};
+        for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) rays.set(k, o, d + dvec3(0.01 * k, 0.005 * k, 0));
+        sr::raca::bvh_detail::FloatPacket p;
+        if (!sr::raca::set_packet(placed, rays, pads, p)) continue;  // a sign differs across the fan
+        const double limits[sr::raca::kPacketRays] = {tmax, tmax, tmax, tmax, tmax, tmax, tmax, tmax};
+        AheadLog packet;
+        sr::raca::walk_packet(placed, p, limits, 0xff, boxes, packet);
+        ASSERT_TRUE(packet.told_first()) << "packet " << r;
+        told += static_cast<int>(packet.leaves.size());
+    }
+    EXPECT_GT(told, 200);  // the walks did enter leaves
 }
 
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {

@@ -88,7 +88,8 @@ Bvh build_bvh(BigArray<BvhItem> items, int threads = 1, BvhBoxes boxes = BvhBoxe
 
 /// From this many items a hierarchy's nodes (some 35 MB and more), and its items' data,
 /// far outgrow the caches: a node or a vertex visited is mostly a miss. The build then
-/// makes bigger leaves (fewer nodes), and the walks ask for a leaf's vertices ahead.
+/// makes bigger leaves (fewer nodes), and InstanceTracer's walks ask for a leaf's
+/// triangles' vertices as they enter it (AsksAhead, bvh_walk.h).
 constexpr std::size_t kOutOfCacheItems = std::size_t(1) << 20;
 
 /// The build's unit of parallel work over items: passes over them go in chunks of this many

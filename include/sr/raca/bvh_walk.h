@@ -31,8 +31,11 @@ template <class Node>
 }
 
 /// A visit that also asks, as a walk enters a leaf, for what its items' tests will read:
-/// visit.ahead(first, count) before visit(i) for i in [first, first + count). (A leaf's
-/// items then wait on their data together rather than one after another.)
+/// visit.ahead(first, count) with the leaf's places in leaf order, [first, first + count),
+/// before the walk visits their items (the places themselves where the hierarchy's order
+/// was taken, Bvh::take_order; else order[place]). A leaf's items then wait on their data
+/// together rather than one after another. The float walks ask it; the walk in doubles
+/// (VisitRef) does not.
 template <class Visit>
 concept AsksAhead = requires(Visit& v, std::uint32_t i) { v.ahead(i, i); };
 

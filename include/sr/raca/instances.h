@@ -122,6 +122,7 @@ private:
         static constexpr std::uint32_t kRun = ~std::uint32_t(0);  ///< no vertex has this number
         std::uint32_t local;
         std::uint32_t vertex[3];
+        bool triangle() const { return vertex[0] != kRun; }
     };
     /// A polygon's vertex numbers, in drawing order: `count` of them from `vertices`.
     struct CornerRun {
@@ -129,7 +130,7 @@ private:
         std::uint32_t count;
     };
     static CornerRun corners_of(const StoredObject& o, const Candidate& c) {
-        if (c.vertex[0] != Candidate::kRun) return {c.vertex, 3};
+        if (c.triangle()) return {c.vertex, 3};
         return {o.corners.data() + c.vertex[1], c.vertex[2]};
     }
     static CornerRun corners_of(const StoredObject& o, std::uint32_t local) {
