@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "bvh_test_util.h"
@@ -200,18 +201,20 @@ bool holds_its_items(const Nodes& nodes, const Bvh& bvh, const Boxes& b) {
     return ok && std::all_of(seen.begin(), seen.end(), [](int v) { return v == 1; });
 }
 
-/// A visit that asks ahead (AsksAhead): the leaves it is told of, and the items it visits.
+/// A visit that asks ahead (AsksAhead): the leaves it is told of, and the items it visits,
+/// each item with the number of leaves told before it.
 struct AheadLog {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> leaves;  ///< (first, count) as told
     std::vector<std::uint32_t> items;                             ///< as visited
+    std::vector<std::size_t> told_before;                         ///< leaves.size() at each visit
     void ahead(std::uint32_t first, std::uint32_t count) { leaves.emplace_back(first, count); }
     bool operator()(std::uint32_t i) {
         items.push_back(i);
+        told_before.push_back(leaves.size());
         return true;
     }
     sr::raca::PacketMask operator()(std::uint32_t i, sr::raca::PacketMask m) {
-        items.push_back(i);
-        return m;
+        return (*this)(i) ? m : 0;
     }
     /// Whether the items visited are the leaves told of, each whole, in the order told.
     bool told_first() const {
@@ -219,6 +222,19 @@ struct AheadLog {
         for (const auto& [first, count] : leaves)
             for (std::uint32_t i = first; i < first + count; ++i) expect.push_back(i);
         return expect == items;
+    }
+    /// Whether each item visited lies in a leaf told of before it (the packet walk also
+    /// tells of the leaf waiting next), each leaf's items visited whole, at most once.
+    bool told_before_each() const {
+        for (std::size_t v = 0; v < items.size(); ++v) {
+            bool told = false;
+            for (std::size_t l = 0; l < told_before[v] && !told; ++l)
+                told = items[v] >= leaves[l].first && items[v] < leaves[l].first + leaves[l].second;
+            if (!told) return false;
+        }
+        std::vector<std::uint32_t> seen = items;
+        std::sort(seen.begin(), seen.end());
+        return std::adjacent_find(seen.begin(), seen.end()) == seen.end();
     }
 };
 
@@ -233,6 +249,7 @@ TEST(RacaBvh, AVisitThatAsksAheadIsToldOfEachLeafBeforeItsItems) {
     std::uniform_real_distribution<double> pos(-14, 14), dir(-1, 1);
     std::uint64_t boxes = 0;
     int told = 0;
+    std::size_t told_twice = 0;
     for (int r = 0; r < 200; ++r) {
         const dvec3 o(pos(rng), pos(rng), pos(rng)), d(dir(rng), dir(rng), dir(rng));
         const double tmax = r % 2 ? 8.0 : std::numeric_limits<double>::infinity();
@@ -257,10 +274,13 @@ TEST(RacaBvh, AVisitThatAsksAheadIsToldOfEachLeafBeforeItsItems) {
         const double limits[sr::raca::kPacketRays] = {tmax, tmax, tmax, tmax, tmax, tmax, tmax, tmax};
         AheadLog packet;
         sr::raca::walk_packet(placed, p, limits, 0xff, boxes, packet);
-        ASSERT_TRUE(packet.told_first()) << "packet " << r;
+        ASSERT_TRUE(packet.told_before_each()) << "packet " << r;
+        // A leaf told of while it waited next is told of again as the walk enters it.
+        told_twice += packet.leaves.size() - std::set(packet.leaves.begin(), packet.leaves.end()).size();
         told += static_cast<int>(packet.leaves.size());
     }
-    EXPECT_GT(told, 200);  // the walks did enter leaves
+    EXPECT_GT(told, 200);      // the walks did enter leaves
+    EXPECT_GT(told_twice, 0u);  // and the packet walk told of the next one ahead
 }
 
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {

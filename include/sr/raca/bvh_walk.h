@@ -34,8 +34,9 @@ template <class Node>
 /// visit.ahead(first, count) with the leaf's places in leaf order, [first, first + count),
 /// before the walk visits their items (the places themselves where the hierarchy's order
 /// was taken, Bvh::take_order; else order[place]). A leaf's items then wait on their data
-/// together rather than one after another. The float walks ask it; the walk in doubles
-/// (VisitRef) does not.
+/// together rather than one after another. The packet walk also tells it of the leaf that
+/// waits next on its stack, which it may visit later or never. The float walks ask it; the
+/// walk in doubles (VisitRef) does not.
 template <class Visit>
 concept AsksAhead = requires(Visit& v, std::uint32_t i) { v.ahead(i, i); };
 
