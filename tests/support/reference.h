@@ -3,6 +3,7 @@
 /// of docs/user-file.md, the model of docs/illumination.md and a brute-force ray caster,
 /// written again in double precision. It shares no code with the renderers: the tests
 /// compare the renderers against it, so a bug in the renderers' shared pieces shows up here.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,8 +30,8 @@ struct Color {
     std::string text;  ///< `#RRGGBB`
     dvec3 value;       ///< each byte / 255
 };
-/// The colour of bytes r, g, b.
-inline Color rgb(int r, int g, int b) {
+/// The colour of bytes r, g, b (bytes: `#RRGGBB` always fits).
+inline Color rgb(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     char buf[8];
     std::snprintf(buf, sizeof buf, "#%02X%02X%02X", r, g, b);
     return {buf, dvec3(r, g, b) / 255.0};
