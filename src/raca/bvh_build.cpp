@@ -89,9 +89,8 @@ public:
             }
         }
         // A leaf costs about one polygon test per item; a split one box test more (see
-        // node_cost_). Past
-        // depth 48 (or when the centres coincide) split at the middle instead, which keeps
-        // the depth, and so the traversal stack, bounded.
+        // node_cost_). Past depth 48 (or when the centres coincide) split at the middle
+        // instead, which keeps the depth, and so the traversal stack, bounded.
         const double leaf_cost = count * area(b.lo, b.hi);
         if (count <= leaf_items_ && (best_axis < 0 || best_cost + node_cost_ * area(b.lo, b.hi) >= leaf_cost))
             return leaf;

@@ -47,11 +47,8 @@ struct VerticesAhead {
         for (std::uint32_t i = first; i < first + count; ++i) {
             const Candidate& c = candidates[i];
             if (!c.triangle()) continue;
-            for (const std::uint32_t v : c.vertex) {  // a vertex may straddle two lines
-                const char* at = reinterpret_cast<const char*>(object.positions.data() + v);
-                __builtin_prefetch(at);
-                __builtin_prefetch(at + sizeof(glm::dvec3) - 1);
-            }
+            for (const std::uint32_t v : c.vertex)  // a vertex may straddle two lines
+                bvh_detail::prefetch_ends(object.positions.data() + v, sizeof(glm::dvec3));
         }
     }
 };

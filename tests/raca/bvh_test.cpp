@@ -224,7 +224,7 @@ struct AheadLog {
         return expect == items;
     }
     /// Whether each item visited lies in a leaf told of before it (the packet walk also
-    /// tells of the leaf waiting next), each leaf's items visited whole, at most once.
+    /// tells of the leaf waiting next), and none is visited twice.
     bool told_before_each() const {
         for (std::size_t v = 0; v < items.size(); ++v) {
             bool told = false;

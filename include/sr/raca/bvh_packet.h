@@ -170,7 +170,8 @@ template <class Isa, class Visit>
             // records its push asked for: its data is then on its way while this one's
             // items are tested (written-out 1M: primary tracing 5 % faster).
             enter_leaf(visit, first, count);
-            if (top > 0 && stack[top - 1].count > 0) enter_leaf(visit, stack[top - 1].first, stack[top - 1].count);
+            if (AsksAhead<Visit> && top > 0 && stack[top - 1].count > 0)
+                enter_leaf(visit, stack[top - 1].first, stack[top - 1].count);
             for (std::uint32_t i = first; i < first + count && mask != 0; ++i) {
                 const PacketMask left = visit(leaf_item(items, i), mask);
                 alive &= ~(mask & ~left);

@@ -12,6 +12,13 @@ namespace sr::raca::bvh_detail {
 /// way down pushes at most its children but one.
 constexpr int kMaxBinaryDepth = 80;
 
+/// Asks for the lines of the first and the last byte of [at, at + bytes): every line of a
+/// span of at most two (a vertex's coordinates), the ends of a longer one.
+[[gnu::always_inline]] inline void prefetch_ends(const void* at, std::size_t bytes) {
+    __builtin_prefetch(at);
+    __builtin_prefetch(static_cast<const char*>(at) + bytes - 1);
+}
+
 /// Asks for a child a walk has entered before it gets there: an inner node's lines, or a
 /// leaf's first item numbers or records. On a hierarchy far larger than the caches a node
 /// is mostly a miss; asked for together, the children's misses overlap instead of coming
@@ -25,8 +32,8 @@ template <class Node>
     } else if (items.numbers != nullptr) {
         __builtin_prefetch(items.numbers + first);
     } else {  // the first and the last record's lines (a leaf's are at most 8 of them)
-        __builtin_prefetch(items.records + static_cast<std::size_t>(first) * items.stride);
-        __builtin_prefetch(items.records + (static_cast<std::size_t>(first) + count) * items.stride - 1);
+        prefetch_ends(items.records + static_cast<std::size_t>(first) * items.stride,
+                      static_cast<std::size_t>(count) * items.stride);
     }
 }
 
