@@ -102,15 +102,26 @@ const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placemen
     return p;
 }
 
-[[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement,
+template <class Inside>
+[[gnu::always_inline]] inline auto InstanceTracer::inside_test(std::uint32_t placement, bool as_stored,
+                                                             std::uint32_t local, const StoredObject& o,
+                                                             const CornerRun& run, PlacedPolygons& memory,
+                                                             Inside&& inside) const {
+    if (as_stored) return inside([&](std::uint32_t j) -> const glm::dvec3& { return o.positions[run.vertices[j]]; });
+    const PlacedPolygons::Polygon& p = placed(placement, local, run, false, memory);
+    return inside([&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; });
+}
+
+[[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement, bool as_stored,
                                                         const Candidate& c, PlacedPolygons& memory, double& t) const {
     // The exact test, on the corners placed as flatten places them: inside first (it needs
     // no plane), then the plane of those corners.
-    const CornerRun run = corners_of(scene_.objects()[scene_.placements()[placement].object], c);
-    const PlacedPolygons::Polygon& p = placed(placement, c.local, run, false, memory);
-    if (!passes_inside(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }))
+    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
+    const CornerRun run = corners_of(o, c);
+    if (!inside_test(placement, as_stored, c.local, o, run, memory,
+                     [&](auto corner) { return passes_inside(rs, run.count, corner); }))
         return false;
-    placed(placement, c.local, run, true, memory);
+    const PlacedPolygons::Polygon& p = placed(placement, c.local, run, true, memory);
     return p.normal != glm::dvec3(0.0) && meets_plane(rs, p.normal, p.offset, 0.0, t);
 }
 
@@ -134,7 +145,7 @@ template <WalkOrder kOrder, class Visit>
         if (static_cast<std::int64_t>(pl.first_polygon + c.local) == skip) return true;  // not even tested
         ++tests;
         double t;
-        if (!meets(rs, in.placement, c, memory, t)) return true;
+        if (!meets(rs, in.placement, in.as_stored, c, memory, t)) return true;
         go_on = visit(pl.first_polygon + c.local, in.placement, c.local, t);
         return go_on;
     };
@@ -234,11 +245,11 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                     if (tested == 0) return m & left;
                     tests += ray_count(tested);
                     const CornerRun run = corners_of(o, c);
-                    const PlacedPolygons::Polygon& poly = placed(in.placement, k, run, false, memory);
-                    const PacketMask inside = passes_inside(frames, tested, poly.count,
-                                                            [&](std::uint32_t j) -> const glm::dvec3& { return poly.corners[j]; });
+                    const PacketMask inside = inside_test(in.placement, in.as_stored, k, o, run, memory, [&](auto corner) {
+                        return passes_inside(frames, tested, run.count, corner);
+                    });
                     if (inside == 0) return m & left;
-                    placed(in.placement, k, run, true, memory);
+                    const PlacedPolygons::Polygon& poly = placed(in.placement, k, run, true, memory);
                     if (poly.normal == glm::dvec3(0.0)) return m & left;
                     for (PacketMask r = inside; r != 0; r &= r - 1) {
                         const unsigned ray = static_cast<unsigned>(__builtin_ctz(r));

@@ -141,6 +141,10 @@ private:
         double pad_fixed, pad_per_origin;  ///< the object-space box padding: fixed + per |origin|
         std::uint32_t placement;
         bool invertible;          ///< else (a singular map) every polygon of the copy is tested
+        /// Placed by the identity: its corners are the stored ones but for the sign of a zero,
+        /// so the inside test, blind to that sign, reads them where they are stored (the plane
+        /// is still made from the placed corners).
+        bool as_stored;
     };
     /// The world corners of the polygon with vertices `run` in copy `placement`.
     std::uint32_t place_into(const Placement& pl, const CornerRun& run, glm::dvec3* out) const;
@@ -155,10 +159,16 @@ private:
     /// placed() where the slot does not hold the polygon, or not yet its plane.
     const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, const CornerRun& run,
                                               bool plane, PlacedPolygons& memory) const;
-    /// The exact test of the ray against candidate `c` of copy `placement`: whether it hits,
-    /// and where (t).
-    bool meets(const RayFrame& rs, std::uint32_t placement, const Candidate& c, PlacedPolygons& memory,
-               double& t) const;
+    /// inside(corner) with corner(j) the world corner j of polygon `local` (vertices `run`) of
+    /// copy `placement`: read where it is stored (`as_stored`, Instance::as_stored) or placed
+    /// through the worker's `memory`.
+    template <class Inside>
+    auto inside_test(std::uint32_t placement, bool as_stored, std::uint32_t local, const StoredObject& o,
+                     const CornerRun& run, PlacedPolygons& memory, Inside&& inside) const;
+    /// The exact test of the ray against candidate `c` of copy `placement` (Instance::as_stored:
+    /// `as_stored`): whether it hits, and where (t).
+    bool meets(const RayFrame& rs, std::uint32_t placement, bool as_stored, const Candidate& c,
+               PlacedPolygons& memory, double& t) const;
     /// The ray in copy `in`'s own coordinates, as its box tests see it.
     SlabRay object_ray(const Instance& in, const Ray& ray) const;
     /// The ray through copy `in` alone: visit(index, placement, local, t) for each hit, until
