@@ -281,26 +281,35 @@ struct PacketRays {
 inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p) {
     using namespace bvh_detail;
     if (bvh.wide.empty()) return false;
-    for (int a = 0; a < 3; ++a) {  // no flat axis, one sign per axis (before any division; NaN fails both)
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    // No flat axis, one sign per axis, and origins and directions within the range of the
+    // float boxes (see below), before any division or rounding to float: neither then
+    // overflows (a flag raised would be a false alarm of the run's exception watch).
+    Doubles2 reach_max = Doubles2{} + 0.0, d_max = reach_max, d_min = Doubles2{} + kInf;
+    for (int a = 0; a < 3; ++a) {  // NaN fails every test
         Longs2 up = Longs2{} - 1, down = up;
         for (unsigned k = 0; k < kPacketRays; k += 2) {
-            const Doubles2 d = load2(&rays.direction[a][k]);
+            const Doubles2 d = load2(&rays.direction[a][k]), d_abs = abs2(d);
             up &= d > 0.0;
             down &= d < 0.0;
+            d_max = d_abs > d_max ? d_abs : d_max;
+            d_min = d_abs < d_min ? d_abs : d_min;
+            const Doubles2 reach = abs2(load2(&rays.origin[a][k])) + load2(&pads[k]);
+            reach_max = reach > reach_max ? reach : reach_max;
         }
         if (((up[0] & up[1]) | (down[0] & down[1])) == 0) return false;
     }
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    Doubles2 reach_max = Doubles2{} + 0.0, inv_max = reach_max, inv_min = Doubles2{} + kInf;
+    if (!(std::max(reach_max[0], reach_max[1]) <= 0x1p100 && std::min(d_min[0], d_min[1]) >= 0x1p-100 &&
+          std::max(d_max[0], d_max[1]) <= 0x1p100))
+        return false;
+    Doubles2 inv_max = Doubles2{} + 0.0;
     for (int a = 0; a < 3; ++a) {
         const bool down = rays.direction[a][0] < 0;
         for (unsigned k = 0; k < kPacketRays; k += 2) {
             const Doubles2 o = load2(&rays.origin[a][k]), pad = load2(&pads[k]);
             const Doubles2 inv = 1.0 / load2(&rays.direction[a][k]);
-            const Doubles2 reach = abs2(o) + pad, inv_abs = abs2(inv);
-            reach_max = reach > reach_max ? reach : reach_max;
+            const Doubles2 inv_abs = abs2(inv);
             inv_max = inv_abs > inv_max ? inv_abs : inv_max;
-            inv_min = inv_abs < inv_min ? inv_abs : inv_min;
             const Doubles2 side = pad + ((abs2(o) + pad) * 0x1p-22 + 0x1p-140);
             const Floats2 up = __builtin_convertvector(o + side, Floats2),
                           low = __builtin_convertvector(o - side, Floats2);
@@ -313,10 +322,9 @@ inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pad
         p.near_face[a] = down ? hi : lo;
         p.far_face[a] = down ? lo : hi;
     }
-    const double reach = std::max(reach_max[0], reach_max[1]), most = std::max(inv_max[0], inv_max[1]),
-                 least = std::min(inv_min[0], inv_min[1]);
-    if (!(reach <= 0x1p100 && least >= 0x1p-100 && most <= 0x1p100 && (bvh.bound + reach) * most <= 0x1p120))
-        return false;
+    // 1/|d| is within [2^-100, 2^100] as |d| is (rounding is monotonic, the ends exact).
+    const double reach = std::max(reach_max[0], reach_max[1]), most = std::max(inv_max[0], inv_max[1]);
+    if (!((bvh.bound + reach) * most <= 0x1p120)) return false;
     p.bound();
     return true;
 }
