@@ -196,14 +196,17 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         world.set(k, r.origin, r.direction);
         origin_norm[k] = numerics::max_abs(r.origin);
     }
+    // One copy (a written-out scene, an imported mesh): the hierarchy over the copies would
+    // only test its box, which its own root's boxes lie within; the rays go straight in.
+    const bool one_copy = instances_.size() == 1;
     bvh_detail::FloatPacket top;
-    if (!set_packet(top_, world, pads, top)) return false;
+    if (!one_copy && !set_packet(top_, world, pads, top)) return false;
     RayFrame rs[kPacketRays];
     for (unsigned k = 0; k < n; ++k) rs[k] = RayFrame(rays[k]);
     FramePacket frames;
     frames.set(rs, n);
     std::uint64_t boxes = 0, entries = 0, tests = 0;
-    walk_packet(top_, top, tmax, (1u << n) - 1, boxes, [&](std::uint32_t i, PacketMask lanes) {
+    auto enter = [&](std::uint32_t i, PacketMask lanes) {
         const Instance& in = instances_[i];
         const Placement& pl = scene_.placements()[in.placement];
         const Bvh& bvh = objects_[pl.object];
@@ -212,17 +215,21 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         entries += ray_count(lanes);
         bvh_detail::FloatPacket p;
         if (in.invertible && (lanes & (lanes - 1)) != 0) {  // one ray alone goes alone: cheaper
-            // The rays in the copy's own coordinates (as object_ray makes each).
+            // The rays in the copy's own coordinates (as object_ray makes each; the identity's
+            // inverse leaves them as they are, but for a zero's sign, which their rounding
+            // for the boxes cannot see).
             PacketRays local;
             double local_pads[kPacketRays];
             const glm::dmat4& m = in.inverse;
-            for (unsigned k = 0; k < kPacketRays; ++k)
-                for (int r = 0; r < 3; ++r) {
-                    local.origin[r][k] = m[0][r] * world.origin[0][k] + m[1][r] * world.origin[1][k] +
-                                         m[2][r] * world.origin[2][k] + m[3][r];
-                    local.direction[r][k] = m[0][r] * world.direction[0][k] + m[1][r] * world.direction[1][k] +
-                                            m[2][r] * world.direction[2][k];
-                }
+            if (in.as_stored) local = world;
+            else
+                for (unsigned k = 0; k < kPacketRays; ++k)
+                    for (int r = 0; r < 3; ++r) {
+                        local.origin[r][k] = m[0][r] * world.origin[0][k] + m[1][r] * world.origin[1][k] +
+                                             m[2][r] * world.origin[2][k] + m[3][r];
+                        local.direction[r][k] = m[0][r] * world.direction[0][k] +
+                                                m[1][r] * world.direction[1][k] + m[2][r] * world.direction[2][k];
+                    }
             const unsigned f = static_cast<unsigned>(__builtin_ctz(lanes));
             for (unsigned k = 0; k < kPacketRays; ++k) {
                 const unsigned j = lanes >> k & 1 ? k : f;
@@ -275,7 +282,9 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                 left &= ~(1u << ray);
         }
         return left;
-    }, lanes_);
+    };
+    if (one_copy) enter(0, (1u << n) - 1);
+    else walk_packet(top_, top, tmax, (1u << n) - 1, boxes, enter, lanes_);
     c[TraceCount::BoxTests] += boxes;
     c[TraceCount::InstanceEntries] += entries;
     c[TraceCount::PolygonTests] += tests;
