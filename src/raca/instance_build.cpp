@@ -127,9 +127,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         in.pad_fixed = kUlps * (inv * box_norm(world) + translation_norm(in.inverse) + inv * placing);
         in.pad_per_origin = kUlps * 2 * inv;
         in.invertible = in.invertible && std::isfinite(in.pad_fixed) && std::isfinite(in.pad_per_origin);
-        // The identity places a point p at p + 0: p itself, but a negative zero made positive,
-        // which the inside test (comparisons of products and sums) cannot tell apart.
-        in.as_stored = pl.matrix == glm::dmat4(1.0);
+        in.as_stored = pl.matrix == glm::dmat4(1.0) && !pl.mirrored;  // see Instance::as_stored
         tops.emplace_back(world.lo, world.hi, static_cast<std::uint32_t>(instances_.size()));
         instances_.push_back(in);
     }

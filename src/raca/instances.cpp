@@ -2,7 +2,8 @@
 
 /// InstanceTracer's walks: a ray, or a packet, through the hierarchy over the copies and
 /// into each copy it enters, the candidates' corners placed (and remembered) for the exact
-/// test. instance_build.cpp builds what they walk.
+/// test, or read as stored for a copy placed by the identity. instance_build.cpp builds
+/// what they walk.
 #include <algorithm>
 #include <limits>
 
@@ -114,8 +115,9 @@ template <class Inside>
 
 [[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement, bool as_stored,
                                                         const Candidate& c, PlacedPolygons& memory, double& t) const {
-    // The exact test, on the corners placed as flatten places them: inside first (it needs
-    // no plane), then the plane of those corners.
+    // The exact test, on the corners placed as flatten places them (as stored, for the
+    // identity: Instance::as_stored): inside first (it needs no plane), then the plane of
+    // the placed corners.
     const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
     const CornerRun run = corners_of(o, c);
     if (!inside_test(placement, as_stored, c.local, o, run, memory,
@@ -197,8 +199,10 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         origin_norm[k] = numerics::max_abs(r.origin);
     }
     // One copy (a written-out scene, an imported mesh): the hierarchy over the copies would
-    // only test its box, which its own root's boxes lie within; the rays go straight in.
-    const bool one_copy = instances_.size() == 1;
+    // only cull rays by its world box, and the copy's own walk culls conservatively by
+    // itself, so the rays go straight in (each counted as entering it). Not for a copy
+    // without an inverse, whose every polygon a ray entering it tests.
+    const bool one_copy = instances_.size() == 1 && instances_[0].invertible;
     bvh_detail::FloatPacket top;
     if (!one_copy && !set_packet(top_, world, pads, top)) return false;
     RayFrame rs[kPacketRays];
@@ -215,9 +219,9 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         entries += ray_count(lanes);
         bvh_detail::FloatPacket p;
         if (in.invertible && (lanes & (lanes - 1)) != 0) {  // one ray alone goes alone: cheaper
-            // The rays in the copy's own coordinates (as object_ray makes each; the identity's
-            // inverse leaves them as they are, but for a zero's sign, which their rounding
-            // for the boxes cannot see).
+            // The rays in the copy's own coordinates (as object_ray makes each; for the
+            // identity, Instance::as_stored, the world rays: set_packet cannot see a zero's
+            // sign either).
             PacketRays local;
             double local_pads[kPacketRays];
             const glm::dmat4& m = in.inverse;

@@ -276,32 +276,29 @@ struct PacketRays {
 /// with pad pads[k] (the same arithmetic, lane by lane), made ready for walk_packet on
 /// `bvh`. Every lane must hold a ray (a packet of fewer repeats one). False where they
 /// cannot travel together (a flat axis, different signs, floats too narrow for them, double
-/// nodes): then each ray goes alone. The range is checked for the packet's extremes, which
-/// is at least as strict as checking each ray.
+/// nodes): then each ray goes alone. The range is checked lane by lane, and the reach of the
+/// boxes for the packet's extremes, which is at least as strict as checking each ray.
 inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p) {
     using namespace bvh_detail;
     if (bvh.wide.empty()) return false;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
     // No flat axis, one sign per axis, and origins and directions within the range of the
     // float boxes (see below), before any division or rounding to float: neither then
     // overflows (a flag raised would be a false alarm of the run's exception watch).
-    Doubles2 reach_max = Doubles2{} + 0.0, d_max = reach_max, d_min = Doubles2{} + kInf;
-    for (int a = 0; a < 3; ++a) {  // NaN fails every test
-        Longs2 up = Longs2{} - 1, down = up;
+    Doubles2 reach_max = Doubles2{} + 0.0;
+    Longs2 fits = Longs2{} - 1;  // every lane's |o| + pad and |d| in range (NaN fails)
+    for (int a = 0; a < 3; ++a) {
+        Longs2 up = Longs2{} - 1, down = up;  // NaN fails both
         for (unsigned k = 0; k < kPacketRays; k += 2) {
             const Doubles2 d = load2(&rays.direction[a][k]), d_abs = abs2(d);
             up &= d > 0.0;
             down &= d < 0.0;
-            d_max = d_abs > d_max ? d_abs : d_max;
-            d_min = d_abs < d_min ? d_abs : d_min;
             const Doubles2 reach = abs2(load2(&rays.origin[a][k])) + load2(&pads[k]);
+            fits &= (reach <= 0x1p100) & (d_abs >= 0x1p-100) & (d_abs <= 0x1p100);
             reach_max = reach > reach_max ? reach : reach_max;
         }
         if (((up[0] & up[1]) | (down[0] & down[1])) == 0) return false;
     }
-    if (!(std::max(reach_max[0], reach_max[1]) <= 0x1p100 && std::min(d_min[0], d_min[1]) >= 0x1p-100 &&
-          std::max(d_max[0], d_max[1]) <= 0x1p100))
-        return false;
+    if ((fits[0] & fits[1]) == 0) return false;
     Doubles2 inv_max = Doubles2{} + 0.0;
     for (int a = 0; a < 3; ++a) {
         const bool down = rays.direction[a][0] < 0;

@@ -3,9 +3,9 @@
 /// in the object's own coordinates, and one over the placed copies' world boxes (the
 /// paper's two levels, objects then polygons, as Embree's instances and pbrt's transformed
 /// primitives keep them). A ray enters a copy through the copy's inverse matrix; the exact
-/// test then places the candidate's corners with flatten's arithmetic and decides in world
-/// space, so every hit is the one the flattened scene gives, to the bit, in memory for the
-/// stored polygons only.
+/// test then decides in world space on the candidate's corners as flatten places them (a
+/// copy placed by the identity: as stored, Instance::as_stored), so every hit is the one
+/// the flattened scene gives, to the bit, in memory for the stored polygons only.
 #include <cstdint>
 #include <vector>
 
@@ -141,9 +141,11 @@ private:
         double pad_fixed, pad_per_origin;  ///< the object-space box padding: fixed + per |origin|
         std::uint32_t placement;
         bool invertible;          ///< else (a singular map) every polygon of the copy is tested
-        /// Placed by the identity: its corners are the stored ones but for the sign of a zero,
-        /// so the inside test, blind to that sign, reads them where they are stored (the plane
-        /// is still made from the placed corners).
+        /// Placed by the identity, which gives a point p back as p + 0: p itself but for a
+        /// zero's sign, to which the inside test (comparisons of products and sums, no
+        /// division) is blind. The inside test then reads the stored corners where they are,
+        /// and the copy's packets take the world rays as their own; the plane is still made
+        /// from the placed corners.
         bool as_stored;
     };
     /// The world corners of the polygon with vertices `run` in copy `placement`.
@@ -184,7 +186,9 @@ private:
     /// boxes are cut at tmax[k] (all kPacketRays of them, read again after each leaf: an
     /// offer may lower them); offer returns whether ray k wants more. In the any-hit walk
     /// (shadow rays) ray k does not test placed polygon skip[k]; the nearest-hit walk reads
-    /// no skip (null). False where the rays cannot travel together (nothing walked).
+    /// no skip (null). False where the rays cannot travel together at the top level (nothing
+    /// walked); a scene of one invertible copy has no top level to walk, and its rays that
+    /// cannot travel together go through the copy one by one (true).
     template <WalkOrder kOrder, class Offer>
     bool walk(const Ray* rays, const double* tmax, const std::int64_t* skip, unsigned n, PlacedPolygons& memory,
               Offer&& offer, TraceCounts& c) const;
