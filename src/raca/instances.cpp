@@ -104,26 +104,24 @@ const PlacedPolygons::Polygon& InstanceTracer::place_anew(std::uint32_t placemen
 }
 
 template <class Inside>
-[[gnu::always_inline]] inline auto InstanceTracer::inside_test(std::uint32_t placement, bool as_stored,
-                                                             std::uint32_t local, const StoredObject& o,
-                                                             const CornerRun& run, PlacedPolygons& memory,
-                                                             Inside&& inside) const {
-    if (as_stored) return inside([&](std::uint32_t j) -> const glm::dvec3& { return o.positions[run.vertices[j]]; });
-    const PlacedPolygons::Polygon& p = placed(placement, local, run, false, memory);
+[[gnu::always_inline]] inline auto InstanceTracer::inside_test(const Instance& in, std::uint32_t local,
+                                                             const StoredObject& o, const CornerRun& run,
+                                                             PlacedPolygons& memory, Inside&& inside) const {
+    if (in.as_stored) return inside([&](std::uint32_t j) -> const glm::dvec3& { return o.positions[run.vertices[j]]; });
+    const PlacedPolygons::Polygon& p = placed(in.placement, local, run, false, memory);
     return inside([&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; });
 }
 
-[[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, std::uint32_t placement, bool as_stored,
-                                                        const Candidate& c, PlacedPolygons& memory, double& t) const {
+[[gnu::always_inline]] inline bool InstanceTracer::meets(const RayFrame& rs, const Instance& in, const Candidate& c,
+                                                        PlacedPolygons& memory, double& t) const {
     // The exact test, on the corners placed as flatten places them (as stored, for the
     // identity: Instance::as_stored): inside first (it needs no plane), then the plane of
     // the placed corners.
-    const StoredObject& o = scene_.objects()[scene_.placements()[placement].object];
+    const StoredObject& o = scene_.objects()[scene_.placements()[in.placement].object];
     const CornerRun run = corners_of(o, c);
-    if (!inside_test(placement, as_stored, c.local, o, run, memory,
-                     [&](auto corner) { return passes_inside(rs, run.count, corner); }))
+    if (!inside_test(in, c.local, o, run, memory, [&](auto corner) { return passes_inside(rs, run.count, corner); }))
         return false;
-    const PlacedPolygons::Polygon& p = placed(placement, c.local, run, true, memory);
+    const PlacedPolygons::Polygon& p = placed(in.placement, c.local, run, true, memory);
     return p.normal != glm::dvec3(0.0) && meets_plane(rs, p.normal, p.offset, 0.0, t);
 }
 
@@ -147,7 +145,7 @@ template <WalkOrder kOrder, class Visit>
         if (static_cast<std::int64_t>(pl.first_polygon + c.local) == skip) return true;  // not even tested
         ++tests;
         double t;
-        if (!meets(rs, in.placement, in.as_stored, c, memory, t)) return true;
+        if (!meets(rs, in, c, memory, t)) return true;
         go_on = visit(pl.first_polygon + c.local, in.placement, c.local, t);
         return go_on;
     };
@@ -256,7 +254,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                     if (tested == 0) return m & left;
                     tests += ray_count(tested);
                     const CornerRun run = corners_of(o, c);
-                    const PacketMask inside = inside_test(in.placement, in.as_stored, k, o, run, memory, [&](auto corner) {
+                    const PacketMask inside = inside_test(in, k, o, run, memory, [&](auto corner) {
                         return passes_inside(frames, tested, run.count, corner);
                     });
                     if (inside == 0) return m & left;

@@ -162,15 +162,14 @@ private:
     const PlacedPolygons::Polygon& place_anew(std::uint32_t placement, std::uint32_t local, const CornerRun& run,
                                               bool plane, PlacedPolygons& memory) const;
     /// inside(corner) with corner(j) the world corner j of polygon `local` (vertices `run`) of
-    /// copy `placement`: read where it is stored (`as_stored`, Instance::as_stored) or placed
+    /// copy `in` (of object `o`): read where it is stored (Instance::as_stored) or placed
     /// through the worker's `memory`.
     template <class Inside>
-    auto inside_test(std::uint32_t placement, bool as_stored, std::uint32_t local, const StoredObject& o,
-                     const CornerRun& run, PlacedPolygons& memory, Inside&& inside) const;
-    /// The exact test of the ray against candidate `c` of copy `placement` (Instance::as_stored:
-    /// `as_stored`): whether it hits, and where (t).
-    bool meets(const RayFrame& rs, std::uint32_t placement, bool as_stored, const Candidate& c,
-               PlacedPolygons& memory, double& t) const;
+    auto inside_test(const Instance& in, std::uint32_t local, const StoredObject& o, const CornerRun& run,
+                     PlacedPolygons& memory, Inside&& inside) const;
+    /// The exact test of the ray against candidate `c` of copy `in`: whether it hits, and
+    /// where (t).
+    bool meets(const RayFrame& rs, const Instance& in, const Candidate& c, PlacedPolygons& memory, double& t) const;
     /// The ray in copy `in`'s own coordinates, as its box tests see it.
     SlabRay object_ray(const Instance& in, const Ray& ray) const;
     /// The ray through copy `in` alone: visit(index, placement, local, t) for each hit, until
