@@ -198,6 +198,37 @@ TEST(SoftgraNumerics, ThreadCountDoesNotChangeOneBit) {
             }
 }
 
+// The band lists are written on every thread from 2^18 entries (a polygon in each band it
+// reaches; below, on the calling thread), each range of 8,192 polygons of the set-up its
+// own task: 20,000 stripes (3 ranges), each through all 20 bands of a 40 x 160 image, make
+// 400,000. Side by side they tile the view on the plane z = 0, red left of x = 0 and green
+// right of it, so each pixel centre falls in a stripe of its half's colour: the image must
+// be that of two half-planes, on any thread count (an entry lost or misplaced leaves a row
+// of a band without its stripe: a black pixel or the wrong colour).
+TEST(SoftgraNumerics, LargeBandListsRenderTheSameOnAnyThreadCount) {
+    const int stripes = 20000, w = 40, h = 160;
+    ASSERT_GE(std::uint64_t{stripes} * (h / 8), std::uint64_t{1} << 18);
+    Mesh many, halves;
+    const double x0 = -0.515, x1 = 0.515;  // within the view (half width 0.518), past every pixel centre
+    for (int k = 0; k < stripes; ++k) {
+        const double a = x0 + (x1 - x0) * k / stripes, b = x0 + (x1 - x0) * (k + 1) / stripes;
+        many.rect_z(b <= 0 ? kRed : kGreen, a, -3, b, 3, 0);
+    }
+    halves.rect_z(kRed, x0, -3, 0, 3, 0);
+    halves.rect_z(kGreen, 0, -3, x1, 3, 0);
+    const Params s = unlit({0, 0, 5}, {0, 0, 0});
+    const sr::Image want = softgra(halves, s, w, h, soft_opts(Shading::Flat, 1, 1));
+    for (int i = 0; i < w; ++i) {  // the reference itself: red left of the middle, green right
+        EXPECT_EQ(want.at(i, h / 2), glm::vec3(i < w / 2 ? kRed.value : kGreen.value)) << i;
+    }
+    for (int threads : {1, 2, 3}) {
+        sr::softgra::Counts c;
+        const sr::Image got = softgra(many, s, w, h, soft_opts(Shading::Flat, 1, threads), &c);
+        EXPECT_EQ(c.work[sr::softgra::Count::Drawn], std::uint64_t{stripes});
+        EXPECT_TRUE(identical(got, want)) << threads << " threads";
+    }
+}
+
 // The set-up takes a copy of at most 8,192 polygons as one task and a larger one step by
 // step over ranges on every thread, with its arrays in different places: the same
 // polygons render to the same bits either way. A wavy field of 2 × 70 × 70 triangles in
