@@ -78,12 +78,30 @@ private:
         p.normal = shape.normal;
         p.offset = shape.offset;
         p.sphere = shape.sphere;
+        p.bent = bent_of(o)[k];
         if (p.degenerate()) {
             ++s_.degenerate_polygons;
         } else {
             for (std::uint32_t i = 0; i < p.count; ++i) s_.normals[s_.corners[p.first + i]] += p.normal;
         }
         s_.polygons.push_back(p);
+    }
+
+    /// Which polygons of `o` are bent (polygon_shape.h), decided on its own corners when it
+    /// is first placed.
+    const std::vector<std::uint8_t>& bent_of(const StoredObject& o) {
+        const std::size_t at = static_cast<std::size_t>(&o - in_.objects().data());
+        std::vector<std::uint8_t>& b = bent_[at];
+        if (b.size() == o.polygon_count()) return b;
+        b.assign(o.polygon_count(), 0);
+        std::vector<glm::dvec3> pts;
+        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
+            if (o.starts[k + 1] - o.starts[k] <= 3) continue;
+            pts.clear();
+            for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
+            b[k] = bent(pts.data(), pts.size());
+        }
+        return b;
     }
 
     /// With a crease: the normal at each corner of the copy whose first polygon is `first`.
@@ -107,6 +125,7 @@ private:
     Scene& s_;
     const Crease crease_;
     std::vector<std::optional<VertexPolygons>> around_;  ///< per object, made when first placed (with a crease)
+    std::vector<std::vector<std::uint8_t>> bent_ = std::vector<std::vector<std::uint8_t>>(in_.objects().size());
     std::vector<glm::dvec3> pts_;
     std::vector<Sphere> scratch_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -78,6 +79,19 @@ PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere)
         out.offset = glm::dot(out.normal, centre);
     }
     return out;
+}
+
+bool bent(const glm::dvec3* points, std::size_t count) {
+    if (count <= 3) return false;
+    std::vector<glm::dvec3> copy(points, points + count);  // polygon_shape may scale what it is given
+    const PolygonShape shape = polygon_shape(copy.data(), count, false);
+    if (shape.degenerate()) return false;
+    double far = 0, size = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        far = std::max(far, std::abs(glm::dot(shape.normal, points[i] - shape.sphere.center)));
+        size = std::max(size, numerics::max_abs(points[i]));
+    }
+    return far > 0x1p-40 * size;
 }
 
 glm::dvec3 newell_normal(const glm::dvec3* p, std::size_t n) { return newell_about(p, n, mean_of(p, n)); }

@@ -11,6 +11,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "sr/geometry/polygon_shape.h"
 #include "sr/util/numerics.h"
 #include "sr/util/parallel.h"
 
@@ -63,6 +64,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         if (o.positions.size() >= Candidate::kRun) throw std::length_error("raca: an object of 2^32 - 1 vertices or more");
     objects_.resize(objects.size());
     candidates_.resize(objects.size());
+    bent_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
         auto keep = [&](std::uint32_t k) { return o.starts[k + 1] - o.starts[k] >= 3; };
@@ -73,6 +75,18 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
                 hi = glm::max(hi, o.positions[o.corners[c]]);
             }
         };
+        // Which polygons are bent (sr::bent), on the object's own corners, as flatten decides.
+        BigArray<std::uint8_t>& bent_list = bent_[oi];
+        bent_list.assign(o.polygon_count(), 0);
+        parallel_chunks(o.polygon_count(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
+            std::vector<glm::dvec3> pts;
+            for (std::size_t k = b; k < e; ++k) {
+                if (o.starts[k + 1] - o.starts[k] <= 3) continue;
+                pts.clear();
+                for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
+                bent_list[k] = bent(pts.data(), pts.size());
+            }
+        });
         Bvh& bvh = objects_[oi];
         bvh = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
         // The candidates in leaf order; the walks then visit them by place.

@@ -47,9 +47,12 @@ bool Tracer::hit_polygon(const RaySpace& rs, std::uint32_t index, double tmin, d
     if (p.degenerate()) return false;
     ++tests;
     double tt;
-    if (!meets_plane(rs, p.normal, p.offset, tmin, tt)) return false;
-    if (!passes_inside(rs, p.count, [&](std::uint32_t k) -> const glm::dvec3& { return scene_.corner_position(p, k); }))
+    auto corner = [&](std::uint32_t k) -> const glm::dvec3& { return scene_.corner_position(p, k); };
+    if (p.bent) {  // its fan, not its plane (exact_test.h, meets_fan)
+        if (!passes_inside(rs, p.count, corner) || !meets_fan(rs, p.count, corner, tmin, tt)) return false;
+    } else if (!meets_plane(rs, p.normal, p.offset, tmin, tt) || !passes_inside(rs, p.count, corner)) {
         return false;
+    }
     t = tt;
     return true;
 }

@@ -4,4 +4,4 @@ sr_test(raca_tests shading_test.cpp antialias_test.cpp numerics_test.cpp termina
          exact_test_test.cpp sample_cache_test.cpp)
 add_dependencies(raca_tests sphere)
 # raca keeps a placed scene's copies as matrices: the same bits as the flattened scene, at any transform.
-sr_test(raca_instance_tests instances_test.cpp)
+sr_test(raca_instance_tests instances_test.cpp bent_polygons_test.cpp)

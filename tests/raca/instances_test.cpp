@@ -19,6 +19,7 @@
 #include "sr/raca/raycast.h"
 #include "sr/raca/tracer.h"
 #include "support/render.h"
+#include "support/scenes.h"
 #include "support/test_support.h"
 
 namespace {
@@ -123,25 +124,15 @@ TEST(RacaInstances, ALargeObjectOfTrianglesAndQuadsHitsWhatTheFlattenedOneHits) 
     // An object of more than 65,536 polygons (built on every thread, its candidates listed
     // on them, a triangle's vertices in its candidate, a quad's read from the object): a
     // corrugated sheet of 58,480 triangles and
-    // 14,960 quads (every third row; planar: on a non-planar polygon the tracers may
-    // differ, docs/numerics.md), its vertices shared, placed plainly and mirrored and
+    // 14,960 quads (every third row; planar: bent ones are bent_polygons_test.cpp's), its
+    // vertices shared, placed plainly and mirrored and
     // turned, lit so that each copy shadows the other. The flattened scene through the
     // one-level hierarchy is the reference (the paper's spheres would test every polygon).
-    constexpr int kColumns = 340, kRows = 130;
-    std::string text = "define sheet\n";
-    auto vname = [&](int i, int j) { return "V" + std::to_string(j * (kColumns + 1) + i + 1); };
-    for (int j = 0; j <= kRows; ++j)
-        for (int i = 0; i <= kColumns; ++i)
-            text += "  " + vname(i, j) + " " + std::to_string(i * 0.01) + " " + std::to_string(j * 0.01) + " " +
-                    std::to_string(0.05 * std::sin(i * 0.3)) + ";\n";
-    for (int j = 0; j < kRows; ++j)
-        for (int i = 0; i < kColumns; ++i) {
-            const std::string a = vname(i, j), b = vname(i + 1, j), c = vname(i + 1, j + 1), d = vname(i, j + 1);
-            if (j % 3 == 0) text += "  P #A0C0E0 " + a + " " + b + " " + c + " " + d + ";\n";
-            else text += "  P #E0A060 " + a + " " + b + " " + c + "; P #60E0A0 " + a + " " + c + " " + d + ";\n";
-        }
-    text += "defend;\ndefine scene\n  call sheet translate -1.7 -0.5 0;\n"
-            "  call sheet mirror x rotate x 40 translate 1.7 -0.2 0.6;\ndefend;\n";
+    const std::string text =
+        ref::sheet_definition("sheet", 340, 130, 0.01, [](int i, int) { return 0.05 * std::sin(i * 0.3); },
+                              [](int j) { return j % 3 == 0; }) +
+        "define scene\n  call sheet translate -1.7 -0.5 0;\n"
+        "  call sheet mirror x rotate x 40 translate 1.7 -0.2 0.6;\ndefend;\n";
     const sr::PlacedScene scene = srtest::placed_from_text(text);
     ASSERT_GT(scene.objects()[scene.placements()[1].object].polygon_count(), 65536u);
     const sr::UserSettings user = srtest::user_from_text("eye 0 0.3 4\nlook 0 -0.05 -1\nfov 50\nsize 64 48\n"

@@ -111,4 +111,24 @@ Params coplanar_pair_view() {
     return s;
 }
 
+std::string sheet_definition(const std::string& name, int columns, int rows, double step,
+                             const std::function<double(int, int)>& height, const std::function<bool(int)>& quads) {
+    std::string text = "define " + name + "\n";
+    auto vname = [&](int i, int j) {
+        std::string v = "V";  // not "V" + …: GCC 12 warns falsely of an overlap there (-Wrestrict)
+        return v += std::to_string(j * (columns + 1) + i + 1);
+    };
+    for (int j = 0; j <= rows; ++j)
+        for (int i = 0; i <= columns; ++i)
+            text += "  " + vname(i, j) + " " + std::to_string(i * step) + " " + std::to_string(j * step) + " " +
+                    std::to_string(height(i, j)) + ";\n";
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < columns; ++i) {
+            const std::string a = vname(i, j), b = vname(i + 1, j), c = vname(i + 1, j + 1), d = vname(i, j + 1);
+            if (quads(j)) text += "  P #A0C0E0 " + a + " " + b + " " + c + " " + d + ";\n";
+            else text += "  P #E0A060 " + a + " " + b + " " + c + "; P #60E0A0 " + a + " " + c + " " + d + ";\n";
+        }
+    return text + "defend;\n";
+}
+
 }  // namespace ref

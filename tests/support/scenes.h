@@ -2,6 +2,8 @@
 /// Scenes the renderer tests share, built as reference meshes (reference.h) with the views
 /// that go with them.
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "support/reference.h"
 
@@ -35,6 +37,12 @@ Params cube_on_checker_view();
 
 /// A grey 6×6 floor in y = 0 and a square of colour `c` over [x0, x1] × [z0, z1] at y = 1.
 Mesh floor_and_square(const Color& c, double x0, double z0, double x1, double z1);
+
+/// The text of `define NAME … defend;` for a sheet over a grid of (columns + 1) × (rows + 1)
+/// shared vertices, vertex (i, j) at (i step, j step, height(i, j)): each cell of row j a
+/// quad (#A0C0E0) where quads(j), else two triangles (#E0A060, #60E0A0).
+std::string sheet_definition(const std::string& name, int columns, int rows, double step,
+                             const std::function<double(int, int)>& height, const std::function<bool(int)>& quads);
 
 /// The closed cube [-1, 1]^3, one colour per axis, for looking at from inside.
 Mesh closed_cube();

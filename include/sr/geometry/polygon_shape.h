@@ -31,4 +31,12 @@ struct PolygonShape {
 /// so the rule holds at every scale: `points` is then scaled in place (pass a copy).
 PolygonShape polygon_shape(glm::dvec3* points, std::size_t count, bool sphere = true);
 
+/// Whether the polygon of corners points[0..count) is bent: a corner lies farther from
+/// its Newell plane than rounding explains, 2^-40 of its largest coordinate (the distance
+/// is computed to a few 2^-53 of it). A triangle never is. Decided on a stored polygon's
+/// own corners, once for all its copies (an affine placement keeps a flat polygon flat and
+/// a bent one bent), so every raca tracer decides alike; raca then takes a ray's hit on a
+/// bent polygon from its fan of triangles (raca/exact_test.h, meets_fan), not its plane.
+bool bent(const glm::dvec3* points, std::size_t count);
+
 }  // namespace sr

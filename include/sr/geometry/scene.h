@@ -24,6 +24,7 @@ struct Polygon {
     glm::dvec3 normal{0.0};    ///< unit Newell normal (front side); zero for a zero-area polygon
     double offset = 0.0;       ///< plane: dot(normal, x) == offset
     Sphere sphere;             ///< encloses every corner
+    bool bent = false;         ///< corners off its plane (polygon_shape.h, bent): hit by its fan
     bool degenerate() const { return normal == glm::dvec3(0.0); }
 };
 

@@ -124,6 +124,31 @@ inline bool meets_plane(const RayFrame& rs, const glm::dvec3& normal, double off
     return true;
 }
 
+/// Where the ray meets a bent polygon (sr::bent: corners off its Newell plane), whose
+/// outline it passes inside: on the first triangle of its fan from corner 0 whose outline
+/// it passes inside too, if at t > tmin. The point then lies in that triangle, within the
+/// corners' hull, which every tracer's bounds (boxes, spheres, a copy's object-space boxes)
+/// enclose as they enclose a flat polygon — where the Newell plane can be met far outside
+/// them by a grazing ray, and one tracer would cull what another tests. The fan's inner
+/// edges are shared, and the inside test is watertight, so a ray inside the outline is
+/// inside a fan triangle (an odd number of them). The triangle's normal is scaled by a
+/// power of two (exactly) before its plane is made, so nothing overflows.
+template <class Corner>
+bool meets_fan(const RayFrame& rs, std::uint32_t count, Corner&& corner, double tmin, double& t) {
+    const glm::dvec3 a = corner(0);
+    for (std::uint32_t k = 1; k + 1 < count; ++k) {
+        const glm::dvec3 tri[3] = {a, corner(k), corner(k + 1)};
+        if (!passes_inside(rs, 3, [&](std::uint32_t j) -> const glm::dvec3& { return tri[j]; })) continue;
+        glm::dvec3 n = glm::cross(tri[1] - a, tri[2] - a);
+        const double most = numerics::max_abs(n);
+        if (!(most > 0)) return false;
+        const int e = std::ilogb(most);
+        n = glm::dvec3(std::ldexp(n.x, -e), std::ldexp(n.y, -e), std::ldexp(n.z, -e));
+        return meets_plane(rs, n, glm::dot(n, a), tmin, t);
+    }
+    return false;
+}
+
 /// The nearest-hit rule of both renderers: a hit at t replaces the best one (t_best, index
 /// best) when nearer beyond the tie tolerance, or within it and of a lower index.
 inline bool nearer_hit(double t, std::int64_t index, double t_best, std::int64_t best) {

@@ -195,6 +195,7 @@ private:
     const PlacedScene& scene_;
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners, by place
     std::vector<BigArray<Candidate>> candidates_;  ///< per stored object, its hierarchy's items in leaf order
+    std::vector<BigArray<std::uint8_t>> bent_;  ///< per stored object, per polygon: bent (sr::bent), hit by its fan
     std::vector<Instance> instances_;
     Bvh top_;                   ///< over instances_, by their world boxes
     Lanes4 lanes_ = native_lanes();  ///< asked once, not per walk
