@@ -60,11 +60,10 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
     // A polygon of fewer than 3 corners has no area anywhere; whether a placed one has is
     // decided by the exact test, in world space.
     const std::vector<StoredObject>& objects = scene.objects();
-    for (const StoredObject& o : objects)  // a candidate's kRun is no vertex's number
-        if (o.positions.size() >= Candidate::kRun) throw std::length_error("raca: an object of 2^32 - 1 vertices or more");
+    for (const StoredObject& o : objects)  // a candidate's kRun and kBentRun are no vertex's number
+        if (o.positions.size() >= Candidate::kBentRun) throw std::length_error("raca: an object of 2^32 - 2 vertices or more");
     objects_.resize(objects.size());
     candidates_.resize(objects.size());
-    bent_.resize(objects.size());
     auto build = [&](std::size_t oi, int build_threads) {
         const StoredObject& o = objects[oi];
         auto keep = [&](std::uint32_t k) { return o.starts[k + 1] - o.starts[k] >= 3; };
@@ -75,18 +74,6 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
                 hi = glm::max(hi, o.positions[o.corners[c]]);
             }
         };
-        // Which polygons are bent (sr::bent), on the object's own corners, as flatten decides.
-        BigArray<std::uint8_t>& bent_list = bent_[oi];
-        bent_list.assign(o.polygon_count(), 0);
-        parallel_chunks(o.polygon_count(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
-            std::vector<glm::dvec3> pts;
-            for (std::size_t k = b; k < e; ++k) {
-                if (o.starts[k + 1] - o.starts[k] <= 3) continue;
-                pts.clear();
-                for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
-                bent_list[k] = bent(pts.data(), pts.size());
-            }
-        });
         Bvh& bvh = objects_[oi];
         bvh = build_bvh(bvh_items(o.polygon_count(), build_threads, keep, box_of), build_threads);
         // The candidates in leaf order; the walks then visit them by place.
@@ -94,12 +81,21 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         list.resize(bvh.order.size());
         const BigArray<std::uint32_t> order = bvh.take_order(list.data(), sizeof(Candidate));
         parallel_chunks(order.size(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
+            std::vector<glm::dvec3> pts;
             for (std::size_t i = b; i < e; ++i) {
                 const std::uint32_t k = order[i], first = o.starts[k], n = o.starts[k + 1] - first;
                 Candidate& c = list[i];
                 c.local = k;
-                if (n == 3) c.vertex[0] = o.corners[first], c.vertex[1] = o.corners[first + 1], c.vertex[2] = o.corners[first + 2];
-                else c.vertex[0] = Candidate::kRun, c.vertex[1] = first, c.vertex[2] = n;
+                if (n == 3) {
+                    c.vertex[0] = o.corners[first], c.vertex[1] = o.corners[first + 1], c.vertex[2] = o.corners[first + 2];
+                    continue;
+                }
+                // Bent or not on the object's own corners, as flatten decides (sr::bent).
+                pts.clear();
+                for (std::uint32_t j = first; j < first + n; ++j) pts.push_back(o.positions[o.corners[j]]);
+                c.vertex[0] = bent(pts.data(), n) ? Candidate::kBentRun : Candidate::kRun;
+                c.vertex[1] = first;
+                c.vertex[2] = n;
             }
         });
     };

@@ -27,9 +27,14 @@ inline void keep_nearer(double tmin, std::uint64_t index, std::uint32_t placemen
 
 /// Where the ray meets placed polygon `p`, whose outline it passes inside (its plane made):
 /// on the plane, or for a bent one on its fan (exact_test.h, meets_fan), at t > 0.
-inline bool meets_placed(const RayFrame& rs, const PlacedPolygons::Polygon& p, bool bent, double& t) {
-    if (!bent) return meets_plane(rs, p.normal, p.offset, 0.0, t);
+/// The fan's test out of line: rare, and kept out of the walks' hot code.
+[[gnu::noinline]] bool meets_placed_fan(const RayFrame& rs, const PlacedPolygons::Polygon& p, double& t) {
     return meets_fan(rs, p.count, [&](std::uint32_t j) -> const glm::dvec3& { return p.corners[j]; }, 0.0, t);
+}
+[[gnu::always_inline]] inline bool meets_placed(const RayFrame& rs, const PlacedPolygons::Polygon& p, bool bent,
+                                                double& t) {
+    if (__builtin_expect(bent, 0)) return meets_placed_fan(rs, p, t);
+    return meets_plane(rs, p.normal, p.offset, 0.0, t);
 }
 
 /// blocked()'s rule: whether a hit at t blocks the segment (the walks never offer the
@@ -124,13 +129,12 @@ template <class Inside>
     // The exact test, on the corners placed as flatten places them (as stored, for the
     // identity: Instance::as_stored): inside first (it needs no plane), then the plane of
     // the placed corners.
-    const std::uint32_t object = scene_.placements()[in.placement].object;
-    const StoredObject& o = scene_.objects()[object];
+    const StoredObject& o = scene_.objects()[scene_.placements()[in.placement].object];
     const CornerRun run = corners_of(o, c);
     if (!inside_test(in, c.local, o, run, memory, [&](auto corner) { return passes_inside(rs, run.count, corner); }))
         return false;
     const PlacedPolygons::Polygon& p = placed(in.placement, c.local, run, true, memory);
-    return p.normal != glm::dvec3(0.0) && meets_placed(rs, p, !c.triangle() && bent_[object][c.local] != 0, t);
+    return p.normal != glm::dvec3(0.0) && meets_placed(rs, p, c.bent(), t);
 }
 
 [[gnu::always_inline]] inline SlabRay InstanceTracer::object_ray(const Instance& in, const Ray& ray) const {
@@ -222,7 +226,6 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
         const Bvh& bvh = objects_[pl.object];
         const BigArray<Candidate>& candidates = candidates_[pl.object];
         const StoredObject& o = scene_.objects()[pl.object];
-        const std::uint8_t* bent = bent_[pl.object].data();
         entries += ray_count(lanes);
         bvh_detail::FloatPacket p;
         if (in.invertible && (lanes & (lanes - 1)) != 0) {  // one ray alone goes alone: cheaper
@@ -269,11 +272,10 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                     if (inside == 0) return m & left;
                     const PlacedPolygons::Polygon& poly = placed(in.placement, k, run, true, memory);
                     if (poly.normal == glm::dvec3(0.0)) return m & left;
-                    const bool bent_here = !c.triangle() && bent[k] != 0;  // a triangle never is
                     for (PacketMask r = inside; r != 0; r &= r - 1) {
                         const unsigned ray = static_cast<unsigned>(__builtin_ctz(r));
                         double t;
-                        if (meets_placed(rs[ray], poly, bent_here, t) &&
+                        if (meets_placed(rs[ray], poly, c.bent(), t) &&
                             !offer(ray, pl.first_polygon + k, in.placement, k, t))
                             left &= ~(1u << ray);
                     }

@@ -117,12 +117,15 @@ private:
     /// A stored polygon as the walks meet it, in its object's leaf order (the hierarchy's
     /// items are these, by place): its number and, for a triangle, its vertices in drawing
     /// order — what its test reads, next to its leaf's other polygons'. Another polygon holds
-    /// kRun, then where its corners start in the object's list, and their count.
+    /// kRun (kBentRun for a bent one, sr::bent: met on its fan), then where its corners
+    /// start in the object's list, and their count.
     struct Candidate {
         static constexpr std::uint32_t kRun = ~std::uint32_t(0);  ///< no vertex has this number
+        static constexpr std::uint32_t kBentRun = kRun - 1;       ///< nor this one
         std::uint32_t local;
         std::uint32_t vertex[3];
-        bool triangle() const { return vertex[0] != kRun; }
+        bool triangle() const { return vertex[0] < kBentRun; }
+        bool bent() const { return vertex[0] == kBentRun; }
     };
     /// A polygon's vertex numbers, in drawing order: `count` of them from `vertices`.
     struct CornerRun {
@@ -195,7 +198,6 @@ private:
     const PlacedScene& scene_;
     std::vector<Bvh> objects_;  ///< per stored object, over its polygons of 3 or more corners, by place
     std::vector<BigArray<Candidate>> candidates_;  ///< per stored object, its hierarchy's items in leaf order
-    std::vector<BigArray<std::uint8_t>> bent_;  ///< per stored object, per polygon: bent (sr::bent), hit by its fan
     std::vector<Instance> instances_;
     Bvh top_;                   ///< over instances_, by their world boxes
     Lanes4 lanes_ = native_lanes();  ///< asked once, not per walk
