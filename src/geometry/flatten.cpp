@@ -93,14 +93,8 @@ private:
         const std::size_t at = static_cast<std::size_t>(&o - in_.objects().data());
         std::vector<std::uint8_t>& b = bent_[at];
         if (b.size() == o.polygon_count()) return b;
-        b.assign(o.polygon_count(), 0);
-        std::vector<glm::dvec3> pts;
-        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) {
-            if (o.starts[k + 1] - o.starts[k] <= 3) continue;
-            pts.clear();
-            for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
-            b[k] = bent(pts.data(), pts.size());
-        }
+        b.resize(o.polygon_count());
+        for (std::uint32_t k = 0; k < o.polygon_count(); ++k) b[k] = bent(o, k);
         return b;
     }
 

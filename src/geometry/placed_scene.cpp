@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
@@ -25,6 +26,13 @@ Box place_box(const glm::dmat4& m, const Box& b) {
         out.hi = glm::max(out.hi, p);
     }
     return out;
+}
+
+bool bent(const StoredObject& o, std::uint32_t k) {
+    if (o.starts[k + 1] - o.starts[k] <= 3) return false;  // a triangle never is
+    std::vector<glm::dvec3> pts;
+    for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
+    return bent(pts.data(), pts.size());
 }
 
 Box box_of(std::span<const glm::dvec3> points) {

@@ -11,7 +11,6 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "sr/geometry/polygon_shape.h"
 #include "sr/util/numerics.h"
 #include "sr/util/parallel.h"
 
@@ -81,7 +80,6 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
         list.resize(bvh.order.size());
         const BigArray<std::uint32_t> order = bvh.take_order(list.data(), sizeof(Candidate));
         parallel_chunks(order.size(), kBuildChunk, build_threads, [&](std::size_t b, std::size_t e, int, int) {
-            std::vector<glm::dvec3> pts;
             for (std::size_t i = b; i < e; ++i) {
                 const std::uint32_t k = order[i], first = o.starts[k], n = o.starts[k + 1] - first;
                 Candidate& c = list[i];
@@ -90,10 +88,7 @@ InstanceTracer::InstanceTracer(const PlacedScene& scene, int threads) : scene_(s
                     c.vertex[0] = o.corners[first], c.vertex[1] = o.corners[first + 1], c.vertex[2] = o.corners[first + 2];
                     continue;
                 }
-                // Bent or not on the object's own corners, as flatten decides (sr::bent).
-                pts.clear();
-                for (std::uint32_t j = first; j < first + n; ++j) pts.push_back(o.positions[o.corners[j]]);
-                c.vertex[0] = bent(pts.data(), n) ? Candidate::kBentRun : Candidate::kRun;
+                c.vertex[0] = bent(o, k) ? Candidate::kBentRun : Candidate::kRun;  // as flatten decides
                 c.vertex[1] = first;
                 c.vertex[2] = n;
             }

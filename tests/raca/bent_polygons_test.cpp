@@ -3,13 +3,13 @@
 // flattened polygons and the copies kept — so the image and the blocked shadow rays are the
 // same bits whichever `--accel` renders it.
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "sr/geometry/flatten.h"
 #include "sr/raca/raycast.h"
+#include "support/image_checks.h"
 #include "support/render.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -18,11 +18,6 @@ namespace {
 
 using sr::raca::Accel;
 using sr::raca::Antialias;
-
-bool same_bits(const sr::Image& a, const sr::Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
-}
 
 // A rippled sheet of quads, its height a wave along both axes (so no quad is planar: its
 // corners lie up to some 1e-3 off its Newell plane, a tenth of a per cent of its size) with
@@ -54,8 +49,8 @@ TEST(RacaBentPolygons, EveryTracerFindsTheSameHits) {
         EXPECT_GT(blocked(kept), 0u) << "a copy shadows the other";
         EXPECT_EQ(blocked(spheres), blocked(kept)) << "aa " << static_cast<int>(aa);
         EXPECT_EQ(blocked(flat), blocked(kept)) << "aa " << static_cast<int>(aa);
-        EXPECT_TRUE(same_bits(a, c)) << "spheres against the copies kept, aa " << static_cast<int>(aa);
-        EXPECT_TRUE(same_bits(b, c)) << "the flattened hierarchy against the copies kept, aa " << static_cast<int>(aa);
+        EXPECT_TRUE(ref::identical(a, c)) << "spheres against the copies kept, aa " << static_cast<int>(aa);
+        EXPECT_TRUE(ref::identical(b, c)) << "the flattened hierarchy against the copies kept, aa " << static_cast<int>(aa);
     }
 }
 

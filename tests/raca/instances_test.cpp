@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <initializer_list>
 #include <string>
@@ -18,6 +17,7 @@
 #include "sr/raca/instances.h"
 #include "sr/raca/raycast.h"
 #include "sr/raca/tracer.h"
+#include "support/image_checks.h"
 #include "support/render.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -85,11 +85,6 @@ sr::raca::Options options(Antialias aa, Accel accel, bool smooth, int threads) {
     return o;
 }
 
-bool same_bits(const sr::Image& a, const sr::Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
-}
-
 // The tracers keep a reference to their scene: one made from a temporary would dangle, so
 // that does not compile (checked here at compile time).
 TEST(RacaTracers, KeepTheirSceneSoATemporaryCannotBeGiven) {
@@ -112,7 +107,7 @@ TEST(RacaInstances, TheSameBitsAsTheFlattenedScene) {
                 sr::raca::Counts flat, kept;
                 const sr::Image a = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Spheres, smooth, 1), &flat);
                 const sr::Image b = sr::raca::render(scene, user, 64, 48, options(aa, Accel::Bvh, smooth, threads), &kept);
-                EXPECT_TRUE(same_bits(a, b)) << "aa " << static_cast<int>(aa) << " smooth " << smooth << " threads " << threads;
+                EXPECT_TRUE(ref::identical(a, b)) << "aa " << static_cast<int>(aa) << " smooth " << smooth << " threads " << threads;
                 EXPECT_EQ(flat.work[sr::raca::Count::PrimaryRays], kept.work[sr::raca::Count::PrimaryRays]);
                 EXPECT_EQ(flat.work[sr::raca::Count::ShadowRaysBlocked], kept.work[sr::raca::Count::ShadowRaysBlocked]);
                 EXPECT_GT(kept.trace[sr::raca::TraceCount::InstanceEntries], 0u) << "the copies were entered";
@@ -142,7 +137,7 @@ TEST(RacaInstances, ALargeObjectOfTrianglesAndQuadsHitsWhatTheFlattenedOneHits) 
     const sr::Scene flattened = sr::flatten(scene);
     const sr::Image a = sr::raca::render(flattened, user, 64, 48, options(Antialias::Adaptive, Accel::Bvh, true, 1), &flat);
     const sr::Image b = sr::raca::render(scene, user, 64, 48, options(Antialias::Adaptive, Accel::Bvh, true, 2), &kept);
-    EXPECT_TRUE(same_bits(a, b));
+    EXPECT_TRUE(ref::identical(a, b));
     EXPECT_EQ(flat.work[sr::raca::Count::ShadowRaysBlocked], kept.work[sr::raca::Count::ShadowRaysBlocked]);
     EXPECT_GT(kept.work[sr::raca::Count::ShadowRaysBlocked], 0u) << "a copy shadows the other";
 }
@@ -193,7 +188,7 @@ defend;
     for (bool smooth : {false, true}) {
         const sr::Image a = sr::raca::render(scene, user, 48, 36, options(Antialias::Corners, Accel::Spheres, smooth, 1));
         const sr::Image b = sr::raca::render(scene, user, 48, 36, options(Antialias::Corners, Accel::Bvh, smooth, 1));
-        EXPECT_TRUE(same_bits(a, b)) << "smooth " << smooth;
+        EXPECT_TRUE(ref::identical(a, b)) << "smooth " << smooth;
         int lit = 0;
         for (const glm::vec3& p : b.pixels) lit += p != user.background;
         EXPECT_GT(lit, 20) << "the copies are in view";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include <glm/common.hpp>
 
@@ -33,7 +34,9 @@ double image_diff(const sr::Image& a, const sr::Image& b) {
 }
 
 bool identical(const sr::Image& a, const sr::Image& b) {
-    return a.width == b.width && a.height == b.height && a.pixels == b.pixels;
+    // Byte for byte, not ==: a zero's sign counts, as its doc says (and a NaN equals itself).
+    return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(a.pixels[0])) == 0;
 }
 
 void dump(const std::string& name, const sr::Image& img) {

@@ -37,6 +37,10 @@ struct StoredObject {
     std::uint32_t polygon_count() const { return static_cast<std::uint32_t>(colors.size()); }
 };
 
+/// Whether polygon k of `o` is bent (polygon_shape.h, bent), decided on the object's own
+/// corners: once for all its copies, and alike wherever it is asked (flatten, raca's copies).
+bool bent(const StoredObject& o, std::uint32_t k);
+
 /// One placed copy of an object.
 struct Placement {
     glm::dmat4 matrix{1.0};          ///< world = matrix · local: the calls' transforms, composed as flatten does
