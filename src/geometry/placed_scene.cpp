@@ -11,6 +11,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "sr/geometry/corner_buffer.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/util/memory.h"
 #include "sr/util/numerics.h"
@@ -30,9 +31,11 @@ Box place_box(const glm::dmat4& m, const Box& b) {
 
 bool bent(const StoredObject& o, std::uint32_t k) {
     if (o.starts[k + 1] - o.starts[k] <= 3) return false;  // a triangle never is
-    std::vector<glm::dvec3> pts;
-    for (std::uint32_t c = o.starts[k]; c < o.starts[k + 1]; ++c) pts.push_back(o.positions[o.corners[c]]);
-    return bent(pts.data(), pts.size());
+    const std::uint32_t first = o.starts[k], n = o.starts[k + 1] - first;
+    CornerBuffer buf;
+    glm::dvec3* pts = buf.reserve(n);
+    for (std::uint32_t c = 0; c < n; ++c) pts[c] = o.positions[o.corners[first + c]];
+    return bent(pts, n);
 }
 
 Box box_of(std::span<const glm::dvec3> points) {

@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "sr/geometry/corner_buffer.h"
 #include "sr/util/numerics.h"
 
 namespace sr {
@@ -83,8 +84,10 @@ PolygonShape polygon_shape(glm::dvec3* pts, std::size_t count, bool with_sphere)
 
 bool bent(const glm::dvec3* points, std::size_t count) {
     if (count <= 3) return false;
-    std::vector<glm::dvec3> copy(points, points + count);  // polygon_shape may scale what it is given
-    const PolygonShape shape = polygon_shape(copy.data(), count, false);
+    CornerBuffer buf;  // polygon_shape may scale what it is given
+    glm::dvec3* copy = buf.reserve(static_cast<std::uint32_t>(count));
+    std::copy(points, points + count, copy);
+    const PolygonShape shape = polygon_shape(copy, count, false);
     if (shape.degenerate()) return false;
     double far = 0, size = 0;
     for (std::size_t i = 0; i < count; ++i) {

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "sr/geometry/camera.h"
+#include "sr/geometry/corner_buffer.h"
 #include "sr/geometry/placed_scene.h"
 #include "sr/geometry/polygon_shape.h"
 #include "sr/raca/bvh.h"
@@ -20,21 +21,6 @@
 #include "sr/raca/tracer.h"
 
 namespace sr::raca {
-
-/// Room for a placed polygon's world corners: on the stack for the usual few, else on the heap.
-class CornerBuffer {
-public:
-    glm::dvec3* reserve(std::uint32_t n) {
-        if (n <= kInline) return inline_;
-        heap_.resize(n);
-        return heap_.data();
-    }
-
-private:
-    static constexpr std::uint32_t kInline = 16;
-    glm::dvec3 inline_[kInline];
-    std::vector<glm::dvec3> heap_;
-};
 
 /// A worker's memory of the placed polygons it tested last — a ray next to the last one
 /// mostly meets the same ones: their world corners, and their plane once made, by copy and
