@@ -9,6 +9,7 @@
 
 #include "sr/file/mesh_import.h"
 #include "sr/file/parser.h"
+#include "sr/util/numerics.h"
 
 namespace sr {
 
@@ -78,6 +79,10 @@ void ObjectLibrary::vertex(std::string_view name, const glm::dvec3& p, const Fil
     if (!vertex_index_.add(name, v))
         throw InputError(loc, "vertex '" + std::string(name) + "' defined twice in object '" + d.name + "'");
     d.positions.push_back(p);
+    if (d.far_vertex == Definition::kNoVertex && !numerics::within_coordinate_range(p)) {
+        d.far_vertex = v;
+        d.far_vertex_pos = {loc.line, loc.column};
+    }
     // The names are kept from the first that is not V<v + 1>, the ones before it made then.
     if (d.vertex_names.empty() && VertexIndex::number(name) == std::uint64_t{v} + 1) return;
     for (std::uint32_t k = static_cast<std::uint32_t>(d.vertex_names.size()); k < v; ++k)

@@ -84,7 +84,9 @@ void check_placement(const Definition::Call* call, const Definition& d, const St
         for (int k = 0; k < 3; ++k) worst = std::isnan(p[k]) || std::isnan(worst) ? NAN : std::max(worst, std::abs(p[k]));
         char at[80];
         std::snprintf(at, sizeof at, "%g, beyond the %g", worst, numerics::kMaxCoordinate);
-        throw InputError(call ? call->loc : d.loc, (call ? "placed here, vertex '" : "vertex '") + d.vertex_name(static_cast<std::uint32_t>(i)) +
+        // Unplaced (the rendered object itself), at the vertex where it is written.
+        const FileLoc own = i == d.far_vertex ? FileLoc{d.loc.file, d.far_vertex_pos.line, d.far_vertex_pos.column} : d.loc;
+        throw InputError(call ? call->loc : own, (call ? "placed here, vertex '" : "vertex '") + d.vertex_name(static_cast<std::uint32_t>(i)) +
                                                        "' of '" + d.name + "' has a coordinate of " + at +
                                                        " the renderers compute with");
     }

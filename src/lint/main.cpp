@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
             user_text = std::string(sr::read_text_input(user, sr::Limits{}.max_file_bytes).bytes);
             sr::parse_user_text(user_text, user);  // bad input is an error, as in the renderers
         }
+        // What the renderers refuse as placed (a vertex beyond the range they compute with,
+        // transforms that overflow), refused here too, before any warning.
+        const sr::PlacedScene placed(rec.library(), sr::PlacedScene::PolygonLimit::Stored);
         std::vector<sr::lint::Diagnostic> found = sr::lint::lint_objects(rec);
         if (!user.empty()) sr::lint::check_gloss(user_text, user, {}, found);
         std::size_t warnings = 0;
@@ -43,7 +46,7 @@ int main(int argc, char** argv) {
             std::cout << sr::lint::format(d) << "\n";
             warnings += d.kind == sr::lint::Diagnostic::Kind::Warning;
         }
-        if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(sr::PlacedScene(rec.library(), sr::PlacedScene::PolygonLimit::Stored).bounds()) << "\n";
+        if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(placed.bounds()) << "\n";
         std::cout.flush();
         std::cerr << warnings << (warnings == 1 ? " warning" : " warnings") << "\n";
         return werror && warnings > 0 ? 1 : 0;

@@ -1,8 +1,10 @@
 #include "tool_cli.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "sr/file/lexer.h"
 #include "sr/file/parser.h"
 #include "sr/geometry/scene.h"
+#include "sr/util/numerics.h"
 
 namespace sr::tools {
 
@@ -22,7 +25,8 @@ void add_generator_options(CLI::App& app, GeneratorOptions& opt) {
     cli::set_conventions(app);
     opt.name = app.get_name();
     app.add_option("--name", opt.name, "Name of the object's define block")->capture_default_str();
-    app.add_option("-o,--output", opt.output, "Write the object file to FILE (whole or not at all) instead of stdout")
+    app.add_option("-o,--output", opt.output,
+                   "Write the object file to FILE (whole or not at all) instead of stdout ('-': stdout)")
         ->type_name("FILE");
 }
 
@@ -62,8 +66,9 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
     const std::string tool = app.get_name();
     const std::string& name = opt.name;
     if (auto status = cli::parse(app, argc, argv)) return *status;
+    const bool to_file = !opt.output.empty() && opt.output != "-";
     std::string why;
-    if (!opt.output.empty() && !AtomicFile::can_write(opt.output, why)) {
+    if (to_file && !AtomicFile::can_write(opt.output, why)) {
         std::cerr << tool << ": error: " << why << "\n";
         return 1;
     }
@@ -73,9 +78,16 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
             throw BadArguments("--name must be an identifier ([A-Za-z_][A-Za-z0-9_.-]*), found '" + name + "'");
         Mesh mesh = build();
         mesh.name = name;
+        // What the renderers refuse, refused here: a coordinate beyond the range they compute
+        // with (or one that overflowed).
         for (const Mesh::Vertex& v : mesh.vertices)
-            if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
-                throw BadArguments("sizes too large: a coordinate overflows");
+            if (!numerics::within_coordinate_range(v.position)) {
+                const double worst = std::max({std::abs(v.position.x), std::abs(v.position.y), std::abs(v.position.z)});
+                char what[120];
+                std::snprintf(what, sizeof what, "sizes too large: a coordinate reaches %g, beyond %g, the largest the renderers compute with",
+                              worst, numerics::kMaxCoordinate);
+                throw BadArguments(std::isfinite(worst) ? what : "sizes too large: a coordinate overflows");
+            }
         std::vector<glm::dvec3> corners;
         for (const Mesh::Face& f : mesh.faces) {
             corners.clear();
@@ -96,7 +108,7 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
         std::cerr << tool << ": error: out of memory\n";
         return 1;
     }
-    if (!opt.output.empty()) {
+    if (to_file) {
         try {
             write_file_atomically(opt.output, text);
         } catch (const RuntimeFailure& e) {

@@ -25,7 +25,7 @@ inline constexpr double max_facets = 20'000'000;
 /// The options every generator has.
 struct GeneratorOptions {
     std::string name;    ///< --name: the define name (default: the tool's name)
-    std::string output;  ///< -o FILE, or empty for stdout
+    std::string output;  ///< -o FILE, or empty or "-" for stdout
 };
 
 /// Adds `--name`, `-o`, `--help` and `--version` to a generator's app.

@@ -378,6 +378,22 @@ TEST(Lint, BadObjectFileIsAnError) {
     EXPECT_EQ(r.err.substr(0, r.err.find('\n')), r.obj + ":3:17: error: undefined vertex 'V9' in object 'x'");
 }
 
+// What only the placed scene shows is refused as the renderers refuse it, not passed with
+// warnings of its consequences (a vertex beyond their range; one placed there).
+TEST(Lint, CoordinatesBeyondTheRenderersRangeAreAnError) {
+    srtest::TempDir dir;
+    Linted own = lint(dir, "define x\n  V1 0 0 0;\n  V2 1 0 0;\n  V3 0 1e151 0;\n  P white V1 V2 V3;\ndefend;\n");
+    EXPECT_EQ(own.status, 2);
+    EXPECT_TRUE(own.lines.empty());
+    EXPECT_EQ(own.err.substr(0, own.err.find('\n')),
+              own.obj + ":4:3: error: vertex 'V3' of 'x' has a coordinate of 1e+151, beyond the 1e+150 the renderers "
+                        "compute with");
+    Linted placed = lint(dir, std::string(kCube) + "define scene\n  call cube scale 1e151;\ndefend;\n");
+    EXPECT_EQ(placed.status, 2);
+    EXPECT_TRUE(placed.lines.empty());
+    EXPECT_NE(placed.err.find("placed here, vertex"), std::string::npos) << placed.err;
+}
+
 TEST(Lint, BadUserFileIsAnError) {
     srtest::TempDir dir;
     Linted r = lint(dir, kCube, std::string(kUser) + "gloss -1\n");

@@ -111,8 +111,12 @@ TEST(Extremes, OverflowingPlacementsAreErrorsAtTheCall) {
     EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq scale 1e160;\ndefend;\n"),
               "test.obj:3:3: error: placed here, vertex 'V1' of 'sq' has a coordinate of 1e+160, beyond the 1e+150 the "
               "renderers compute with");
+    // The rendered object's own vertex: at the vertex (it used to be at the define).
     EXPECT_EQ(srtest::object_error("define big V1 1e308 0 0; V2 0 1e308 0; V3 0 0 1e308; P red V1 V2 V3; defend;\n"),
-              "test.obj:1:1: error: vertex 'V1' of 'big' has a coordinate of 1e+308, beyond the 1e+150 the renderers "
+              "test.obj:1:12: error: vertex 'V1' of 'big' has a coordinate of 1e+308, beyond the 1e+150 the renderers "
+              "compute with");
+    EXPECT_EQ(srtest::object_error("define a\n  V1 0 0 0;\n  V2 1 0 0;\n  V3 0 -1e200 0;\n  P red V1 V2 V3;\ndefend;\n"),
+              "test.obj:4:3: error: vertex 'V3' of 'a' has a coordinate of 1e+200, beyond the 1e+150 the renderers "
               "compute with");
     EXPECT_EQ(srtest::object_error(square + "define scene\n  call sq scale 1e149;\ndefend;\n"), "no error");
 }

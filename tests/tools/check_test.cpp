@@ -84,7 +84,7 @@ TEST(ToolCheck, NameAnywhere) {
 
 TEST(ToolCheck, RefusesBadArguments) {
     for (const char* a : {"", "3", "0 2", "2 0", "-1 2", "1.5 2", "a 2", "2 2 0", "2 2 -1", "2 2 nan", "2 2 inf",
-                          "2 2 1e400", "2 2 x", "2 2 1 red", "2 2 1 red puce", "2 2 1 puce red",
+                          "2 2 1e400", "2 2 1e151" /* beyond the renderers' 1e150 */, "2 2 x", "2 2 1 red", "2 2 1 red puce", "2 2 1 puce red",
                           "2 2 1 red blue extra", "2 2 --bogus", "2 2 --name", "2 2 --name 1abc",
                           "2 2 --name 'a;b'", "100000 100000", "99999999999 2"})
         toolstest::expect_refused("check", a);

@@ -1,5 +1,6 @@
 // The donut, cylinder and sphere generators (docs/tools.md).
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "mesh_checks.h"
@@ -48,7 +49,7 @@ TEST(ToolDonut, NameAnywhere) {
 TEST(ToolDonut, RefusesBadArguments) {
     for (const char* a : {"", "1", "1 0", "1 -0.5", "0 0.5", "1 1", "1 2", "x 0.3", "1 0.3 2 12", "1 0.3 24 2", "1 0.3 24",
                           "1 0.3 24.5 12", "1 0.3 24 12 puce", "1 0.3 24 12 red extra", "1 0.3 1e400 12",
-                          "1 nan", "1e400 1", "1 0.3 10000 10000", "1 0.3 --name ''"})
+                          "1 nan", "1e400 1", "1e151 1" /* beyond the renderers' 1e150 */, "1 0.3 10000 10000", "1 0.3 --name ''"})
         toolstest::expect_refused("donut", a);
 }
 
@@ -106,7 +107,7 @@ TEST(ToolCylinder, NameAnywhere) {
 
 TEST(ToolCylinder, RefusesBadArguments) {
     for (const char* a : {"", "1", "0 1", "1 0", "-1 1", "1 -1", "1 1 2", "1 1 3.5", "1 1 x", "1 1 24 puce",
-                          "1 1 24 red extra", "1 1 --open=maybe", "nan 1", "1 inf", "1 1 --name 'a b'"})
+                          "1 1 24 red extra", "1 1 --open=maybe", "nan 1", "1 inf", "1 1e151", "1 1 --name 'a b'"})
         toolstest::expect_refused("cylinder", a);
 }
 
@@ -157,8 +158,19 @@ TEST(ToolSphere, NameAnywhere) {
 
 TEST(ToolSphere, RefusesBadArguments) {
     for (const char* a : {"", "0", "-1", "x", "1 1 24", "1 12 2", "1 0 24", "1 12.5 24", "1 12 24 puce",
-                          "1 12 24 red extra", "1 12", "1e400", "1 --name", "1 20000 20000"})
+                          "1 12 24 red extra", "1 12", "1e400", "1e151", "1 --name", "1 20000 20000"})
         toolstest::expect_refused("sphere", a);
+}
+
+// `-o -` is stdout, as for the scene converters: the same text, no file named '-'.
+TEST(ToolSphere, DashOutputIsStdout) {
+    const srtest::TempDir dir;
+    const srtest::RunResult plain = srtest::run_program("sphere", "1 6 8");
+    const srtest::RunResult dash = srtest::run_command(
+        "cd " + srtest::shell_quote(dir.path()) + " && " + srtest::shell_quote(srtest::program_path("sphere")) + " 1 6 8 -o -");
+    EXPECT_EQ(dash.status, 0) << dash.err;
+    EXPECT_EQ(dash.out, plain.out);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("-")));
 }
 
 TEST(ToolSphere, HelpAndVersion) {

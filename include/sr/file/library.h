@@ -39,6 +39,12 @@ struct Definition {
     /// Where each polygon is written, in the definition's file (a definition is in one
     /// file); empty for a mesh (all at `loc`).
     BigArray<TextPos> polygon_pos;
+    /// The first vertex written beyond the coordinate range the renderers compute with
+    /// (numerics::kMaxCoordinate), and where: the refusal of the rendered object's own
+    /// vertices points at it. None: kNoVertex.
+    static constexpr std::uint32_t kNoVertex = ~std::uint32_t{0};
+    std::uint32_t far_vertex = kNoVertex;
+    TextPos far_vertex_pos;
     std::vector<Call> calls;
     std::uint64_t total_polygons = 0;  ///< after flattening, saturating at UINT64_MAX
     std::uint64_t total_corners = 0;   ///< polygon corners after flattening, saturating
