@@ -174,7 +174,7 @@ CLI::Option* add_crease(CLI::App& app, std::optional<double>& target, const std:
                 "): at a vertex, each polygon's corner averages only the polygons whose normals lie within DEG "
                 "of its own, so sharper edges stay hard (overrides the user file's crease; default: every "
                 "polygon at the vertex, as 180 gives)")
-        ->check(number(0, 180))
+        ->check(number(0, 180, true))
         ->type_name("DEG");
 }
 

@@ -160,8 +160,8 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         } else if (k == "crease") {
             Token t = r.value("an angle in degrees");
             u.crease = lex.number(t);
-            if (!(*u.crease >= 0 && *u.crease <= 180))
-                lex.fail(t.pos, "crease angle must lie in [0, 180] degrees, found " + std::string(t.text));
+            if (!(*u.crease > 0 && *u.crease <= 180))
+                lex.fail(t.pos, "crease angle must lie in (0, 180] degrees, found " + std::string(t.text));
         } else {
             lex.fail(key.pos, "unknown key '" + k + "'" + key_hint(k));
         }

@@ -200,10 +200,11 @@ TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
              "--size: expected a whole number in [1, 65536], found '-5'"},
             {"compare-renderers", "--threads -1",
              "--threads: expected a whole number in [0, 1024], found '-1'"},
-            {"softgra", "--crease 200", "--crease: expected a number in [0, 180], found 200"},
-            {"softgra", "--crease -1", "--crease: expected a number in [0, 180], found -1"},
+            {"softgra", "--crease 200", "--crease: expected a number in (0, 180], found 200"},
+            {"softgra", "--crease -1", "--crease: expected a number in (0, 180], found -1"},
+            {"raca", "--crease 0", "--crease: expected a number in (0, 180], found 0"},
             {"raca", "--crease nan", "--crease: expected a decimal number, found 'nan'"},
-            {"compare-renderers", "--crease 180.5", "--crease: expected a number in [0, 180], found 180.5"}});
+            {"compare-renderers", "--crease 180.5", "--crease: expected a number in (0, 180], found 180.5"}});
     EXPECT_FALSE(srtest::file_exists(f.dir.file("x.png")));
 }
 
