@@ -31,16 +31,28 @@ int hex_digit(char c) {
 
 }  // namespace
 
+namespace {
+struct NamedColor {
+    const char* name;
+    unsigned rgb;
+};
+constexpr NamedColor kNamedColors[] = {
+    {"white", 0xFFFFFF}, {"black", 0x000000}, {"red", 0xFF0000},    {"green", 0x00FF00},
+    {"blue", 0x0000FF},  {"yellow", 0xFFFF00}, {"cyan", 0x00FFFF},  {"magenta", 0xFF00FF},
+    {"gray", 0x808080},  {"grey", 0x808080},  {"orange", 0xFFA500}, {"brown", 0xA52A2A},
+    {"pink", 0xFFC0CB},  {"purple", 0x800080}};
+}  // namespace
+
+std::string color_hint(std::string_view word) {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const NamedColor& n : kNamedColors) out.emplace_back(n.name);
+        return out;
+    }();
+    return did_you_mean(word, names);
+}
+
 bool parse_color(std::string_view w, glm::vec3& out) {
-    struct Named {
-        const char* name;
-        unsigned rgb;
-    };
-    static constexpr Named names[] = {
-        {"white", 0xFFFFFF}, {"black", 0x000000}, {"red", 0xFF0000},    {"green", 0x00FF00},
-        {"blue", 0x0000FF},  {"yellow", 0xFFFF00}, {"cyan", 0x00FFFF},  {"magenta", 0xFF00FF},
-        {"gray", 0x808080},  {"grey", 0x808080},  {"orange", 0xFFA500}, {"brown", 0xA52A2A},
-        {"pink", 0xFFC0CB},  {"purple", 0x800080}};
     unsigned rgb = 0;
     bool found = false;
     if (w.size() == 7 && w[0] == '#') {
@@ -51,7 +63,7 @@ bool parse_color(std::string_view w, glm::vec3& out) {
             rgb = rgb * 16 + static_cast<unsigned>(d);
         }
     }
-    for (const Named& n : names)
+    for (const NamedColor& n : kNamedColors)
         if (!found && w == n.name) {
             rgb = n.rgb;
             found = true;
@@ -215,7 +227,8 @@ private:
         Token c = lex.next();
         glm::vec3 color;
         if (c.kind != TokenKind::Word || !parse_color(c.text, color))
-            lex.fail(c.pos, "expected a colour (a name or #RRGGBB), found " + describe(c));
+            lex.fail(c.pos, "expected a colour (a name or #RRGGBB), found " + describe(c) +
+                                (c.kind == TokenKind::Word ? color_hint(c.text) : ""));
         if (refs_file_ != lex.file_name()) {  // the first polygon, or one of an included file
             refs_file_ = lex.file_name();
             for (VertexRef& r : refs_) r.loc.file = refs_file_;

@@ -67,7 +67,8 @@ struct LineReader {
         Token t = value("a colour");
         glm::vec3 c;
         if (t.kind != TokenKind::Word || !parse_color(t.text, c))
-            lex.fail(t.pos, "expected a colour (a name or #RRGGBB), found '" + std::string(t.text) + "'");
+            lex.fail(t.pos, "expected a colour (a name or #RRGGBB), found '" + std::string(t.text) + "'" +
+                                color_hint(t.text));
         return c;
     }
     bool at_line_end() {

@@ -52,7 +52,8 @@ int count(const std::string& what, const std::string& text, int min) {
 std::string color(const std::string& what, const std::string& text) {
     glm::vec3 c;
     if (!parse_color(text, c))
-        throw BadArguments(what + " must be a colour name (white, black, red, ...) or #RRGGBB, found '" + text + "'");
+        throw BadArguments(what + " must be a colour name (white, black, red, ...) or #RRGGBB, found '" + text + "'" +
+                           color_hint(text));
     return text;
 }
 

@@ -25,10 +25,26 @@ std::size_t distance(std::string_view a, std::string_view b) {
     return d[a.size()][b.size()];
 }
 
+/// The one candidate that begins with `stem` (case ignored), if `stem` has at least
+/// `letters` characters after its leading dashes; empty if none or several do.
+std::string only_one_beginning(std::string_view stem, const std::vector<std::string>& candidates, std::size_t letters) {
+    if (stem.size() - std::min(stem.find_first_not_of('-'), stem.size()) < letters) return {};
+    std::string found;
+    for (const std::string& c : candidates) {
+        if (c.size() < stem.size() || distance(stem, std::string_view(c).substr(0, stem.size())) != 0) continue;
+        if (!found.empty() && found != c) return {};
+        found = c;
+    }
+    return found;
+}
+
 }  // namespace
 
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates) {
     if (word.size() > 64) return {};
+    // A word cut short ("--wire", "amb"): the one candidate it begins, nearer in intent than
+    // any slip of as many letters ("--size").
+    if (std::string whole = only_one_beginning(word, candidates, 3); !whole.empty()) return whole;
     const std::size_t allowed = word.size() <= 4 ? 1 : word.size() <= 8 ? 2 : 3;
     std::string best;
     std::size_t best_distance = allowed + 1;
@@ -39,6 +55,9 @@ std::string nearest_word(std::string_view word, const std::vector<std::string>& 
             best = c;
         }
     }
+    // A short word with the wrong ending ("--shade"): the one candidate that begins with all
+    // of it but its last letter.
+    if (best.empty() && !word.empty()) best = only_one_beginning(word.substr(0, word.size() - 1), candidates, 4);
     return best;
 }
 

@@ -109,7 +109,9 @@ OBJECT_ERROR(QuotedVertexReference, A3 "  P red V1 V2 \"V3\";\ndefend;\n",
 OBJECT_ERROR(BadColourName, A3 "  P reddish V1 V2 V3;\ndefend;\n",
              "3:5: error: expected a colour (a name or #RRGGBB), found 'reddish'")
 OBJECT_ERROR(ColourNamesAreLowerCase, A3 "  P Red V1 V2 V3;\ndefend;\n",
-             "3:5: error: expected a colour (a name or #RRGGBB), found 'Red'")
+             "3:5: error: expected a colour (a name or #RRGGBB), found 'Red' (did you mean 'red'?)")
+OBJECT_ERROR(MisspeltColourName, A3 "  P purpel V1 V2 V3;\ndefend;\n",
+             "3:5: error: expected a colour (a name or #RRGGBB), found 'purpel' (did you mean 'purple'?)")
 OBJECT_ERROR(BadHexColourDigit, A3 "  P #12345G V1 V2 V3;\ndefend;\n",
              "3:5: error: expected a colour (a name or #RRGGBB), found '#12345G'")
 OBJECT_ERROR(ShortHexColour, A3 "  P #FFF V1 V2 V3;\ndefend;\n",

@@ -180,6 +180,8 @@ USER_ERROR(LightBadColour, EL "light 1 2 3 1 bright\n",
            "3:15: error: expected a colour (a name or #RRGGBB), found 'bright'")
 USER_ERROR(LightExtraValue, EL "light 1 2 3 1 red 5\n", "3:19: error: too many values for 'light': unexpected '5'")
 USER_ERROR(BackgroundBadColour, EL "background #12\n", "3:12: error: expected a colour (a name or #RRGGBB), found '#12'")
+USER_ERROR(BackgroundMisspeltColour, EL "background gren\n",
+           "3:12: error: expected a colour (a name or #RRGGBB), found 'gren' (did you mean 'green'?)")
 USER_ERROR(BackgroundMissingColour, EL "background\n", "3:11: error: 'background' needs a colour")
 USER_ERROR(CrlfUserFilePositions, "eye 0 0 10\r\nlook 0 0 0\r\nkd  -1\r\n", "3:5: error: 'kd' must not be negative, found -1")
 

@@ -162,6 +162,13 @@ TEST(ToolSphere, RefusesBadArguments) {
         toolstest::expect_refused("sphere", a);
 }
 
+TEST(ToolSphere, AMisspeltColourGetsAHint) {
+    const srtest::RunResult r = srtest::run_program("sphere", "1 12 24 redd");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "sphere: error: COLOR must be a colour name (white, black, red, ...) or #RRGGBB, found 'redd' "
+                     "(did you mean 'red'?)\n");
+}
+
 // `-o -` is stdout, as for the scene converters: the same text, no file named '-'.
 TEST(ToolSphere, DashOutputIsStdout) {
     const srtest::TempDir dir;

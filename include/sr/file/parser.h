@@ -26,6 +26,9 @@ void parse_object_text(std::string_view text, const std::string& file_name, Obje
 
 /// A colour name of docs/scene-format.md or `#RRGGBB`, components 0..1; false if it is neither.
 bool parse_color(std::string_view word, glm::vec3& out);
+/// " (did you mean 'red'?)" for a word near a colour name (a slip, or the name in capitals),
+/// or "".
+std::string color_hint(std::string_view word);
 
 /// Whether `s` is an object name: `[A-Za-z_][A-Za-z0-9_.-]*`.
 bool is_object_name(std::string_view s);

@@ -7,9 +7,11 @@
 
 namespace sr {
 
-/// The candidate nearest to `word` (edit distance with adjacent transpositions, case
-/// ignored), if it is near enough to be a slip: at most 1 edit for words of up to 4
-/// letters, 2 up to 8, 3 beyond. Empty if none is.
+/// The candidate `word` most likely stands for, case ignored: the one candidate it begins
+/// (a word cut short, at least 3 letters after any leading dashes); else the nearest by
+/// edit distance with adjacent transpositions, if near enough to be a slip (at most 1 edit
+/// for words of up to 4 letters, 2 up to 8, 3 beyond); else the one candidate that begins
+/// with all of it but its last letter (at least 4 letters). Empty if none is.
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates);
 
 /// " (did you mean 'X'?)" for the nearest candidate, or "" if none is near.

@@ -1,0 +1,48 @@
+// "Did you mean": which known word a mistyped one is taken for.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sr/util/suggest.h"
+
+namespace {
+
+const std::vector<std::string> kOptions = {"--size", "--shading", "--wireframe", "--threads", "--quiet", "--stats",
+                                           "--stats-json", "--output"};
+const std::vector<std::string> kKeys = {"eye", "look", "dir", "up", "fov", "size", "light", "ambient", "kd", "ks"};
+
+TEST(Suggest, SlipsWithinTheirAllowance) {
+    EXPECT_EQ(sr::nearest_word("--sze", kOptions), "--size");
+    EXPECT_EQ(sr::nearest_word("--shadng", kOptions), "--shading");
+    EXPECT_EQ(sr::nearest_word("ligth", kKeys), "light");   // a swap
+    EXPECT_EQ(sr::nearest_word("LIGHT", kKeys), "light");   // case ignored
+    EXPECT_EQ(sr::nearest_word("--bogus", kOptions), "");   // nothing near
+    EXPECT_EQ(sr::nearest_word("xyz", kKeys), "");
+}
+
+TEST(Suggest, AWordCutShortIsTakenForTheOneItBegins) {
+    // "--wire" is two edits from "--size" but begins only "--wireframe".
+    EXPECT_EQ(sr::nearest_word("--wire", kOptions), "--wireframe");
+    EXPECT_EQ(sr::nearest_word("amb", kKeys), "ambient");
+    EXPECT_EQ(sr::nearest_word("--thr", kOptions), "--threads");
+    // Too short to tell, or the beginning of several: the edit distance decides.
+    EXPECT_EQ(sr::nearest_word("--st", kOptions), "");  // --stats or --stats-json; 2 letters
+    EXPECT_EQ(sr::nearest_word("--stat", kOptions), "--stats");  // begins both: one edit from --stats
+}
+
+TEST(Suggest, AShortWordWithTheWrongEnding) {
+    // Three edits from "--shading", beyond a 7-letter word's two; all but its last letter
+    // begins it alone.
+    EXPECT_EQ(sr::nearest_word("--shade", kOptions), "--shading");
+    EXPECT_EQ(sr::nearest_word("--sizes", kOptions), "--size");  // one edit: the distance finds it
+    EXPECT_EQ(sr::nearest_word("fox", kKeys), "fov");
+    EXPECT_EQ(sr::nearest_word("lox", kKeys), "");  // "lo" is too short a stem
+}
+
+TEST(Suggest, DidYouMeanWording) {
+    EXPECT_EQ(sr::did_you_mean("--wire", kOptions), " (did you mean '--wireframe'?)");
+    EXPECT_EQ(sr::did_you_mean("--nothing-like-it", kOptions), "");
+}
+
+}  // namespace
