@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
         ->group(group);
 
     app.add_option("--max-placed", common.limits.max_placed,
-                   "Largest polygon count placed (--accel bvh keeps copies as matrices, and --max-polygons "
-                   "counts the polygons stored)")
+                   "Largest polygon count placed, every copy's counted (with --accel bvh, which keeps copies "
+                   "as matrices, --max-polygons counts the polygons stored; with spheres both count the placed)")
         ->check(sr::cli::whole(0, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()

@@ -122,7 +122,7 @@ PlacedScene::PlacedScene(ObjectLibrary&& lib, PolygonLimit limit) {
                                     (limit == PolygonLimit::Placed ? " polygons after flattening"
                                                                    : " polygons in the objects it places") +
                                     ", more than the limit " + std::to_string(limits.max_polygons) + " (--max-polygons)");
-    if (limit == PolygonLimit::Stored && d.total_polygons > limits.max_placed)
+    if (d.total_polygons > limits.max_placed)  // in either mode: the copies made or kept as matrices
         throw InputError(d.loc, "object '" + d.name + "' places " + count_text(d.total_polygons) +
                                     " polygons, more than the limit " + std::to_string(limits.max_placed) +
                                     " (--max-placed)");

@@ -1,6 +1,8 @@
 // The limits that protect the machine (docs/scene-format.md): instance depth (--max-depth, default 64),
 // polygons after flattening (--max-polygons, default 20 million), and the memory the
 // flattened scene would take. Each is an input error found before memory is spent.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 #include "sr/geometry/flatten.h"
 
@@ -155,6 +157,26 @@ TEST(ProgramLimits, MaxPolygonsOption) {
         srtest::run_program("softgra", "--max-polygons 9 " + obj + " " + user + " -o " + dir.file("o.png") + " --stats");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\npolygons: 9\n"), std::string::npos) << r.out;
+}
+
+// --max-placed bounds the placed polygons in raca with any --accel: with bvh, where
+// --max-polygons counts the stored ones (one triangle here), and with spheres, which
+// makes every copy (it used to be ignored there).
+TEST(ProgramLimits, MaxPlacedOption) {
+    srtest::TempDir dir;
+    const std::string obj = dir.write("s.obj", tower(3, 3)), user = dir.write("u.txt", scenetest::kGoodUser);
+    for (const char* accel : {"bvh", "spheres"}) {
+        const std::string args = obj + " " + user + " -o " + dir.file("o.png") + " --accel " + accel + " --max-placed ";
+        srtest::RunResult r = srtest::run_program("raca", args + "8");
+        EXPECT_EQ(r.status, 2) << accel;
+        EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+                  obj + ":3:1: error: object 'l2' places 9 polygons, more than the limit 8 (--max-placed)")
+            << accel;
+        EXPECT_FALSE(srtest::file_exists(dir.file("o.png"))) << accel;
+        r = srtest::run_program("raca", args + "9 --max-polygons " + (accel == std::string("bvh") ? "1" : "9"));
+        EXPECT_EQ(r.status, 0) << accel << ": " << r.err;
+        std::remove(dir.file("o.png").c_str());
+    }
 }
 
 TEST(ProgramLimits, BadLimitValuesAreUsageErrors) {

@@ -54,8 +54,8 @@ struct Placement {
 class PlacedScene {
 public:
     /// Which polygons --max-polygons counts: a renderer that makes every copy's polygons
-    /// counts the placed ones; one that keeps copies as matrices counts those it stores
-    /// (and bounds the placed ones by --max-placed).
+    /// counts the placed ones; one that keeps copies as matrices counts those it stores.
+    /// --max-placed bounds the placed ones in either.
     enum class PolygonLimit { Placed, Stored };
 
     /// Walks the library's calls from its root. Throws InputError for a limit exceeded, a
