@@ -20,8 +20,8 @@ out=${2:-docs/cli.md}
   `FILE:LINE:COL: error: WHAT` line, then the offending line and a caret), or a bad command
   line (one `PROGRAM: error: WHAT` line). **1**: any other failure: an output that cannot
   be written (unknown format, missing or unwritable folder, a folder in its place, a full
-  disk, a signal while writing), an image too large for the machine's memory or for its
-  format, running out of memory. Nothing is written to an output unless the whole run
+  disk, a signal while writing; standard output too, `--stats` or `--help` included), an
+  image too large for the machine's memory or for its format, running out of memory. Nothing is written to an output unless the whole run
   succeeded; a failed write leaves a pre-existing file as it was and no temporary file.
 - Every argument is checked before any work: numbers are decimal and finite (no `nan`,
   `inf`, `0x10`) and in their range; enumerations take only their names (in any case);

@@ -254,7 +254,7 @@ int run_renderer(int argc, char** argv, CLI::App& app, RenderOptions& opt, const
             stats.print_json(js);
             write_file_atomically(opt.stats_json, js.str());
         }
-        return 0;
+        return cli::stdout_checked(name, 0);
     } catch (const InputError& e) {
         std::cerr << e.report() << "\n";
         return 2;

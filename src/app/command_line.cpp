@@ -67,11 +67,11 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv) {
         app.parse(argc, argv);
         return std::nullopt;
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return stdout_checked(app.get_name(), app.exit(e));
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        return stdout_checked(app.get_name(), app.exit(e));
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return stdout_checked(app.get_name(), app.exit(e));
     } catch (const CLI::ExtrasError&) {
         what = unexpected(app, app.remaining());
     } catch (const CLI::RequiredError& e) {
@@ -87,6 +87,14 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv) {
     while (!what.empty() && what.back() == ' ') what.pop_back();
     std::cerr << app.get_name() << ": error: " << what << " (see " << app.get_name() << " --help)\n";
     return 2;
+}
+
+int stdout_checked(const std::string& program, int status) {
+    std::cout.flush();
+    const bool lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+    if (!lost) return status;
+    std::cerr << program << ": error: cannot write to stdout\n";
+    return status == 0 ? 1 : status;
 }
 
 void set_conventions(CLI::App& app) {

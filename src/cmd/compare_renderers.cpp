@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
         if (!heatmap.empty()) sr::write_image(heatmap, sr::difference_heatmap(a, b), {});
         if (!out_softgra.empty()) sr::write_image(out_softgra, a, {});
         if (!out_raca.empty()) sr::write_image(out_raca, b, {});
-        return 0;
+        return sr::cli::stdout_checked(app.get_name(), 0);
     } catch (const sr::InputError& e) {
         std::cerr << e.report() << "\n";
         return 2;

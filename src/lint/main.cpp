@@ -47,9 +47,9 @@ int main(int argc, char** argv) {
             warnings += d.kind == sr::lint::Diagnostic::Kind::Warning;
         }
         if (bounds) std::cout << "bounds: " << sr::cli::describe_bounds(placed.bounds()) << "\n";
-        std::cout.flush();
+        const int status = sr::cli::stdout_checked("lint", werror && warnings > 0 ? 1 : 0);  // before the count
         std::cerr << warnings << (warnings == 1 ? " warning" : " warnings") << "\n";
-        return werror && warnings > 0 ? 1 : 0;
+        return status;
     } catch (const sr::InputError& e) {
         std::cerr << e.report() << "\n";
         return 2;

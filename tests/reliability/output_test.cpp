@@ -198,3 +198,36 @@ TEST(LimitsUpFront, FormatAndMemory) {
 }
 
 }  // namespace
+
+namespace {
+
+// What a program prints to stdout that cannot be written (a full disk: /dev/full) is a
+// failure like any lost output: exit 1 and one line (they used to exit 0). Nothing lost,
+// nothing said: lint with no warning writes nothing there.
+TEST(StdoutLost, EveryProgramSaysSo) {
+    if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+    srtest::TempDir dir;
+    const std::string obj = dir.write("wall.obj", kWall);
+    const std::string user = dir.write("u.txt", "eye 0 0 10\nlook 0 0 0\nsize 16 16\n");
+    struct Run {
+        const char* program;
+        std::string args;
+    };
+    const Run runs[] = {{"raca", obj + " " + user + " -o " + dir.file("r.png") + " --stats"},
+                        {"softgra", obj + " " + user + " -o " + dir.file("s.png") + " --stats"},
+                        {"softgra", "--help"},
+                        {"lint", "--version"},
+                        {"compare-renderers", obj + " " + user + " --runs 1"},
+                        {"sphere", "1"}};
+    for (const Run& r : runs) {
+        const srtest::RunResult got =
+            srtest::run_command(srtest::program_path(r.program) + " " + r.args + " > /dev/full");
+        EXPECT_EQ(got.status, 1) << r.program << " " << r.args;
+        EXPECT_NE(got.err.find("cannot write"), std::string::npos) << r.program << ": " << got.err;
+        EXPECT_NE(got.err.find("stdout"), std::string::npos) << r.program << ": " << got.err;
+    }
+    const srtest::RunResult quiet = srtest::run_command(srtest::program_path("lint") + " " + obj + " > /dev/full");
+    EXPECT_EQ(quiet.status, 0) << quiet.err;
+}
+
+}  // namespace

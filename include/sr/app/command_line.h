@@ -20,6 +20,12 @@ namespace sr::cli {
 /// status it should return (0 after --help or --version, 2 after a usage error).
 std::optional<int> parse(CLI::App& app, int argc, char** argv);
 
+/// A program's last step: `status`, unless what it wrote to stdout could not all be
+/// written (a full disk, a pipe closed with SIGPIPE ignored): then one line
+/// `PROGRAM: error: cannot write to stdout` and status 1 (or `status` if that is a failure
+/// already).
+int stdout_checked(const std::string& program, int status);
+
 /// Sets the options every program has: --help, --version (PROGRAM VERSION), the layout.
 void set_conventions(CLI::App& app);
 
