@@ -69,6 +69,14 @@ void preload_image_io() { image_io::preload(); }
 
 bool check_output_name(const std::string& path, std::string& why) {
     const fs::path p(path);
+    std::error_code ec;
+    if (path == "-") {
+        why = "an image cannot be written to standard output ('-'): name a file, such as out.png";
+        return false;
+    }
+    // A folder (`-o renders`, `-o renders/`) is named as such, not for its lack of an extension.
+    if ((fs::is_directory(p, ec) || (!path.empty() && path.back() == '/')) && !AtomicFile::can_write(path, why))
+        return false;
     if (!output_format(path)) {
         why = p.extension().empty() ? "output '" + path + "' has no extension to choose a format by (" +
                                           output_format_list() + ")"

@@ -177,6 +177,16 @@ bool AtomicFile::can_write(const std::string& target, std::string& why) {
     return true;
 }
 
+bool same_file(const std::string& a, const std::string& b) {
+    namespace fs = std::filesystem;
+    auto resolved = [](const std::string& name) {
+        std::error_code ec;
+        fs::path p = fs::weakly_canonical(fs::absolute(name, ec), ec);
+        return ec ? fs::absolute(name).lexically_normal() : p;
+    };
+    return resolved(a) == resolved(b);
+}
+
 void write_file_atomically(const std::string& path, std::string_view bytes) {
     AtomicFile f(path);
     f.write(bytes.data(), bytes.size());

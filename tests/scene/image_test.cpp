@@ -470,6 +470,43 @@ TEST(ProgramOutput, OutputThatIsAFolderIsExitOne) {
     EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"o.png", "u.txt", "wall.obj"}));
 }
 
+// A folder without an extension, or with a slash at the end, is named as a folder (it
+// used to be refused for its missing extension); '-' says images do not go to stdout.
+TEST(ProgramOutput, AFolderOrADashAsOutputIsNamedAsSuch) {
+    srtest::TempDir dir;
+    std::filesystem::create_directory(dir.file("renders"));
+    srtest::RunResult r = render(dir, kWall, "0.5", "renders");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "softgra: error: cannot write '" + dir.file("renders") + "': it is a folder\n");
+    r = render(dir, kWall, "0.5", "renders/");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "softgra: error: cannot write '" + dir.file("renders/") + "': it is a folder\n");
+    std::string why;
+    EXPECT_FALSE(sr::check_output_name("-", why));
+    EXPECT_EQ(why, "an image cannot be written to standard output ('-'): name a file, such as out.png");
+}
+
+// Two outputs of one run naming one file (by any spelling of its path) are a usage error:
+// one would silently overwrite the other.
+TEST(ProgramOutput, TwoOutputsOfOneRunMustDiffer) {
+    srtest::TempDir dir;
+    srtest::RunResult r = render(dir, kWall, "0.5", "o.png", "--stats-json " + dir.file("./o.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "softgra: error: --stats-json and -o name the same file ('" + dir.file("o.png") +
+                         "'): one would overwrite the other\n");
+    const std::string obj = dir.file("wall.obj"), user = dir.file("u.txt");
+    r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("sub/../o.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--aa-map and -o name the same file"), std::string::npos) << r.err;
+    r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("m.png") +
+                                        " --stats-json " + dir.file("m.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--aa-map and --stats-json name the same file"), std::string::npos) << r.err;
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"u.txt", "wall.obj"}));
+    r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("m.png"));
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
 TEST(ProgramOutput, BadInputKeepsAnExistingOutput) {
     srtest::TempDir dir;
     dir.write("o.png", "previous image");

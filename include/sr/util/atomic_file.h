@@ -43,6 +43,10 @@ private:
     int slot_ = -1;  // the signal handler's record of the temporary
 };
 
+/// Whether two output names are one file: the same absolute path once `.`, `..` and the
+/// symbolic links that exist are resolved (two outputs of one run must not be).
+bool same_file(const std::string& a, const std::string& b);
+
 /// Writes `bytes` to `path` through an AtomicFile.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
