@@ -4,6 +4,21 @@
 
 namespace sr {
 
+/// The bytes of a UTF-8 sequence starting at s[i] (2 to 4, its continuation bytes and its
+/// value checked: no overlong form, no surrogate, nothing above U+10FFFF), or 0.
+static std::size_t utf8_length(std::string_view s, std::size_t i) {
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned lead = b(i);
+    const std::size_t n = lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3 : lead >= 0xF0 && lead <= 0xF4 ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((b(i + k) & 0xC0) != 0x80) return 0;
+    if ((lead == 0xE0 && b(i + 1) < 0xA0) || (lead == 0xED && b(i + 1) >= 0xA0) || (lead == 0xF0 && b(i + 1) < 0x90) ||
+        (lead == 0xF4 && b(i + 1) >= 0x90))
+        return 0;
+    return n;
+}
+
 static std::string headline_of(const FileLoc& loc, const std::string& what) {
     std::string s = loc.file;
     s.append(":").append(std::to_string(loc.line)).append(":").append(std::to_string(loc.column));
@@ -14,7 +29,8 @@ static std::string headline_of(const FileLoc& loc, const std::string& what) {
 InputError::InputError(FileLoc loc, const std::string& what, std::string_view source_line)
     : std::runtime_error(headline_of(loc, what)), loc_(std::move(loc)), message_(what) {
     // At most kEchoBytes of the line, around the column: a 200 MB one-line file must not
-    // echo 200 MB. Control bytes show as '?' so that the echo cannot upset a terminal.
+    // echo 200 MB. Control bytes, DEL and bytes that are not UTF-8 (a binary file's) show as
+    // '?', one for one, so that the echo cannot upset a terminal and the caret stays put.
     const std::size_t at = loc_.column > 0 ? static_cast<std::size_t>(loc_.column - 1) : 0;
     std::size_t from = 0, to = source_line.size();
     if (to > kEchoBytes) {
@@ -23,8 +39,18 @@ InputError::InputError(FileLoc loc, const std::string& what, std::string_view so
     }
     if (from > 0) source_line_ = "...";
     caret_ = static_cast<int>(source_line_.size() + (at >= from ? at - from : 0));
-    for (char c : source_line.substr(from, to - from))
-        source_line_.push_back(static_cast<unsigned char>(c) < 0x20 && c != '\t' ? '?' : c);
+    const std::string_view shown = source_line.substr(from, to - from);
+    for (std::size_t i = 0; i < shown.size();) {
+        const auto c = static_cast<unsigned char>(shown[i]);
+        if (c >= 0x80) {
+            const std::size_t n = utf8_length(shown, i);
+            source_line_.append(n > 0 ? shown.substr(i, n) : "?");
+            i += n > 0 ? n : 1;
+            continue;
+        }
+        source_line_.push_back((c < 0x20 && c != '\t') || c == 0x7F ? '?' : static_cast<char>(c));
+        ++i;
+    }
     if (to < source_line.size()) source_line_ += "...";
 }
 
