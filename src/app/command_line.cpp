@@ -1,6 +1,7 @@
 #include "sr/app/command_line.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -126,7 +127,9 @@ CLI::Validator number(double lo, double hi, bool above_lo) {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             double v = 0;
-            if (!parse_decimal(text, v)) return "expected a decimal number, found '" + text + "'";
+            if (!parse_decimal(text, v))
+                return beyond_double(text) ? "'" + text + "' is beyond what a double holds (expected a number " + range + ")"
+                                           : "expected a decimal number, found '" + text + "'";
             if (v < lo || (above_lo && v == lo) || v > hi) return "expected a number " + range + ", found " + text;
             return {};
         },
@@ -144,8 +147,10 @@ CLI::Validator whole(long long lo, long long hi) {
             const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
             if (!sign_ok || text.empty() || end != text.data() + text.size() || ec == std::errc::invalid_argument)
                 return "expected a whole number " + range + ", found '" + text + "'";
-            if (ec == std::errc::result_out_of_range || v < lo || v > hi)
-                return "expected a whole number " + range + ", found " + text;
+            if (ec == std::errc::result_out_of_range)
+                return "'" + text + "' is too large (expected a whole number " + range + ", at most " +
+                       std::to_string(hi) + ")";
+            if (v < lo || v > hi) return "expected a whole number " + range + ", found " + text;
             return {};
         },
         range);
@@ -168,8 +173,10 @@ int grid_of(const std::string& value) {
 
 CLI::Validator grid_or_none() {
     return CLI::Validator(
-        [](const std::string& v) -> std::string {
-            return v == "none" || grid_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found '" + v + "'";
+        [](std::string& v) -> std::string {
+            const std::string given = v;
+            for (char& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));  // 3X3, NONE
+            return v == "none" || grid_of(v) > 0 ? "" : "expected none or NxN with N in 1..16, found '" + given + "'";
         },
         "");
 }

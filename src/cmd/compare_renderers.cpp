@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
                                                {"phong", sr::softgra::Shading::Phong}},
                                               "softgra's shading", "gouraud");
     app.add_option("--softgra-aa", sg_aa, "softgra's antialiasing: none or NxN (N in 1..16)")
-        ->check(sr::cli::grid_or_none())
+        ->transform(sr::cli::grid_or_none())
         ->type_name("none|3x3|NxN")
         ->capture_default_str();
     sr::cli::add_choice<Antialias>(app, "--raca-aa", rc.aa,

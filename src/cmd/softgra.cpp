@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
                         "gouraud")
                         ->group(group);
     app.add_option("--aa", aa, "Antialiasing: 3x3 (the paper's super sampling), none, or NxN for N in 1..16")
-        ->check(sr::cli::grid_or_none())
+        ->transform(sr::cli::grid_or_none())
         ->type_name("none|3x3|NxN")
         ->capture_default_str()
         ->group(group);

@@ -8,8 +8,12 @@
 
 namespace sr {
 
-bool parse_decimal(std::string_view s, double& out) {
-    if (s.empty()) return false;
+namespace {
+/// parse_decimal's work: the result of reading `s`, std::errc::invalid_argument for text that
+/// is not a decimal number, result_out_of_range for one beyond a double.
+std::errc read_decimal(std::string_view s, double& out) {
+    constexpr std::errc bad = std::errc::invalid_argument;
+    if (s.empty()) return bad;
     size_t i = 0;
     bool negative = false;
     if (s[0] == '+' || s[0] == '-') {
@@ -17,14 +21,22 @@ bool parse_decimal(std::string_view s, double& out) {
         i = 1;
     }
     // Only digits or '.' may start the magnitude: this rules out "inf", "nan" and hex.
-    if (i >= s.size() || !(std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.'))
-        return false;
-    if (i < s.size() && s[i] == '+') return false;
+    if (i >= s.size() || !(std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) return bad;
     double v = 0;
     auto [end, ec] = std::from_chars(s.data() + i, s.data() + s.size(), v, std::chars_format::general);
-    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return false;
+    if (end != s.data() + s.size()) return bad;
+    if (ec != std::errc()) return ec;
+    if (!std::isfinite(v)) return std::errc::result_out_of_range;
     out = negative ? -v : v;
-    return true;
+    return std::errc();
+}
+}  // namespace
+
+bool parse_decimal(std::string_view s, double& out) { return read_decimal(s, out) == std::errc(); }
+
+bool beyond_double(std::string_view s) {
+    double v = 0;
+    return read_decimal(s, v) == std::errc::result_out_of_range;
 }
 
 std::string quoted(std::string_view word) {

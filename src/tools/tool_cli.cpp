@@ -32,7 +32,8 @@ void add_generator_options(CLI::App& app, GeneratorOptions& opt) {
 
 double positive_number(const std::string& what, const std::string& text) {
     double v = 0;
-    if (!parse_decimal(text, v)) throw BadArguments(what + ": '" + text + "' is not a number");
+    if (!parse_decimal(text, v))
+        throw BadArguments(what + ": '" + text + "' " + (beyond_double(text) ? "is beyond what a double holds" : "is not a number"));
     if (!(v > 0)) throw BadArguments(what + " must be > 0, found '" + text + "'");
     return v;
 }

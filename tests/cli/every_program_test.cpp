@@ -176,6 +176,12 @@ TEST(EveryProgram, EnumeratedOptions) {
                                                      "'grids' (did you mean 'grid'?)"}});
     // Any case of a name is that name.
     EXPECT_EQ(srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --shading PHONG").status, 0);
+    // And of a grid (3X3 used to be refused, NONE too).
+    for (const char* aa : {"3X3", "NONE"}) {
+        const srtest::RunResult r =
+            srtest::run_program("softgra", f.both() + " -o " + f.dir.file("x.png") + " --aa " + aa + " --stats");
+        EXPECT_EQ(r.status, 0) << aa << ": " << r.err;
+    }
 }
 
 // Numbers are decimal, finite and in range; the range is said in a few words.
@@ -195,6 +201,11 @@ TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
             {"softgra", "--size -5 10", "--size: expected a whole number in [1, 1048576], found '-5'"},
             {"softgra", "--max-polygons -1",
              "--max-polygons: expected a whole number >= 0, found '-1'"},
+            // Beyond what the type holds: said so, not taken for a typing slip.
+            {"softgra", "--max-polygons 99999999999999999999999",
+             "--max-polygons: '99999999999999999999999' is too large (expected a whole number >= 0, at most "
+             "9223372036854775807)"},
+            {"softgra", "--gamma 1e400", "--gamma: '1e400' is beyond what a double holds (expected a number in (0, 100])"},
             {"compare-renderers", "--size 0 0", "--size: expected a whole number in [1, 65536], found 0"},
             {"compare-renderers", "--size -5 10",
              "--size: expected a whole number in [1, 65536], found '-5'"},

@@ -162,6 +162,12 @@ TEST(ToolSphere, RefusesBadArguments) {
         toolstest::expect_refused("sphere", a);
 }
 
+TEST(ToolSphere, ASizeBeyondADoubleIsSaidSo) {
+    const srtest::RunResult r = srtest::run_program("sphere", "1e400");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "sphere: error: r: '1e400' is beyond what a double holds\n");  // not "is not a number"
+}
+
 TEST(ToolSphere, AMisspeltColourGetsAHint) {
     const srtest::RunResult r = srtest::run_program("sphere", "1 12 24 redd");
     EXPECT_EQ(r.status, 2);
