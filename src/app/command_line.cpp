@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include <glm/common.hpp>
@@ -31,14 +32,70 @@ std::vector<std::string> option_names(const CLI::App& app) {
     return names;
 }
 
+/// The options only one of the two renderers has: given to the other, the message says
+/// whose they are (tests/cli check the lists against each program's options).
+const std::vector<std::pair<std::string, std::vector<std::string>>>& renderer_only_options() {
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> only = {
+        {"softgra", {"--shading", "--wireframe"}},
+        {"raca",
+         {"--no-shadows", "--normals", "--accel", "--aa-threshold", "--aa-depth", "--aa-samples", "--aa-map",
+          "--max-placed"}}};
+    return only;
+}
+
+/// "unknown option 'NAME'", with the nearest option `app` has, or whose option it is.
+std::string unknown_option_message(const CLI::App& app, const std::string& name) {
+    for (const auto& [program, options] : renderer_only_options())
+        if (program != app.get_name() && (app.get_name() == "softgra" || app.get_name() == "raca") &&
+            std::find(options.begin(), options.end(), name) != options.end())
+            return "unknown option '" + name + "' (an option of " + program + ", not " + app.get_name() + ")";
+    return "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
+}
+
+/// A count of values CLI11 refused ("--size: At least 2 required but received 1"), said in
+/// the programs' words; other messages as they are.
+std::string reworded(const std::string& what) {
+    struct Form {
+        const char* text;
+        const char* said;  ///< how the count is said; nullptr: at most one
+    };
+    for (const Form& f : {Form{": At least ", "needs "}, Form{": At Most ", "takes at most "}, Form{": Exactly ", "takes "}}) {
+        const std::size_t at = what.find(f.text);
+        if (at == std::string::npos) continue;
+        int wanted = 0, got = 0;
+        const std::string rest = what.substr(at + std::strlen(f.text));
+        if (std::sscanf(rest.c_str(), "%d required but received %d", &wanted, &got) != 2) continue;
+        const std::string name = what.substr(0, at);
+        if (std::string(f.text) == ": At Most " && wanted == 1) return name + " is given more than once (it takes one value)";
+        return name + " " + f.said + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
+               std::to_string(got);
+    }
+    return what;
+}
+
+/// A short option written with '=' ("-o=out.png", which would name the file "=out.png"),
+/// or "".
+std::string short_option_with_equals(const CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--") break;
+        if (arg.size() < 3 || arg[0] != '-' || arg[1] == '-' || arg[2] != '=') continue;
+        for (const CLI::Option* o : app.get_options())
+            for (const std::string& n : o->get_snames())
+                if (n == arg.substr(1, 1)) {
+                    const std::vector<std::string>& longs = o->get_lnames();
+                    return "'" + arg + "' would give -" + n + " the value '" + arg.substr(2) + "': write -" + n + " " +
+                           arg.substr(3) + (longs.empty() ? "" : " or --" + longs.front() + "=" + arg.substr(3));
+                }
+    }
+    return "";
+}
+
 /// What an argument the parser did not take means: a misspelled option (with the nearest
 /// real one), or a positional too many.
 std::string unexpected(const CLI::App& app, const std::vector<std::string>& left) {
     for (const std::string& arg : left)
-        if (arg.size() > 1 && arg[0] == '-') {
-            const std::string name = arg.substr(0, arg.find('='));
-            return "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
-        }
+        if (arg.size() > 1 && arg[0] == '-') return unknown_option_message(app, arg.substr(0, arg.find('=')));
     return left.empty() ? std::string("unexpected argument") : "unexpected argument '" + left.front() + "'";
 }
 
@@ -63,10 +120,12 @@ std::string unknown_option(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 std::optional<int> parse(CLI::App& app, int argc, char** argv) {
-    std::string what;
+    std::string what = short_option_with_equals(app, argc, argv);
     try {
-        app.parse(argc, argv);
-        return std::nullopt;
+        if (what.empty()) {
+            app.parse(argc, argv);
+            return std::nullopt;
+        }
     } catch (const CLI::CallForHelp& e) {
         return stdout_checked(app.get_name(), app.exit(e));
     } catch (const CLI::CallForAllHelp& e) {
@@ -79,9 +138,9 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv) {
         // A misspelled option is the mistake to name before what it left missing
         // (softgra --shadding alone says so, not "SCENE is required").
         const std::string name = unknown_option(app, argc, argv);
-        what = name.empty() ? e.what() : "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
+        what = name.empty() ? e.what() : unknown_option_message(app, name);
     } catch (const CLI::ParseError& e) {
-        what = e.what();
+        what = reworded(e.what());
     }
     for (char& c : what)
         if (c == '\n' || c == '\r') c = ' ';

@@ -3,6 +3,7 @@
 // the suite starts few test processes.
 #include <regex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -92,6 +93,33 @@ TEST(EveryProgram, MisspelledOptionsAreNamed) {
     // A negative number is a value, not an option.
     const srtest::RunResult negative = srtest::run_program("softgra", f.both() + " --size -5 10");
     EXPECT_EQ(first_line(negative.err), "softgra: error: --size: expected a whole number in [1, 1048576], found '-5' (see softgra --help)");
+}
+
+// An option of the other renderer says whose it is (the lists checked against each
+// program's options: each is the other's and not this one's); a short option written with
+// '=' is refused with the two right spellings (-o=x.png named a file '=x.png'); a count of
+// values CLI11 refused is said in these words, not its own.
+TEST(EveryProgram, WrongPlaceWrongFormWrongCount) {
+    Files f;
+    const std::string out = " -o " + f.dir.file("x.png");
+    const std::string softgra_help = srtest::run_program("softgra", "--help").out,
+                      raca_help = srtest::run_program("raca", "--help").out;
+    const std::vector<std::string> softgra_only = {"--shading", "--wireframe"},
+                                   raca_only = {"--no-shadows", "--normals",   "--accel",  "--aa-threshold",
+                                                "--aa-depth",   "--aa-samples", "--aa-map", "--max-placed"};
+    for (const auto& [options, has, lacks] : {std::tuple(&softgra_only, &softgra_help, &raca_help),
+                                             std::tuple(&raca_only, &raca_help, &softgra_help)})
+        for (const std::string& option : *options) {
+            EXPECT_NE(has->find(option + " "), std::string::npos) << option;
+            EXPECT_EQ(lacks->find(option + " "), std::string::npos) << option;
+        }
+    expect_usage_errors(
+        f, {{"raca", "--shading phong", "unknown option '--shading' (an option of softgra, not raca)"},
+            {"softgra", "--no-shadows", "unknown option '--no-shadows' (an option of raca, not softgra)"},
+            {"softgra", "-o=y.png", "'-o=y.png' would give -o the value '=y.png': write -o y.png or --output=y.png"},
+            {"softgra", "--size 40", "--size needs 2 values, found 1"},
+            {"raca", "--crop 1 2 3", "--crop needs 4 values, found 3"},
+            {"softgra", "-o y.png", "--output is given more than once (it takes one value)"}});
 }
 
 TEST(EveryProgram, CompareRenderersTakesTheRenderersOwnOptions) {
