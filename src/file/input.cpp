@@ -216,7 +216,10 @@ InputFile read_input(const std::string& path, std::uint64_t max_bytes,
     }
     struct stat st {};
     if (::fstat(d.fd, &st) != 0) throw InputError(start, std::string("cannot read file: ") + std::strerror(errno));
-    if (S_ISDIR(st.st_mode)) throw InputError(start, "is a directory, not a file");
+    if (S_ISDIR(st.st_mode)) {
+        if (!named_at) throw InputError(start, "is a directory, not a file");
+        throw InputError(named_at->loc, named_at->role + " '" + path + "' is a directory, not a file");
+    }
     in.id = {static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
     in.regular = S_ISREG(st.st_mode);
     const std::string limit = std::to_string(max_bytes) + " bytes (--max-file-bytes)";

@@ -107,7 +107,7 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
     std::map<std::string, FileLoc> seen;
     std::optional<glm::dvec3> look, dir;
     FileLoc look_loc{file_name, 1, 1}, up_loc{file_name, 1, 1};
-    bool have_eye = false;
+    bool have_eye = false, have_up = false;
     for (;;) {
         Token key = lex.next();
         if (key.kind == TokenKind::End) break;
@@ -130,6 +130,7 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         } else if (k == "up") {
             u.up = r.vec3();
             up_loc = lex.loc(key.pos);
+            have_up = true;
         } else if (k == "fov") {
             Token t = r.value("an angle in degrees");
             u.fov = lex.number(t);
@@ -168,9 +169,10 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
         }
         r.end_of_line();
     }
-    FileLoc top{file_name, 1, 1};
-    if (!have_eye) lex.fail(top, "missing key 'eye'");
-    if (!look && !dir) lex.fail(top, "missing key 'look' (or 'dir')");
+    // Missing: no line to show (the first line's echo would point at something else).
+    const FileLoc top{file_name, 1, 1};
+    if (!have_eye) throw InputError(top, "missing key 'eye'");
+    if (!look && !dir) throw InputError(top, "missing key 'look' (or 'dir')");
     // Only directions matter: any finite vector not all zero gives one, whatever its size
     // (safe_normalize scales before it squares). Where look − eye would overflow, half of
     // each gives the same direction.
@@ -182,8 +184,13 @@ UserSettings parse_user_text(std::string_view text, const std::string& file_name
     const glm::dvec3 up = numerics::safe_normalize(u.up);
     if (up == glm::dvec3(0.0)) lex.fail(up_loc, "degenerate camera: 'up' is zero");
     // Parallel within a relative tolerance: the right vector would be mostly rounding noise.
-    if (glm::length(glm::cross(u.forward, up)) < numerics::kUpParallel)
+    // Where `up` is not given, its default (0 1 0) meets the direction given.
+    if (glm::length(glm::cross(u.forward, up)) < numerics::kUpParallel) {
+        if (!have_up)
+            lex.fail(look_loc, std::string("degenerate camera: ") + (look ? "'look' - 'eye'" : "'dir'") +
+                                   " is parallel to the default 'up' (0 1 0): give an 'up'");
         lex.fail(up_loc, "degenerate camera: 'up' is parallel to the viewing direction");
+    }
     u.up = up;
     return u;
 }

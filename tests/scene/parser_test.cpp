@@ -231,7 +231,8 @@ TEST(Include, AFolderIsNotAFile) {
     srtest::TempDir dir;
     dir.write("sub/x.obj", TRI);
     std::string a = dir.write("a.obj", "include \"sub\";\n" TRI);
-    EXPECT_EQ(object_file_error(a), dir.file("sub") + ":1:1: error: is a directory, not a file");
+    // At the include, as a missing one is (it was at the folder's own 1:1).
+    EXPECT_EQ(object_file_error(a), a + ":1:9: error: included file '" + dir.file("sub") + "' is a directory, not a file");
 }
 
 TEST(Include, ErrorsInIncludedFilesNameThatFile) {

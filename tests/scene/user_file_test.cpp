@@ -138,11 +138,23 @@ USER_ERROR(DirAndLook, "eye 0 0 10\ndir 0 0 -1\n look 0 0 0\n", "3:2: error: giv
 USER_ERROR(MissingEye, "look 0 0 0\nfov 30\n", "1:1: error: missing key 'eye'")
 USER_ERROR(MissingLook, "fov 30\neye 0 0 10\n", "1:1: error: missing key 'look' (or 'dir')")
 USER_ERROR(EmptyUserFile, "", "1:1: error: missing key 'eye'")
+
+// A missing key has no line to show: the first line's echo and caret pointed at another key.
+TEST(ProgramUserErrors, AMissingKeyEchoesNoLine) {
+    srtest::TempDir dir;
+    const std::string obj = dir.write("scene.obj", kGoodObject), user = dir.write("user.txt", "look 0 0 0\nfov 30\n");
+    const srtest::RunResult r = srtest::run_program("softgra", obj + " " + user + " -o " + dir.file("o.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, user + ":1:1: error: missing key 'eye'\n");
+}
 USER_ERROR(EyeEqualsLook, "eye 1 2 3\nfov 30\nlook 1 2 3\n", "3:1: error: degenerate camera: 'look' equals 'eye'")
 USER_ERROR(ZeroDir, "eye 1 2 3\ndir 0 0 0\n", "2:1: error: degenerate camera: 'dir' is zero")
 USER_ERROR(UpParallelToView, EL "up 0 0 -2\n", "3:1: error: degenerate camera: 'up' is parallel to the viewing direction")
+// Without an 'up', at the line whose direction meets the default (it was at 1:1).
 USER_ERROR(DefaultUpParallelToView, "eye 0 10 0\nlook 0 0 0\n",
-           "1:1: error: degenerate camera: 'up' is parallel to the viewing direction")
+           "2:1: error: degenerate camera: 'look' - 'eye' is parallel to the default 'up' (0 1 0): give an 'up'")
+USER_ERROR(DefaultUpParallelToDir, "eye 0 3 7\nfov 40\ndir 0 1 0\n",
+           "3:1: error: degenerate camera: 'dir' is parallel to the default 'up' (0 1 0): give an 'up'")
 USER_ERROR(ZeroUp, EL " up 0 0 0\n", "3:2: error: degenerate camera: 'up' is zero")
 USER_ERROR(FovZero, EL "fov 0\n", "3:5: error: fov must lie strictly between 0 and 180 degrees, found 0")
 USER_ERROR(Fov180, EL "fov 180\n", "3:5: error: fov must lie strictly between 0 and 180 degrees, found 180")
