@@ -188,10 +188,21 @@ std::string assimp_name(const InputFile& in) {
     return "stdin";
 }
 
+/// Assimp's error, with the name it was given for a stream ("stdin", "stdin.ply") put back
+/// as the input's own.
+std::string assimp_error(const Assimp::Importer& importer, const std::string& given, const std::string& name) {
+    std::string e = importer.GetErrorString();
+    if (given != name)
+        for (std::size_t at; (at = e.find('"' + given + '"')) != std::string::npos;) e.replace(at, given.size() + 2, "'" + name + "'");
+    return e;
+}
+
 }  // namespace
 
 MeshData read_with_assimp(const InputFile& in) {
     const FileLoc at{in.name, 1, 1};
+    // Said plainly, not in the words of a reader Assimp could not choose.
+    if (in.bytes.empty()) throw NotAMesh(at, "empty file: no mesh in it");
     mesh_errors::check_ply_header(in);
     // Assimp holds about 8 bytes for each byte of a binary mesh it reads (vertices as floats
     // per face corner, faces, its own copies): a mesh that would not fit in half of what this
@@ -214,7 +225,7 @@ MeshData read_with_assimp(const InputFile& in) {
         throw InputError(at, "out of memory while importing this mesh");
     }
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-        throw NotAMesh(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
+        throw NotAMesh(at, std::string("not a mesh Assimp can read: ") + assimp_error(importer, name, in.name));
     // A face with a vertex the mesh does not have (Assimp's PLY reader does not check) or a
     // coordinate that is not finite is an error, found before any of Assimp's processing
     // (which would read past its vertices, or merge such a vertex into another).
@@ -233,7 +244,7 @@ MeshData read_with_assimp(const InputFile& in) {
     // Node transforms applied; the importer's own vertex joining is not enough (it keeps
     // apart vertices whose normals differ, as STL's do), so positions are merged below.
     scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices);
-    if (!scene) throw InputError(at, std::string("not a mesh Assimp can read: ") + importer.GetErrorString());
+    if (!scene) throw InputError(at, std::string("not a mesh Assimp can read: ") + assimp_error(importer, name, in.name));
     MeshData mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* am = scene->mMeshes[m];

@@ -232,6 +232,21 @@ TEST(ObjReader, ImportOfAnObjectFileSaysItNeedsNone) {
               path + ":1:1: error: already an object file of the paper's format (it starts with 'define'): it needs no import");
 }
 
+// Nothing to read, or bytes no reader takes from a pipe: said in the input's own name
+// (an empty file was "OBJ-file is too small"; /dev/null and a pipe were named "stdin").
+TEST(MeshImport, AnEmptyOrUnreadableInputIsSaidPlainly) {
+    srtest::TempDir dir;
+    const std::string empty = dir.write("m.stl", "");
+    srtest::RunResult r = srtest::run_program("import", empty);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), empty + ":1:1: error: empty file: no mesh in it");
+    // Through a pipe (run_program's stdin is a file: Assimp is then given its name).
+    r = srtest::run_command("printf 'garbage that no reader takes\\n' | " + srtest::program_path("import") + " -");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.find("\"stdin\""), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'<stdin>'"), std::string::npos) << r.err;
+}
+
 // A binary STL with a NaN coordinate: an error naming the face (it used to render, the
 // triangle dropped in silence).
 TEST(MeshImport, BinaryStlReadsAsAssimpReadsIt) {
