@@ -7,7 +7,8 @@ sr_test(tools_test
   lathe_test.cpp
   mesh_writer_test.cpp
   scenes_test.cpp
-  scene2obj_test.cpp)
+  scene2obj_test.cpp
+  scene2pov_test.cpp)
 target_link_libraries(tools_test PRIVATE srtools)
 # The tests run the generators and the renderers in build/bin.
-add_dependencies(tools_test check donut cylinder sphere lathe softgra raca scene2obj)
+add_dependencies(tools_test check donut cylinder sphere lathe softgra raca scene2obj scene2pov)

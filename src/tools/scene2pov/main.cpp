@@ -137,7 +137,9 @@ int main(int argc, char** argv) {
     sr::cli::set_conventions(app);
     app.add_option("SCENE", scene_path, "Object file (docs/scene-format.md); - reads standard input")->required();
     app.add_option("USER", user_path, "User file (docs/user-file.md); - reads standard input")->required();
-    app.add_flag("--shadows,!--no-shadows", shadows, "Objects cast shadows (the default), or not (no_shadow)");
+    bool no_shadows = false, shadows_asked = false;
+    CLI::Option* on = app.add_flag("--shadows", shadows_asked, "Objects cast shadows (the default)");
+    app.add_flag("--no-shadows", no_shadows, "Objects cast no shadows (no_shadow), as raca --no-shadows")->excludes(on);
     app.add_option("--size", size, "Image size the camera is set up for (overrides the user file)")
         ->expected(2)
         ->allow_extra_args(false)
@@ -149,6 +151,7 @@ int main(int argc, char** argv) {
     app.footer("Example:\n  scene2pov scene.obj user.txt > scene.pov && povray +Iscene.pov +W640 +H480 -A "
                "File_Gamma=1.0\nDifferences from raca's lighting: docs/performance.md");
     if (auto status = sr::cli::parse(app, argc, argv)) return *status;
+    shadows = !no_shadows;
     std::string why;
     if (output != "-" && !sr::AtomicFile::can_write(output, why)) {
         std::cerr << "scene2pov: error: " << why << "\n";
