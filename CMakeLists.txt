@@ -174,8 +174,11 @@ add_subdirectory(src/lint)
 
 # cmake --install: the programs, the libraries and headers with a CMake package
 # (find_package(softgra_raca) gives softgra_raca::srutil, ::srfile, ::srgeometry, ::srsoftgra,
-# ::srraca, ::srapp), the scenes. The command-line headers (CLI11) are the programs' own.
-install(TARGETS softgra raca compare-renderers import lint check donut cylinder sphere lathe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# ::srraca, ::srapp), the scenes, and the documents the programs' --help names (docs/*.md,
+# in share/doc/softgra_raca). The command-line headers (CLI11) are the programs' own.
+install(TARGETS softgra raca compare-renderers import lint check donut cylinder sphere lathe scene2obj scene2pov
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 install(TARGETS sr_image_io LIBRARY DESTINATION ${SR_IMAGE_IO_DIR})
 install(TARGETS srutil srfile srgeometry srsoftgra srraca srapp EXPORT softgra_raca_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -13,7 +13,8 @@ enum class Normals { Plane, Interpolated };
 
 int main(int argc, char** argv) {
     using sr::raca::Antialias;
-    CLI::App app{"raca: ray caster (depth 1) with shadows and adaptive corner antialiasing", "raca"};
+    CLI::App app{"raca: ray caster (depth 1) with shadows and adaptive corner antialiasing, after the paper\n"
+                 "\"3-D Graphics Simulators: SOFTGRA and RACA\" (KAIST, 1987), which 'the paper' below means", "raca"};
     sr::RenderOptions common;
     sr::add_common_options(app, common);
     app.footer("Example:\n  raca scene.obj user.txt -o out.png --aa adaptive --aa-threshold 0.1\n"

@@ -4,7 +4,8 @@
 #include "sr/softgra/scanline.h"
 
 int main(int argc, char** argv) {
-    CLI::App app{"softgra: scan-line renderer (flat, Gouraud, Phong; 3x3 super sampling; wire frame)", "softgra"};
+    CLI::App app{"softgra: scan-line renderer (flat, Gouraud, Phong; 3x3 super sampling; wire frame), after the paper\n"
+                 "\"3-D Graphics Simulators: SOFTGRA and RACA\" (KAIST, 1987), which 'the paper' below means", "softgra"};
     sr::RenderOptions common;
     sr::add_common_options(app, common);
     app.footer("Example:\n  softgra scene.obj user.txt -o out.png --shading phong --aa 3x3\n"

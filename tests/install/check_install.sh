@@ -7,6 +7,13 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 test -x "$tmp/prefix/bin/softgra" && test -x "$tmp/prefix/bin/raca" && test -x "$tmp/prefix/bin/sphere"
+test -x "$tmp/prefix/bin/scene2obj" && test -x "$tmp/prefix/bin/scene2pov"
+# Every document a program's --help names is installed.
+for p in softgra raca check donut cylinder sphere lathe import lint scene2obj scene2pov compare-renderers; do
+  for d in $("$tmp/prefix/bin/$p" --help | grep -o 'docs/[a-z_-]*\.md' | sort -u); do
+    test -f "$tmp/prefix/share/doc/softgra_raca/${d#docs/}" || { echo "install: $p --help names $d, not installed" >&2; exit 1; }
+  done
+done
 test -f "$tmp/prefix/include/sr/geometry/scene.h"
 # The command-line headers (CLI11) are the programs' own, not part of the package.
 test ! -e "$tmp/prefix/include/sr/app/cli.h" && test ! -e "$tmp/prefix/include/sr/app/command_line.h"
