@@ -134,13 +134,13 @@ int main(int argc, char** argv) {
                   << "pixels_over_8_255: " << d.over << " (" << 100.0 * d.over / d.pixels << " %)\n"
                   << "softgra.seconds: " << ta << "\n"
                   << "softgra.spans: " << sgc.work[sr::softgra::Count::Spans] << "\n"
-                  << "softgra.samples_depth_tested: " << sgc.work[sr::softgra::Count::SamplesTested] << "\n"
-                  << "softgra.shade_evaluations: " << sgc.shade[sr::ShadeCount::Evaluations] << "\n"
+                  << "softgra.samples.depth_tested: " << sgc.work[sr::softgra::Count::SamplesTested] << "\n"
+                  << "softgra.shade.evaluations: " << sgc.shade[sr::ShadeCount::Evaluations] << "\n"
                   << "raca.seconds: " << tb << "\n"
-                  << "raca.rays_primary: " << rcc.work[sr::raca::Count::PrimaryRays] << "\n"
-                  << "raca.rays_shadow: " << rcc.work[sr::raca::Count::ShadowRays] << "\n"
-                  << "raca.polygon_tests: " << rcc.trace[sr::raca::TraceCount::PolygonTests] << "\n"
-                  << "raca.shade_evaluations: " << rcc.shade[sr::ShadeCount::Evaluations] << "\n";
+                  << "raca.rays.primary: " << rcc.work[sr::raca::Count::PrimaryRays] << "\n"
+                  << "raca.rays.shadow: " << rcc.work[sr::raca::Count::ShadowRays] << "\n"
+                  << "raca.tests.polygon: " << rcc.trace[sr::raca::TraceCount::PolygonTests] << "\n"
+                  << "raca.shade.evaluations: " << rcc.shade[sr::ShadeCount::Evaluations] << "\n";
         if (!heatmap.empty()) sr::write_image(heatmap, sr::difference_heatmap(a, b), {});
         if (!out_softgra.empty()) sr::write_image(out_softgra, a, {});
         if (!out_raca.empty()) sr::write_image(out_raca, b, {});

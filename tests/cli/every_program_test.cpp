@@ -151,10 +151,11 @@ TEST(EveryProgram, RefineHasItsOwnDefaultDepth) {
     auto primary = [&](const std::string& args) {
         const srtest::RunResult r = srtest::run_program("compare-renderers", f.both() + " --quiet --raca-aa refine " + args);
         EXPECT_EQ(r.status, 0) << r.err;
-        const std::size_t at = r.out.find("raca.rays_primary: ");
+        const std::size_t at = r.out.find("raca.rays.primary: ");
         EXPECT_NE(at, std::string::npos) << r.out;
         return r.out.substr(at, r.out.find('\n', at) - at);
     };
+    // Its keys are the renderers' own (raca --stats prints raca.rays.primary too).
     EXPECT_EQ(primary(""), primary("--aa-depth 3"));
     EXPECT_NE(primary(""), primary("--aa-depth 1"));
 }
