@@ -113,13 +113,11 @@ std::optional<int> check_arguments(const CLI::App& app, const RenderOptions& opt
               " is an empty window (need X0 < X1 and Y0 < Y1)";
         return fail(2);
     }
-    if (const int status = renderer.check ? renderer.check(opt, why) : 0; status != 0) return fail(status);
     if (!check_output_name(opt.output, why)) return fail(1);
+    if (const int status = renderer.check ? renderer.check(opt, why) : 0; status != 0) return fail(status);
     if (!opt.stats_json.empty() && !AtomicFile::can_write(opt.stats_json, why)) return fail(1);
-    if (!opt.stats_json.empty() && same_file(opt.stats_json, opt.output)) {
-        why = "--stats-json and -o name the same file ('" + opt.output + "'): one would overwrite the other";
-        return fail(2);
-    }
+    why = cli::output_clash({{"-o", &opt.output}, {"--stats-json", &opt.stats_json}});
+    if (!why.empty()) return fail(2);
     const OutputFormat& f = *output_format(opt.output);
     if (std::string(f.extension) == ".pgm" && !opt.mono)
         cli::warn(app, ".pgm holds grey: writing the luminance, as --mono does");

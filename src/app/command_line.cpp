@@ -12,9 +12,19 @@
 #include <glm/geometric.hpp>
 
 #include "sr/file/lexer.h"
+#include "sr/util/atomic_file.h"
 #include "sr/util/suggest.h"
 
 namespace sr::cli {
+
+const std::vector<std::pair<std::string, std::vector<std::string>>>& renderer_only_options() {
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> only = {
+        {"softgra", {"--shading", "--wireframe"}},
+        {"raca",
+         {"--no-shadows", "--normals", "--accel", "--aa-threshold", "--aa-depth", "--aa-samples", "--aa-map",
+          "--max-placed"}}};
+    return only;
+}
 
 namespace {
 
@@ -32,44 +42,48 @@ std::vector<std::string> option_names(const CLI::App& app) {
     return names;
 }
 
-/// The options only one of the two renderers has: given to the other, the message says
-/// whose they are (tests/cli check the lists against each program's options).
-const std::vector<std::pair<std::string, std::vector<std::string>>>& renderer_only_options() {
-    static const std::vector<std::pair<std::string, std::vector<std::string>>> only = {
-        {"softgra", {"--shading", "--wireframe"}},
-        {"raca",
-         {"--no-shadows", "--normals", "--accel", "--aa-threshold", "--aa-depth", "--aa-samples", "--aa-map",
-          "--max-placed"}}};
-    return only;
-}
-
 /// "unknown option 'NAME'", with the nearest option `app` has, or whose option it is.
 std::string unknown_option_message(const CLI::App& app, const std::string& name) {
+    const std::string here = app.get_name();
+    // The nearest of this program's options and, for a renderer, the other renderer's own
+    // (a slip or a cut may mean either): the other's said as the other's.
+    std::vector<std::string> candidates = option_names(app);
+    const std::size_t own = candidates.size();
+    std::string other_program;
     for (const auto& [program, options] : renderer_only_options())
-        if (program != app.get_name() && (app.get_name() == "softgra" || app.get_name() == "raca") &&
-            std::find(options.begin(), options.end(), name) != options.end())
-            return "unknown option '" + name + "' (an option of " + program + ", not " + app.get_name() + ")";
-    return "unknown option '" + name + "'" + did_you_mean(name, option_names(app));
+        if (program != here && (here == "softgra" || here == "raca")) {
+            other_program = program;
+            candidates.insert(candidates.end(), options.begin(), options.end());
+        }
+    const std::string best = nearest_word(name, candidates);
+    const bool theirs = !best.empty() && std::find(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(own),
+                                                   best) == candidates.begin() + static_cast<std::ptrdiff_t>(own);
+    if (theirs)
+        return "unknown option '" + name + "' (" + (best == name ? "" : "'" + best + "' is ") + "an option of " +
+               other_program + ", not " + here + ")";
+    return "unknown option '" + name + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
 }
 
-/// A count of values CLI11 refused ("--size: At least 2 required but received 1"), said in
-/// the programs' words; other messages as they are.
-std::string reworded(const std::string& what) {
-    struct Form {
-        const char* text;
-        const char* said;  ///< how the count is said; nullptr: at most one
-    };
-    for (const Form& f : {Form{": At least ", "needs "}, Form{": At Most ", "takes at most "}, Form{": Exactly ", "takes "}}) {
-        const std::size_t at = what.find(f.text);
-        if (at == std::string::npos) continue;
-        int wanted = 0, got = 0;
-        const std::string rest = what.substr(at + std::strlen(f.text));
-        if (std::sscanf(rest.c_str(), "%d required but received %d", &wanted, &got) != 2) continue;
-        const std::string name = what.substr(0, at);
-        if (std::string(f.text) == ": At Most " && wanted == 1) return name + " is given more than once (it takes one value)";
-        return name + " " + f.said + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
+/// A count of values CLI11 refused ("--size: At least 2 required but received 1", "--size: 1
+/// required W H missing"), said in the programs' words; other messages as they are.
+std::string reworded(const CLI::App& app, const std::string& what) {
+    const std::size_t colon = what.find(": ");
+    if (colon == std::string::npos) return what;
+    const std::string name = what.substr(0, colon), rest = what.substr(colon + 2);
+    const CLI::Option* option = app.get_option_no_throw(name);
+    const int takes = option ? std::max(1, option->get_expected_min()) : 1;
+    const std::string values = std::to_string(takes) + (takes == 1 ? " value" : " values");
+    int wanted = 0, got = 0;
+    if (std::sscanf(rest.c_str(), "At least %d required but received %d", &wanted, &got) == 2)
+        return name + " needs " + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
                std::to_string(got);
-    }
+    if (std::sscanf(rest.c_str(), "At Most %d required but received %d", &wanted, &got) == 2)
+        return name + " is given more than once (it takes " + values + ")";
+    if (std::sscanf(rest.c_str(), "Exactly %d required but received %d", &wanted, &got) == 2)
+        return name + " takes " + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
+               std::to_string(got);
+    if (rest.ends_with(" missing") && std::sscanf(rest.c_str(), "%d required", &wanted) == 1)
+        return name + " needs " + values + ", found none";
     return what;
 }
 
@@ -79,14 +93,21 @@ std::string short_option_with_equals(const CLI::App& app, int argc, char** argv)
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--") break;
+        if (arg == "-h" || arg == "--help" || arg == "--version") return "";  // they come first
+    }
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--") break;
         if (arg.size() < 3 || arg[0] != '-' || arg[1] == '-' || arg[2] != '=') continue;
         for (const CLI::Option* o : app.get_options())
-            for (const std::string& n : o->get_snames())
-                if (n == arg.substr(1, 1)) {
-                    const std::vector<std::string>& longs = o->get_lnames();
-                    return "'" + arg + "' would give -" + n + " the value '" + arg.substr(2) + "': write -" + n + " " +
-                           arg.substr(3) + (longs.empty() ? "" : " or --" + longs.front() + "=" + arg.substr(3));
-                }
+            for (const std::string& n : o->get_snames()) {
+                if (n != arg.substr(1, 1) || o->get_expected_max() == 0) continue;  // a flag: CLI11 says so
+                const std::string value = arg.substr(3);
+                if (value.empty()) return "-" + n + " needs a value: write -" + n + " VALUE";
+                const std::vector<std::string>& longs = o->get_lnames();
+                return "'" + arg + "' would give -" + n + " the value '=" + value + "': write -" + n + " " + value +
+                       (longs.empty() ? "" : " or --" + longs.front() + "=" + value);
+            }
     }
     return "";
 }
@@ -140,7 +161,7 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv) {
         const std::string name = unknown_option(app, argc, argv);
         what = name.empty() ? e.what() : unknown_option_message(app, name);
     } catch (const CLI::ParseError& e) {
-        what = reworded(e.what());
+        what = reworded(app, e.what());
     }
     for (char& c : what)
         if (c == '\n' || c == '\r') c = ' ';
@@ -155,6 +176,15 @@ int stdout_checked(const std::string& program, int status) {
     if (!lost) return status;
     std::cerr << program << ": error: cannot write to stdout\n";
     return status == 0 ? 1 : status;
+}
+
+std::string output_clash(std::initializer_list<std::pair<const char*, const std::string*>> outputs) {
+    for (auto a = outputs.begin(); a != outputs.end(); ++a)
+        for (auto b = a + 1; b != outputs.end(); ++b)
+            if (!a->second->empty() && !b->second->empty() && same_file(*a->second, *b->second))
+                return std::string(a->first) + " and " + b->first + " name the same file ('" + *b->second +
+                       "'): one would overwrite the other";
+    return "";
 }
 
 void set_conventions(CLI::App& app) {
@@ -187,8 +217,9 @@ CLI::Validator number(double lo, double hi, bool above_lo) {
         [=](std::string& text) -> std::string {
             double v = 0;
             if (!parse_decimal(text, v))
-                return beyond_double(text) ? "'" + text + "' is beyond what a double holds (expected a number " + range + ")"
-                                           : "expected a decimal number, found '" + text + "'";
+                return !beyond_double(text).empty()
+                           ? "'" + text + "' " + beyond_double(text) + " (expected a number " + range + ")"
+                           : "expected a decimal number, found '" + text + "'";
             if (v < lo || (above_lo && v == lo) || v > hi) return "expected a number " + range + ", found " + text;
             return {};
         },
@@ -206,9 +237,10 @@ CLI::Validator whole(long long lo, long long hi) {
             const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
             if (!sign_ok || text.empty() || end != text.data() + text.size() || ec == std::errc::invalid_argument)
                 return "expected a whole number " + range + ", found '" + text + "'";
-            if (ec == std::errc::result_out_of_range)
-                return "'" + text + "' is too large (expected a whole number " + range + ", at most " +
-                       std::to_string(hi) + ")";
+            if (ec == std::errc::result_out_of_range)  // a 64-bit integer's range: the sign says which end
+                return "'" + text + "' is too " + (text[0] == '-' ? "small" : "large") + " (expected a whole number " +
+                       range + (hi == std::numeric_limits<long long>::max() ? ", at most " + std::to_string(hi) : "") +
+                       ")";
             if (v < lo || v > hi) return "expected a whole number " + range + ", found " + text;
             return {};
         },

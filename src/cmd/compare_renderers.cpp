@@ -101,12 +101,20 @@ int main(int argc, char** argv) {
     app.footer("Example:\n  compare-renderers scene.obj user.txt --shading phong --softgra-aa none --raca-aa none "
                "--no-shadows --normals interpolated --heatmap diff.png");
     if (auto status = sr::cli::parse(app, argc, argv)) return *status;
-    for (const std::string* out : {&heatmap, &out_softgra, &out_raca}) {
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"--heatmap", &heatmap}, {"--softgra-out", &out_softgra}, {"--raca-out", &out_raca}};
+    for (const auto& [option, out] : outputs) {
         std::string why;
         if (!out->empty() && !sr::check_output_name(*out, why)) {
             std::cerr << "compare-renderers: error: " << why << "\n";
             return 1;
         }
+    }
+    if (const std::string clash = sr::cli::output_clash(
+            {{"--heatmap", &heatmap}, {"--softgra-out", &out_softgra}, {"--raca-out", &out_raca}});
+        !clash.empty()) {
+        std::cerr << "compare-renderers: error: " << clash << "\n";
+        return 2;
     }
     try {
         if (!heatmap.empty() || !out_softgra.empty() || !out_raca.empty()) sr::preload_image_io();

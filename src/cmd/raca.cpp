@@ -2,7 +2,6 @@
 #include "sr/app/cli.h"
 #include "sr/app/command_line.h"
 #include "sr/raca/raycast.h"
-#include "sr/util/atomic_file.h"
 
 #include <limits>
 #include <string>
@@ -103,13 +102,9 @@ int main(int argc, char** argv) {
         if (opt.aa != Antialias::Grid && samples->count() > 0)
             sr::cli::warn(app, "--aa-samples does nothing with " + mode + " (only grid takes it)");
         if (!aa_map.empty() && subdivides()) {
-            for (const std::string* other : {&common.output, &common.stats_json})
-                if (!other->empty() && sr::same_file(aa_map, *other)) {
-                    why = "--aa-map and " + std::string(other == &common.output ? "-o" : "--stats-json") +
-                          " name the same file ('" + aa_map + "'): one would overwrite the other";
-                    return 2;
-                }
             if (!sr::check_output_name(aa_map, why)) return 1;
+            why = sr::cli::output_clash({{"-o", &common.output}, {"--stats-json", &common.stats_json}, {"--aa-map", &aa_map}});
+            if (!why.empty()) return 2;
         }
         return 0;
     };

@@ -34,9 +34,14 @@ std::errc read_decimal(std::string_view s, double& out) {
 
 bool parse_decimal(std::string_view s, double& out) { return read_decimal(s, out) == std::errc(); }
 
-bool beyond_double(std::string_view s) {
+std::string beyond_double(std::string_view s) {
     double v = 0;
-    return read_decimal(s, v) == std::errc::result_out_of_range;
+    if (read_decimal(s, v) != std::errc::result_out_of_range) return "";
+    // Out of range one way or the other: the exponent's sign says which (a mantissa alone
+    // cannot underflow, and an overflowing exponent with a tiny mantissa is still large).
+    const std::size_t e = s.find_first_of("eE");
+    const bool small = e != std::string_view::npos && e + 1 < s.size() && s[e + 1] == '-';
+    return small ? "is too close to 0 for a double (it would round to 0)" : "is beyond what a double holds";
 }
 
 std::string quoted(std::string_view word) {
@@ -189,7 +194,10 @@ double Lexer::number(const Token& t) const {
                     : t.kind == TokenKind::Newline ? "expected a number, found end of line"
                                                    : "expected a number, found '" + std::string(t.text) + "'");
     double v;
-    if (!parse_decimal(t.text, v)) fail(t.pos, "bad number '" + std::string(t.text) + "'");
+    if (!parse_decimal(t.text, v)) {
+        const std::string why = beyond_double(t.text);  // said so, where that is the reason
+        fail(t.pos, why.empty() ? "bad number '" + std::string(t.text) + "'" : "number '" + std::string(t.text) + "' " + why);
+    }
     return v;
 }
 

@@ -192,8 +192,10 @@ std::string assimp_name(const InputFile& in) {
 /// as the input's own.
 std::string assimp_error(const Assimp::Importer& importer, const std::string& given, const std::string& name) {
     std::string e = importer.GetErrorString();
-    if (given != name)
-        for (std::size_t at; (at = e.find('"' + given + '"')) != std::string::npos;) e.replace(at, given.size() + 2, "'" + name + "'");
+    if (given != name) {
+        const std::string from = '"' + given + '"', to = "'" + name + "'";
+        for (std::size_t at = e.find(from); at != std::string::npos; at = e.find(from, at + to.size())) e.replace(at, from.size(), to);
+    }
     return e;
 }
 

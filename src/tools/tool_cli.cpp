@@ -33,7 +33,7 @@ void add_generator_options(CLI::App& app, GeneratorOptions& opt) {
 double positive_number(const std::string& what, const std::string& text) {
     double v = 0;
     if (!parse_decimal(text, v))
-        throw BadArguments(what + ": '" + text + "' " + (beyond_double(text) ? "is beyond what a double holds" : "is not a number"));
+        throw BadArguments(what + ": '" + text + "' " + (beyond_double(text).empty() ? "is not a number" : beyond_double(text)));
     if (!(v > 0)) throw BadArguments(what + " must be > 0, found '" + text + "'");
     return v;
 }
@@ -120,12 +120,7 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
         return 0;
     }
     std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
-    std::cout.flush();
-    if (!std::cout) {
-        std::cerr << tool << ": error: cannot write the object file to stdout\n";
-        return 1;
-    }
-    return 0;
+    return cli::stdout_checked(tool, 0);
 }
 
 }  // namespace sr::tools

@@ -167,7 +167,7 @@ bool AtomicFile::can_write(const std::string& target, std::string& why) {
     }
     const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     if (!fs::is_directory(parent, ec)) {
-        why = "output folder '" + parent.string() + "' does not exist";
+        why = "output folder '" + parent.string() + (fs::exists(parent, ec) ? "' is not a folder" : "' does not exist");
         return false;
     }
     if (::access(parent.c_str(), W_OK | X_OK) != 0) {
@@ -179,10 +179,13 @@ bool AtomicFile::can_write(const std::string& target, std::string& why) {
 
 bool same_file(const std::string& a, const std::string& b) {
     namespace fs = std::filesystem;
+    // The folder resolved, the name as written: a file is written by renaming over the
+    // name, which replaces a symbolic link there rather than its target.
     auto resolved = [](const std::string& name) {
         std::error_code ec;
-        fs::path p = fs::weakly_canonical(fs::absolute(name, ec), ec);
-        return ec ? fs::absolute(name).lexically_normal() : p;
+        const fs::path p = fs::absolute(name, ec).lexically_normal();
+        const fs::path folder = fs::weakly_canonical(p.parent_path(), ec);
+        return ec ? p : folder / p.filename();
     };
     return resolved(a) == resolved(b);
 }

@@ -44,7 +44,10 @@ InputError::InputError(FileLoc loc, const std::string& what, std::string_view so
         const auto c = static_cast<unsigned char>(shown[i]);
         if (c >= 0x80) {
             const std::size_t n = utf8_length(shown, i);
-            source_line_.append(n > 0 ? shown.substr(i, n) : "?");
+            // C1 controls (U+0080..U+009F; U+009B is a terminal's CSI): '?' a byte, as C0's.
+            const bool c1 = n == 2 && c == 0xC2 && static_cast<unsigned char>(shown[i + 1]) < 0xA0;
+            if (n > 0 && !c1) source_line_.append(shown.substr(i, n));
+            else source_line_.append(c1 ? 2 : 1, '?');
             i += n > 0 ? n : 1;
             continue;
         }
@@ -67,9 +70,13 @@ std::string InputError::report() const {
     std::string out = headline();
     if (!source_line_.empty()) {
         out.append("\n  ").append(source_line_).append("\n  ");
-        // Keep tabs so the caret lines up under the offending byte.
-        for (int i = 0; i < caret_ && i < static_cast<int>(source_line_.size()); ++i)
-            out.push_back(source_line_[i] == '\t' ? '\t' : ' ');
+        // Keep tabs so the caret lines up under the offending byte; a character of several
+        // bytes (every byte >= 0x80 left in the echo is UTF-8) takes one column.
+        for (int i = 0; i < caret_ && i < static_cast<int>(source_line_.size()); ++i) {
+            const auto c = static_cast<unsigned char>(source_line_[i]);
+            if ((c & 0xC0) == 0x80) continue;
+            out.push_back(c == '\t' ? '\t' : ' ');
+        }
         out.push_back('^');
     }
     return out;

@@ -3,11 +3,11 @@
 // the suite starts few test processes.
 #include <regex>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "sr/app/command_line.h"
 #include "support/test_support.h"
 
 namespace {
@@ -102,24 +102,35 @@ TEST(EveryProgram, MisspelledOptionsAreNamed) {
 TEST(EveryProgram, WrongPlaceWrongFormWrongCount) {
     Files f;
     const std::string out = " -o " + f.dir.file("x.png");
+    // The source's lists (sr::cli::renderer_only_options), against both programs' --help.
     const std::string softgra_help = srtest::run_program("softgra", "--help").out,
                       raca_help = srtest::run_program("raca", "--help").out;
-    const std::vector<std::string> softgra_only = {"--shading", "--wireframe"},
-                                   raca_only = {"--no-shadows", "--normals",   "--accel",  "--aa-threshold",
-                                                "--aa-depth",   "--aa-samples", "--aa-map", "--max-placed"};
-    for (const auto& [options, has, lacks] : {std::tuple(&softgra_only, &softgra_help, &raca_help),
-                                             std::tuple(&raca_only, &raca_help, &softgra_help)})
-        for (const std::string& option : *options) {
-            EXPECT_NE(has->find(option + " "), std::string::npos) << option;
-            EXPECT_EQ(lacks->find(option + " "), std::string::npos) << option;
+    for (const auto& [program, options] : sr::cli::renderer_only_options()) {
+        ASSERT_TRUE(program == "softgra" || program == "raca") << program;
+        const std::string& has = program == "softgra" ? softgra_help : raca_help;
+        const std::string& lacks = program == "softgra" ? raca_help : softgra_help;
+        for (const std::string& option : options) {
+            EXPECT_NE(has.find(option + " "), std::string::npos) << option;
+            EXPECT_EQ(lacks.find(option + " "), std::string::npos) << option;
         }
+    }
     expect_usage_errors(
         f, {{"raca", "--shading phong", "unknown option '--shading' (an option of softgra, not raca)"},
             {"softgra", "--no-shadows", "unknown option '--no-shadows' (an option of raca, not softgra)"},
             {"softgra", "-o=y.png", "'-o=y.png' would give -o the value '=y.png': write -o y.png or --output=y.png"},
             {"softgra", "--size 40", "--size needs 2 values, found 1"},
             {"raca", "--crop 1 2 3", "--crop needs 4 values, found 3"},
-            {"softgra", "-o y.png", "--output is given more than once (it takes one value)"}});
+            {"softgra", "-o y.png", "--output is given more than once (it takes 1 value)"},
+            {"softgra", "--size 4 3 --size 8 6", "--size is given more than once (it takes 2 values)"},
+            {"softgra", "--size", "--size needs 2 values, found none"},
+            {"softgra", "-o=", "-o needs a value: write -o VALUE"},
+            // A slip or a cut of the other renderer's option: said as that one.
+            {"raca", "--wire", "unknown option '--wire' ('--wireframe' is an option of softgra, not raca)"},
+            {"softgra", "--no-shadow", "unknown option '--no-shadow' ('--no-shadows' is an option of raca, not softgra)"},
+            {"softgra", "--gamma 1e-400",
+             "--gamma: '1e-400' is too close to 0 for a double (it would round to 0) (expected a number in (0, 100])"}});
+    // --help comes before any other mistake.
+    EXPECT_EQ(srtest::run_program("softgra", "-o=x.png --help").status, 0);
 }
 
 TEST(EveryProgram, CompareRenderersTakesTheRenderersOwnOptions) {

@@ -14,6 +14,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "scene_test_util.h"
+#include "sr/util/atomic_file.h"
 #include "support/test_support.h"
 #include "sr/app/image_file.h"
 
@@ -492,19 +493,32 @@ TEST(ProgramOutput, TwoOutputsOfOneRunMustDiffer) {
     srtest::TempDir dir;
     srtest::RunResult r = render(dir, kWall, "0.5", "o.png", "--stats-json " + dir.file("./o.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err, "softgra: error: --stats-json and -o name the same file ('" + dir.file("o.png") +
+    EXPECT_EQ(r.err, "softgra: error: -o and --stats-json name the same file ('" + dir.file("./o.png") +
                          "'): one would overwrite the other\n");
     const std::string obj = dir.file("wall.obj"), user = dir.file("u.txt");
+    std::filesystem::create_directory(dir.file("sub"));
     r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("sub/../o.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--aa-map and -o name the same file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("-o and --aa-map name the same file"), std::string::npos) << r.err;
     r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("m.png") +
                                         " --stats-json " + dir.file("m.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--aa-map and --stats-json name the same file"), std::string::npos) << r.err;
-    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"u.txt", "wall.obj"}));
+    EXPECT_NE(r.err.find("--stats-json and --aa-map name the same file"), std::string::npos) << r.err;
+    EXPECT_EQ(folder_entries(dir.path()), (std::vector<std::string>{"sub", "u.txt", "wall.obj"}));
+    // A symbolic link is another name: the write replaces the link, not its target.
+    std::filesystem::create_symlink("o.png", dir.file("link.png"));
+    r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("link.png"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(std::filesystem::is_symlink(dir.file("link.png")));
+    EXPECT_TRUE(sr::same_file(dir.file("o.png"), dir.file("sub/../o.png")));
+    EXPECT_FALSE(sr::same_file(dir.file("o.png"), dir.file("link.png")));
     r = srtest::run_program("raca", obj + " " + user + " -o " + dir.file("o.png") + " --aa-map " + dir.file("m.png"));
     EXPECT_EQ(r.status, 0) << r.err;
+    // compare-renderers' three outputs likewise.
+    r = srtest::run_program("compare-renderers", obj + " " + user + " --runs 1 --heatmap " + dir.file("h.png") +
+                                                     " --raca-out " + dir.file("h.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--heatmap and --raca-out name the same file"), std::string::npos) << r.err;
 }
 
 TEST(ProgramOutput, BadInputKeepsAnExistingOutput) {

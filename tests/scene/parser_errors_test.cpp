@@ -89,7 +89,9 @@ OBJECT_ERROR(VertexCoordinateNotANumber, "define a\n  V1 0 zero 0;\n", "2:8: err
 OBJECT_ERROR(BadNumberNan, "define a\n  V1 0 nan 0;\n", "2:8: error: bad number 'nan'")
 OBJECT_ERROR(BadNumberInf, "define a\n  V1 inf 0 0;\n", "2:6: error: bad number 'inf'")
 OBJECT_ERROR(BadNumberNegativeInf, "define a\n  V1 0 0 -inf;\n", "2:10: error: bad number '-inf'")
-OBJECT_ERROR(BadNumberOverflow, "define a\n  V1 0 0 1e999;\n", "2:10: error: bad number '1e999'")
+OBJECT_ERROR(BadNumberOverflow, "define a\n  V1 0 0 1e999;\n", "2:10: error: number '1e999' is beyond what a double holds")
+OBJECT_ERROR(BadNumberUnderflow, "define a\n  V1 0 0 1e-999;\n",
+             "2:10: error: number '1e-999' is too close to 0 for a double (it would round to 0)")
 OBJECT_ERROR(BadNumberTrailingGarbage, "define a\n  V1 1.5x 0 0;\n", "2:6: error: bad number '1.5x'")
 OBJECT_ERROR(BadNumberHex, "define a\n  V1 0x1 0 0;\n", "2:6: error: bad number '0x1'")
 OBJECT_ERROR(BadNumberInTranslate, TRI "define s\n  call tri translate 1 NaN 0;\ndefend;\n",

@@ -185,7 +185,7 @@ USER_ERROR(ExtraValueOnEye, "eye 0 0 10 1\nlook 0 0 0\n", "1:12: error: too many
 USER_ERROR(SemicolonIsAnExtraValue, "eye 0 0 10;\nlook 0 0 0\n", "1:11: error: too many values for 'eye': unexpected ';'")
 USER_ERROR(BadNumber, EL "fov wide\n", "3:5: error: bad number 'wide'")
 USER_ERROR(NanInEye, "eye nan 0 0\nlook 0 0 0\n", "1:5: error: bad number 'nan'")
-USER_ERROR(OverflowInLook, "eye 0 0 0\nlook 0 0 1e400\n", "2:10: error: bad number '1e400'")
+USER_ERROR(OverflowInLook, "eye 0 0 0\nlook 0 0 1e400\n", "2:10: error: number '1e400' is beyond what a double holds")
 USER_ERROR(LightMissingIntensity, EL "light 1 2 3\n", "3:12: error: 'light' needs an intensity")
 USER_ERROR(LightNegativeIntensity, EL "light 1 2 3 -1\n", "3:13: error: 'light' must not be negative, found -1")
 USER_ERROR(LightBadColour, EL "light 1 2 3 1 bright\n",

@@ -36,8 +36,11 @@ TEST(Suggest, AShortWordWithTheWrongEnding) {
     // begins it alone.
     EXPECT_EQ(sr::nearest_word("--shade", kOptions), "--shading");
     EXPECT_EQ(sr::nearest_word("--sizes", kOptions), "--size");  // one edit: the distance finds it
-    EXPECT_EQ(sr::nearest_word("fox", kKeys), "fov");
-    EXPECT_EQ(sr::nearest_word("lox", kKeys), "");  // "lo" is too short a stem
+    // The stem rule alone: "--shadx" begins nothing and is three edits from "--shading",
+    // beyond a 7-letter word's two; "--shad" begins it alone. A stem of two letters is too
+    // short to tell.
+    EXPECT_EQ(sr::nearest_word("--shadx", kOptions), "--shading");
+    EXPECT_EQ(sr::nearest_word("--shx", kOptions), "");
 }
 
 TEST(Suggest, DidYouMeanWording) {

@@ -4,6 +4,7 @@
 /// `PROGRAM: error: WHAT` line on stderr, with a hint where one helps, and exit status 2;
 /// numbers are decimal and finite, enumerations take only their names. The programs' own
 /// header (CLI11 shows in it), not installed.
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -25,6 +26,15 @@ std::optional<int> parse(CLI::App& app, int argc, char** argv);
 /// `PROGRAM: error: cannot write to stdout` and status 1 (or `status` if that is a failure
 /// already).
 int stdout_checked(const std::string& program, int status);
+
+/// The options only one of the two renderers has, by program: given to the other, the
+/// usage error says whose an option is ("'--wireframe' is an option of softgra, not raca").
+const std::vector<std::pair<std::string, std::vector<std::string>>>& renderer_only_options();
+
+/// The outputs of one run that name one file (sr::same_file), said as "A and B name the
+/// same file ('NAME'): one would overwrite the other" for the first such pair of options
+/// (an empty name is no output); "" if none do.
+std::string output_clash(std::initializer_list<std::pair<const char*, const std::string*>> outputs);
 
 /// Sets the options every program has: --help, --version (PROGRAM VERSION), the layout.
 void set_conventions(CLI::App& app);

@@ -75,8 +75,9 @@ std::string quoted(std::string_view word);
 
 /// Parses a whole string as a finite decimal number (sign, fraction, exponent); false otherwise.
 bool parse_decimal(std::string_view s, double& out);
-/// Whether `s` is written as parse_decimal takes a number but its value lies beyond what a
-/// double holds (1e400, or 1e-400, which would round to zero): a message can then say so.
-bool beyond_double(std::string_view s);
+/// Where `s` is written as parse_decimal takes a number but a double cannot hold it, why,
+/// for a message: "is beyond what a double holds" (1e400) or "is too close to 0 for a
+/// double (it would round to 0)" (1e-400); else "".
+std::string beyond_double(std::string_view s);
 
 }  // namespace sr

@@ -43,8 +43,9 @@ private:
     int slot_ = -1;  // the signal handler's record of the temporary
 };
 
-/// Whether two output names are one file: the same absolute path once `.`, `..` and the
-/// symbolic links that exist are resolved (two outputs of one run must not be).
+/// Whether two output names are one file as AtomicFile writes them: the same folder (`.`,
+/// `..` and symbolic links resolved) and the same name in it (a link there is replaced,
+/// not followed). Two outputs of one run must not be.
 bool same_file(const std::string& a, const std::string& b);
 
 /// Writes `bytes` to `path` through an AtomicFile.

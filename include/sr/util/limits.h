@@ -8,7 +8,7 @@ namespace sr {
 struct Limits {
     int max_depth = 64;                       ///< instance nesting depth (an object calling itself counts 1 per level)
     std::uint64_t max_polygons = 20'000'000;  ///< polygons after flattening (or stored, for a renderer that keeps copies)
-    std::uint64_t max_placed = 1'000'000'000'000;  ///< polygons placed, for a renderer that keeps copies as matrices
+    std::uint64_t max_placed = 1'000'000'000'000;  ///< polygons placed (every copy counted), whichever way a renderer keeps copies
     /// Bytes the flattened scene (vertices, normals, corners, polygons, copies) may take;
     /// 0: half of the machine's physical memory. Guards against many vertices or empty copies.
     std::uint64_t max_bytes = 0;
