@@ -53,7 +53,7 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->expected(2)
         ->allow_extra_args(false)  // else a vector option swallows the positionals that follow
         ->type_name("W H")
-        ->check(cli::whole(1, kMaxSide))
+        ->transform(cli::whole(1, kMaxSide))
         ->group(image);
     app.add_option("--crop", opt.crop,
                    "Render and write only pixels [X0, X1) x [Y0, Y1) of the image (0 0 at the top left): the "
@@ -61,27 +61,27 @@ void add_common_options(CLI::App& app, RenderOptions& opt) {
         ->expected(4)
         ->allow_extra_args(false)
         ->type_name("X0 Y0 X1 Y1")
-        ->check(cli::whole(0, kMaxSide))
+        ->transform(cli::whole(0, kMaxSide))
         ->group(image);
     app.add_option("--threads", opt.threads, "Worker threads (0: all cores)")
-        ->check(cli::whole(0, kMaxThreads))
+        ->transform(cli::whole(0, kMaxThreads))
         ->type_name("N")
         ->capture_default_str()
         ->group(image);
     app.add_option("--max-depth", opt.limits.max_depth, "Largest instance nesting depth")
-        ->check(cli::whole(1, 1'000'000))
+        ->transform(cli::whole(1, 1'000'000))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
     app.add_option("--max-polygons", opt.limits.max_polygons, "Largest polygon count after flattening (or stored, where copies are kept as matrices)")
-        ->check(cli::whole(0, std::numeric_limits<long long>::max()))
+        ->transform(cli::whole(0, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);
     app.add_option("--max-file-bytes", opt.limits.max_file_bytes,
                    "Largest input file (object, user, included or mesh file) in bytes; an input that never "
                    "ends stops here")
-        ->check(cli::whole(1, std::numeric_limits<long long>::max()))
+        ->transform(cli::whole(1, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
         ->group(limits);

@@ -233,15 +233,21 @@ CLI::Validator whole(long long lo, long long hi) {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             long long v = 0;
-            const bool sign_ok = lo < 0 || text.empty() || text[0] != '-';
-            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-            if (!sign_ok || text.empty() || end != text.data() + text.size() || ec == std::errc::invalid_argument)
+            // Decimal digits, a sign allowed ('+' as the number options take it); written
+            // back as plain decimal, for CLI11 would read a leading 0 as octal (010 was 8).
+            const bool plus = !text.empty() && text[0] == '+';
+            const char* first = text.data() + (plus ? 1 : 0);
+            const bool sign_ok = (lo < 0 || text.empty() || text[0] != '-') && !(plus && text.size() > 1 && text[1] == '-');
+            const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
+            if (!sign_ok || text.size() == (plus ? 1u : 0u) || end != text.data() + text.size() ||
+                ec == std::errc::invalid_argument)
                 return "expected a whole number " + range + ", found '" + text + "'";
             if (ec == std::errc::result_out_of_range)  // a 64-bit integer's range: the sign says which end
                 return "'" + text + "' is too " + (text[0] == '-' ? "small" : "large") + " (expected a whole number " +
                        range + (hi == std::numeric_limits<long long>::max() ? ", at most " + std::to_string(hi) : "") +
                        ")";
             if (v < lo || v > hi) return "expected a whole number " + range + ", found " + text;
+            text = std::to_string(v);
             return {};
         },
         range);

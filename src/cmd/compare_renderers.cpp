@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
         ->expected(2)
         ->allow_extra_args(false)
         ->type_name("W H")
-        ->check(sr::cli::whole(1, 1 << 16));
+        ->transform(sr::cli::whole(1, 1 << 16));
     sr::cli::add_choice<sr::softgra::Shading>(app, "--shading", sg.shading,
                                               {{"flat", sr::softgra::Shading::Flat},
                                                {"gouraud", sr::softgra::Shading::Gouraud},
@@ -77,9 +77,9 @@ int main(int argc, char** argv) {
     auto* depth = app.add_option("--aa-depth", rc.depth,
                                  "raca's subdivision levels (--raca-aa adaptive: default 1; refine: default " +
                                      std::to_string(sr::raca::kRefineDepth) + ")")
-                      ->check(sr::cli::whole(1, 8));
+                      ->transform(sr::cli::whole(1, 8));
     app.add_option("--aa-samples", rc.samples, "raca's rays per pixel along each axis (--raca-aa grid)")
-        ->check(sr::cli::whole(1, 64))
+        ->transform(sr::cli::whole(1, 64))
         ->capture_default_str();
     app.add_flag("--no-shadows", no_shadows, "raca casts no shadows (softgra has none: with them they count as error)");
     sr::cli::add_choice<Normals>(app, "--normals", normals,
@@ -92,10 +92,10 @@ int main(int argc, char** argv) {
     app.add_option("--softgra-out", out_softgra, "Also write softgra's image")->type_name("FILE");
     app.add_option("--raca-out", out_raca, "Also write raca's image")->type_name("FILE");
     app.add_option("--threads", threads, "Worker threads for both (0: all cores)")
-        ->check(sr::cli::whole(0, 1024))
+        ->transform(sr::cli::whole(0, 1024))
         ->capture_default_str();
     app.add_option("--runs", runs, "Time each renderer this many times; report the median")
-        ->check(sr::cli::whole(1, 100))
+        ->transform(sr::cli::whole(1, 100))
         ->capture_default_str();
     app.add_flag("--quiet", quiet, "No progress line on stderr");
     app.footer("Example:\n  compare-renderers scene.obj user.txt --shading phong --softgra-aa none --raca-aa none "

@@ -47,11 +47,11 @@ int main(int argc, char** argv) {
     auto* depth = app.add_option("--aa-depth", opt.depth,
                                  "Subdivision levels for --aa adaptive and refine (default: 1 for adaptive, the "
                                  "paper's; " + std::to_string(sr::raca::kRefineDepth) + " for refine)")
-                      ->check(sr::cli::whole(1, 8))
+                      ->transform(sr::cli::whole(1, 8))
                       ->type_name("K")
                       ->group(aa_group);
     auto* samples = app.add_option("--aa-samples", opt.samples, "Rays per pixel along each axis for --aa grid")
-                        ->check(sr::cli::whole(1, 64))
+                        ->transform(sr::cli::whole(1, 64))
                         ->type_name("N")
                         ->capture_default_str()
                         ->group(aa_group);
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-placed", common.limits.max_placed,
                    "Largest polygon count placed, every copy's counted (with --accel bvh, which keeps copies "
                    "as matrices, --max-polygons counts the polygons stored; with spheres both count the placed)")
-        ->check(sr::cli::whole(0, std::numeric_limits<long long>::max()))
+        ->transform(sr::cli::whole(0, std::numeric_limits<long long>::max()))
         ->type_name("N")
         ->capture_default_str()
         ->group("Limits");

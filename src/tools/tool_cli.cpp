@@ -68,6 +68,10 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
     const std::string tool = app.get_name();
     const std::string& name = opt.name;
     if (auto status = cli::parse(app, argc, argv)) return *status;
+    if (app.count("--output") > 0 && opt.output.empty()) {  // -o '': not a way to say stdout
+        std::cerr << tool << ": error: -o needs a file name ('-' for stdout) (see " << tool << " --help)\n";
+        return 2;
+    }
     const bool to_file = !opt.output.empty() && opt.output != "-";
     std::string why;
     if (to_file && !AtomicFile::can_write(opt.output, why)) {

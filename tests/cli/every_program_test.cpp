@@ -225,6 +225,19 @@ TEST(EveryProgram, EnumeratedOptions) {
 }
 
 // Numbers are decimal, finite and in range; the range is said in a few words.
+// A whole number is read as decimal whatever its leading zeros (CLI11 read --size 010 010
+// as octal: an 8x8 image), and may carry a '+' as the decimal options may.
+TEST(EveryProgram, WholeNumbersAreDecimal) {
+    Files f;
+    for (const char* program : {"softgra", "raca"}) {
+        const srtest::RunResult r = srtest::run_program(
+            program, f.both() + " -o " + f.dir.file("x.png") + " --size 010 +08 --threads 01 --stats --quiet");
+        EXPECT_EQ(r.status, 0) << program << ": " << r.err;
+        EXPECT_NE(r.out.find("\nwidth: 10\nheight: 8\n"), std::string::npos) << program << ": " << r.out;
+        EXPECT_NE(r.out.find("\nthreads: 1\n"), std::string::npos) << program << ": " << r.out;
+    }
+}
+
 TEST(EveryProgram, NumbersAreCheckedBeforeAnyWork) {
     Files f;
     expect_usage_errors(

@@ -184,6 +184,11 @@ TEST(ToolSphere, DashOutputIsStdout) {
     EXPECT_EQ(dash.status, 0) << dash.err;
     EXPECT_EQ(dash.out, plain.out);
     EXPECT_FALSE(std::filesystem::exists(dir.file("-")));
+    // An empty name is not a way to say stdout (it wrote stdout).
+    const srtest::RunResult empty = srtest::run_program("sphere", "1 6 8 -o ''");
+    EXPECT_EQ(empty.status, 2);
+    EXPECT_TRUE(empty.out.empty());
+    EXPECT_EQ(empty.err, "sphere: error: -o needs a file name ('-' for stdout) (see sphere --help)\n");
 }
 
 TEST(ToolSphere, HelpAndVersion) {

@@ -46,7 +46,9 @@ void set_usage(CLI::App& app, const std::string& usage);
 /// A number: decimal (not nan, inf or hexadecimal), within [lo, hi] — or (lo, hi] where
 /// `above_lo`. The help shows `what`.
 CLI::Validator number(double lo, double hi, bool above_lo = false);
-/// A whole number: decimal digits (a '-' only if lo < 0), within [lo, hi].
+/// A whole number: decimal digits (a '+', or a '-' only if lo < 0), within [lo, hi]. It
+/// rewrites the value as plain decimal, so add it with ->transform(): CLI11 itself would
+/// read 010 as octal 8.
 CLI::Validator whole(long long lo, long long hi);
 
 /// An option taking one of the words of `choices` (any case) into an enum: only those

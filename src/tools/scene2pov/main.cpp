@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
         ->expected(2)
         ->allow_extra_args(false)
         ->type_name("W H")
-        ->check(sr::cli::whole(1, 1 << 20));
+        ->transform(sr::cli::whole(1, 1 << 20));
     app.add_option("-o,--output", output, "Output file (written whole or not at all), - for stdout")
         ->type_name("FILE")
         ->capture_default_str();
