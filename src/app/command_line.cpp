@@ -56,9 +56,8 @@ std::string unknown_option_message(const CLI::App& app, const std::string& name)
             candidates.insert(candidates.end(), options.begin(), options.end());
         }
     const std::string best = nearest_word(name, candidates);
-    const bool theirs = !best.empty() && std::find(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(own),
-                                                   best) == candidates.begin() + static_cast<std::ptrdiff_t>(own);
-    if (theirs)
+    const auto own_end = candidates.begin() + static_cast<std::ptrdiff_t>(own);
+    if (!best.empty() && std::find(candidates.begin(), own_end, best) == own_end)  // theirs
         return "unknown option '" + name + "' (" + (best == name ? "" : "'" + best + "' is ") + "an option of " +
                other_program + ", not " + here + ")";
     return "unknown option '" + name + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
@@ -70,20 +69,18 @@ std::string reworded(const CLI::App& app, const std::string& what) {
     const std::size_t colon = what.find(": ");
     if (colon == std::string::npos) return what;
     const std::string name = what.substr(0, colon), rest = what.substr(colon + 2);
+    auto values = [](int n) { return std::to_string(n) + (n == 1 ? " value" : " values"); };
     const CLI::Option* option = app.get_option_no_throw(name);
     const int takes = option ? std::max(1, option->get_expected_min()) : 1;
-    const std::string values = std::to_string(takes) + (takes == 1 ? " value" : " values");
     int wanted = 0, got = 0;
     if (std::sscanf(rest.c_str(), "At least %d required but received %d", &wanted, &got) == 2)
-        return name + " needs " + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
-               std::to_string(got);
+        return name + " needs " + values(wanted) + ", found " + std::to_string(got);
     if (std::sscanf(rest.c_str(), "At Most %d required but received %d", &wanted, &got) == 2)
-        return name + " is given more than once (it takes " + values + ")";
+        return name + " is given more than once (it takes " + values(takes) + ")";
     if (std::sscanf(rest.c_str(), "Exactly %d required but received %d", &wanted, &got) == 2)
-        return name + " takes " + std::to_string(wanted) + (wanted == 1 ? " value" : " values") + ", found " +
-               std::to_string(got);
+        return name + " takes " + values(wanted) + ", found " + std::to_string(got);
     if (rest.ends_with(" missing") && std::sscanf(rest.c_str(), "%d required", &wanted) == 1)
-        return name + " needs " + values + ", found none";
+        return name + " needs " + values(takes) + ", found none";
     return what;
 }
 
@@ -216,10 +213,11 @@ CLI::Validator number(double lo, double hi, bool above_lo) {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             double v = 0;
-            if (!parse_decimal(text, v))
-                return !beyond_double(text).empty()
-                           ? "'" + text + "' " + beyond_double(text) + " (expected a number " + range + ")"
-                           : "expected a decimal number, found '" + text + "'";
+            if (!parse_decimal(text, v)) {
+                const std::string why = beyond_double(text);
+                return why.empty() ? "expected a decimal number, found '" + text + "'"
+                                   : "'" + text + "' " + why + " (expected a number " + range + ")";
+            }
             if (v < lo || (above_lo && v == lo) || v > hi) return "expected a number " + range + ", found " + text;
             return {};
         },
@@ -236,8 +234,8 @@ CLI::Validator whole(long long lo, long long hi) {
             // Decimal digits, a sign allowed ('+' as the number options take it); written
             // back as plain decimal, for CLI11 would read a leading 0 as octal (010 was 8).
             const bool plus = !text.empty() && text[0] == '+';
-            const char* first = text.data() + (plus ? 1 : 0);
-            const bool sign_ok = (lo < 0 || text.empty() || text[0] != '-') && !(plus && text.size() > 1 && text[1] == '-');
+            const char* first = text.data() + (plus ? 1 : 0);  // at the string's terminating 0 if nothing follows
+            const bool sign_ok = *first != '-' || (lo < 0 && !plus);
             const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
             if (!sign_ok || text.size() == (plus ? 1u : 0u) || end != text.data() + text.size() ||
                 ec == std::errc::invalid_argument)

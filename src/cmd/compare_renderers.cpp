@@ -101,18 +101,17 @@ int main(int argc, char** argv) {
     app.footer("Example:\n  compare-renderers scene.obj user.txt --shading phong --softgra-aa none --raca-aa none "
                "--no-shadows --normals interpolated --heatmap diff.png");
     if (auto status = sr::cli::parse(app, argc, argv)) return *status;
-    const std::pair<const char*, const std::string*> outputs[] = {
-        {"--heatmap", &heatmap}, {"--softgra-out", &out_softgra}, {"--raca-out", &out_raca}};
-    for (const auto& [option, out] : outputs) {
+    using Output = std::pair<const char*, const std::string*>;
+    const auto outputs = {Output{"--heatmap", &heatmap}, Output{"--softgra-out", &out_softgra},
+                          Output{"--raca-out", &out_raca}};  // a std::initializer_list, as output_clash takes
+    for (const Output& out : outputs) {
         std::string why;
-        if (!out->empty() && !sr::check_output_name(*out, why)) {
+        if (!out.second->empty() && !sr::check_output_name(*out.second, why)) {
             std::cerr << "compare-renderers: error: " << why << "\n";
             return 1;
         }
     }
-    if (const std::string clash = sr::cli::output_clash(
-            {{"--heatmap", &heatmap}, {"--softgra-out", &out_softgra}, {"--raca-out", &out_raca}});
-        !clash.empty()) {
+    if (const std::string clash = sr::cli::output_clash(outputs); !clash.empty()) {
         std::cerr << "compare-renderers: error: " << clash << "\n";
         return 2;
     }

@@ -30,8 +30,8 @@ Box place_box(const glm::dmat4& m, const Box& b) {
 }
 
 bool bent(const StoredObject& o, std::uint32_t k) {
-    if (o.starts[k + 1] - o.starts[k] <= 3) return false;  // a triangle never is
     const std::uint32_t first = o.starts[k], n = o.starts[k + 1] - first;
+    if (n <= 3) return false;  // a triangle never is
     CornerBuffer buf;
     glm::dvec3* pts = buf.reserve(n);
     for (std::uint32_t c = 0; c < n; ++c) pts[c] = o.positions[o.corners[first + c]];

@@ -1,6 +1,5 @@
 #include "tool_cli.h"
 
-#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -32,8 +31,10 @@ void add_generator_options(CLI::App& app, GeneratorOptions& opt) {
 
 double positive_number(const std::string& what, const std::string& text) {
     double v = 0;
-    if (!parse_decimal(text, v))
-        throw BadArguments(what + ": '" + text + "' " + (beyond_double(text).empty() ? "is not a number" : beyond_double(text)));
+    if (!parse_decimal(text, v)) {
+        const std::string why = beyond_double(text);
+        throw BadArguments(what + ": '" + text + "' " + (why.empty() ? "is not a number" : why));
+    }
     if (!(v > 0)) throw BadArguments(what + " must be > 0, found '" + text + "'");
     return v;
 }
@@ -88,7 +89,7 @@ int run_generator(int argc, char** argv, CLI::App& app, const GeneratorOptions& 
         // with (or one that overflowed).
         for (const Mesh::Vertex& v : mesh.vertices)
             if (!numerics::within_coordinate_range(v.position)) {
-                const double worst = std::max({std::abs(v.position.x), std::abs(v.position.y), std::abs(v.position.z)});
+                const double worst = numerics::max_abs(v.position);
                 char what[120];
                 std::snprintf(what, sizeof what, "sizes too large: a coordinate reaches %g, beyond %g, the largest the renderers compute with",
                               worst, numerics::kMaxCoordinate);
