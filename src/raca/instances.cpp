@@ -214,7 +214,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
     // without an inverse, whose every polygon a ray entering it tests.
     const bool one_copy = instances_.size() == 1 && instances_[0].invertible;
     bvh_detail::FloatPacket top;
-    if (!one_copy && !set_packet(top_, world, pads, top)) return false;
+    if (!one_copy && !set_packet(top_, world, pads, top, lanes_)) return false;
     RayFrame rs[kPacketRays];
     for (unsigned k = 0; k < n; ++k) rs[k] = RayFrame(rays[k]);
     FramePacket frames;
@@ -250,7 +250,7 @@ bool InstanceTracer::walk(const Ray* rays, const double* tmax, const std::int64_
                 local_pads[k] = in.pad_fixed + in.pad_per_origin * origin_norm[j];
             }
             if (lanes != (1u << kPacketRays) - 1) local.repeat_first(lanes);
-            if (set_packet(bvh, local, local_pads, p)) {
+            if (set_packet(bvh, local, local_pads, p, lanes_)) {
                 PacketMask left = lanes;  // the rays that still want hits
                 auto test = [&](std::uint32_t place, PacketMask m) {
                     // meets() for the rays of m together (but a shadow ray and the polygon

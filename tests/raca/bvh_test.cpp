@@ -283,6 +283,49 @@ TEST(RacaBvh, AVisitThatAsksAheadIsToldOfEachLeafBeforeItsItems) {
     EXPECT_GT(told_twice, 0u);  // and the packet walk told of the next one ahead
 }
 
+TEST(RacaBvh, APacketIsSetUpTheSameOnTwoLanesAndOnFour) {
+    // set_packet's SSE2 body (two doubles to a vector) and its AVX2 body (four) take the
+    // same operations lane by lane: the same verdict, and the same floats, bit for bit.
+    if (sr::raca::native_lanes() != Lanes4::Avx2) GTEST_SKIP() << "no AVX2 on this processor";
+    std::mt19937 rng(41);
+    const Bvh bvh = build(random_boxes(500, rng), BvhBoxes::Float);
+    std::uniform_real_distribution<double> pos(-30, 30), dir(0.05, 1), pad(0, 1e-3), coin(0, 1);
+    int set = 0, refused = 0;
+    for (int r = 0; r < 4000; ++r) {
+        sr::raca::PacketRays rays;
+        double pads[sr::raca::kPacketRays];
+        const dvec3 sign(coin(rng) < 0.5 ? -1 : 1, coin(rng) < 0.5 ? -1 : 1, coin(rng) < 0.5 ? -1 : 1);
+        for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) {
+            dvec3 o(pos(rng), pos(rng), pos(rng)), d = sign * dvec3(dir(rng), dir(rng), dir(rng));
+            // Now and then a lane that must refuse the packet: a sign turned, a flat axis,
+            // a direction or an origin out of the float boxes' range, a NaN.
+            const double odd = coin(rng);
+            if (odd < 0.02) d.y = -d.y;
+            else if (odd < 0.04) d.z = 0;
+            else if (odd < 0.05) d.x *= 0x1p-110;
+            else if (odd < 0.06) o.y = 0x1p101;
+            else if (odd < 0.07) d.x = std::numeric_limits<double>::quiet_NaN();
+            rays.set(k, o, d);
+            pads[k] = pad(rng);
+        }
+        sr::raca::bvh_detail::FloatPacket two{}, four{};
+        const bool a = sr::raca::set_packet(bvh, rays, pads, two, Lanes4::Sse2);
+        const bool b = sr::raca::set_packet(bvh, rays, pads, four, Lanes4::Avx2);
+        ASSERT_EQ(a, b) << "packet " << r;
+        (a ? set : refused) += 1;
+        if (!a) continue;
+        auto same = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+        EXPECT_TRUE(same(two.near_origin, four.near_origin) && same(two.far_origin, four.far_origin) &&
+                    same(two.inv, four.inv) && same(two.near_face, four.near_face) &&
+                    same(two.far_face, four.far_face) && same(two.lower_origin, four.lower_origin) &&
+                    same(two.upper_origin, four.upper_origin) && same(two.inv_lo, four.inv_lo) &&
+                    same(two.inv_hi, four.inv_hi) && two.spread == four.spread)
+            << "packet " << r;
+    }
+    EXPECT_GT(set, 500);      // both kinds were met
+    EXPECT_GT(refused, 500);
+}
+
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {
     // Enough boxes for the top levels to be split first (the two largest ranges binned on
     // every thread, in chunks) and the subtrees built at once.

@@ -30,25 +30,20 @@ inline unsigned ray_count(PacketMask m) {
 
 namespace bvh_detail {
 
-/// Two-lane vectors for the packet's set-up: SSE2, everywhere.
+/// Two-lane vectors (SSE2, everywhere) for the packet's set-up and the inside test; four
+/// lanes of doubles for the set-up where the processor has AVX2.
 using Doubles2 = double __attribute__((vector_size(16)));
 using Longs2 = std::int64_t __attribute__((vector_size(16)));
 using Floats2 = float __attribute__((vector_size(8)));
 using Floats4 = float __attribute__((vector_size(16)));
+using Doubles4 = double __attribute__((vector_size(32)));
+using Longs4 = std::int64_t __attribute__((vector_size(32)));
 inline Doubles2 load2(const double* p) {
     Doubles2 v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
-inline void store2(float* p, const Floats2& v) { std::memcpy(p, &v, sizeof v); }
 inline float* lane(Floats8& v, unsigned k) { return reinterpret_cast<float*>(&v) + k; }
-inline Doubles2 abs2(Doubles2 x) {
-    Longs2 bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    bits &= Longs2{} + 0x7fffffffffffffff;
-    std::memcpy(&x, &bits, sizeof x);
-    return x;
-}
 /// The least (greatest) of a Floats8's lanes.
 inline float least8(const Floats8& v) {
     Floats4 lo, hi;
@@ -272,47 +267,83 @@ struct PacketRays {
     }
 };
 
-/// The packet's rays, each rounded for the float boxes as FloatRay::set rounds a ray alone
-/// with pad pads[k] (the same arithmetic, lane by lane), made ready for walk_packet on
-/// `bvh`. Every lane must hold a ray (a packet of fewer repeats one). False where they
-/// cannot travel together (a flat axis, different signs, floats too narrow for them, double
-/// nodes): then each ray goes alone. The range is checked lane by lane, and the reach of the
-/// boxes for the packet's extremes, which is at least as strict as checking each ray.
-inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p) {
-    using namespace bvh_detail;
-    if (bvh.wide.empty()) return false;
+namespace bvh_detail {
+
+/// set_packet's vectors, `D` of doubles (its lanes' masks `L`, their floats `F`): two lanes
+/// (SSE2) or four (AVX2), the same operations on every lane either way. The helpers take
+/// their vectors by reference: inlined into the AVX2 body, they pass none in registers.
+template <class D>
+[[gnu::always_inline]] inline void load_lanes(D& v, const double* p) {
+    std::memcpy(&v, p, sizeof v);
+}
+template <class D, class L>
+[[gnu::always_inline]] inline void abs_lanes(D& x) {
+    L bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bits &= L{} + 0x7fffffffffffffff;
+    std::memcpy(&x, &bits, sizeof x);
+}
+template <class L>
+[[gnu::always_inline]] inline bool all_lanes(const L& m) {
+    std::int64_t r = -1;
+    for (unsigned i = 0; i < sizeof(L) / sizeof(std::int64_t); ++i) r &= m[i];
+    return r != 0;
+}
+template <class D>
+[[gnu::always_inline]] inline double most_lane(const D& v) {
+    double r = v[0];
+    for (unsigned i = 1; i < sizeof(D) / sizeof(double); ++i) r = std::max(r, v[i]);
+    return r;
+}
+
+/// set_packet's body for one vector width (see there).
+template <class D, class L, class F>
+[[gnu::always_inline]] inline bool set_packet_lanes(const Bvh& bvh, const PacketRays& rays, const double* pads,
+                                                    FloatPacket& p) {
+    constexpr unsigned kLanes = sizeof(D) / sizeof(double);
     // No flat axis, one sign per axis, and origins and directions within the range of the
     // float boxes (see below), before any division or rounding to float: neither then
     // overflows (a flag raised would be a false alarm of the run's exception watch).
-    Doubles2 reach_max = Doubles2{} + 0.0;
-    Longs2 fits = Longs2{} - 1;  // every lane's |o| + pad and |d| in range (NaN fails)
+    D reach_max = D{} + 0.0;
+    L fits = L{} - 1;  // every lane's |o| + pad and |d| in range (NaN fails)
     for (int a = 0; a < 3; ++a) {
-        Longs2 up = Longs2{} - 1, down = up;  // NaN fails both
-        for (unsigned k = 0; k < kPacketRays; k += 2) {
-            const Doubles2 d = load2(&rays.direction[a][k]), d_abs = abs2(d);
+        L up = L{} - 1, down = up;  // NaN fails both
+        for (unsigned k = 0; k < kPacketRays; k += kLanes) {
+            D d, d_abs, o_abs, pad;
+            load_lanes(d, &rays.direction[a][k]);
+            load_lanes(o_abs, &rays.origin[a][k]);
+            load_lanes(pad, &pads[k]);
+            d_abs = d;
+            abs_lanes<D, L>(d_abs);
+            abs_lanes<D, L>(o_abs);
             up &= d > 0.0;
             down &= d < 0.0;
-            const Doubles2 reach = abs2(load2(&rays.origin[a][k])) + load2(&pads[k]);
+            const D reach = o_abs + pad;
             fits &= (reach <= 0x1p100) & (d_abs >= 0x1p-100) & (d_abs <= 0x1p100);
             reach_max = reach > reach_max ? reach : reach_max;
         }
-        if (((up[0] & up[1]) | (down[0] & down[1])) == 0) return false;
+        if (!all_lanes(up) && !all_lanes(down)) return false;
     }
-    if ((fits[0] & fits[1]) == 0) return false;
-    Doubles2 inv_max = Doubles2{} + 0.0;
+    if (!all_lanes(fits)) return false;
+    D inv_max = D{} + 0.0;
     for (int a = 0; a < 3; ++a) {
         const bool down = rays.direction[a][0] < 0;
-        for (unsigned k = 0; k < kPacketRays; k += 2) {
-            const Doubles2 o = load2(&rays.origin[a][k]), pad = load2(&pads[k]);
-            const Doubles2 inv = 1.0 / load2(&rays.direction[a][k]);
-            const Doubles2 inv_abs = abs2(inv);
+        for (unsigned k = 0; k < kPacketRays; k += kLanes) {
+            D o, pad, d;
+            load_lanes(o, &rays.origin[a][k]);
+            load_lanes(pad, &pads[k]);
+            load_lanes(d, &rays.direction[a][k]);
+            const D inv = 1.0 / d;
+            D inv_abs = inv, o_abs = o;
+            abs_lanes<D, L>(inv_abs);
+            abs_lanes<D, L>(o_abs);
             inv_max = inv_abs > inv_max ? inv_abs : inv_max;
-            const Doubles2 side = pad + ((abs2(o) + pad) * 0x1p-22 + 0x1p-140);
-            const Floats2 up = __builtin_convertvector(o + side, Floats2),
-                          low = __builtin_convertvector(o - side, Floats2);
-            store2(lane(p.near_origin[a], k), down ? low : up);
-            store2(lane(p.far_origin[a], k), down ? up : low);
-            store2(lane(p.inv[a], k), __builtin_convertvector(inv, Floats2));
+            const D side = pad + ((o_abs + pad) * 0x1p-22 + 0x1p-140);
+            const F up = __builtin_convertvector(o + side, F), low = __builtin_convertvector(o - side, F);
+            const F inv_f = __builtin_convertvector(inv, F);
+            std::memcpy(lane(p.near_origin[a], k), down ? &low : &up, sizeof up);
+            std::memcpy(lane(p.far_origin[a], k), down ? &up : &low, sizeof up);
+            std::memcpy(lane(p.inv[a], k), &inv_f, sizeof inv_f);
         }
         const std::uint32_t lo = offsetof(WideNode, lo) + a * sizeof(WideNode::lo[0]),
                             hi = offsetof(WideNode, hi) + a * sizeof(WideNode::hi[0]);
@@ -320,10 +351,33 @@ inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pad
         p.far_face[a] = down ? lo : hi;
     }
     // 1/|d| is within [2^-100, 2^100] as |d| is (rounding is monotonic, the ends exact).
-    const double reach = std::max(reach_max[0], reach_max[1]), most = std::max(inv_max[0], inv_max[1]);
-    if (!((bvh.bound + reach) * most <= 0x1p120)) return false;
+    if (!((bvh.bound + most_lane(reach_max)) * most_lane(inv_max) <= 0x1p120)) return false;
     p.bound();
     return true;
+}
+
+[[gnu::target("avx2")]] inline bool set_packet_avx2(const Bvh& bvh, const PacketRays& rays, const double* pads,
+                                                    FloatPacket& p) {
+    return set_packet_lanes<Doubles4, Longs4, Floats4>(bvh, rays, pads, p);
+}
+inline bool set_packet_sse2(const Bvh& bvh, const PacketRays& rays, const double* pads, FloatPacket& p) {
+    return set_packet_lanes<Doubles2, Longs2, Floats2>(bvh, rays, pads, p);
+}
+
+}  // namespace bvh_detail
+
+/// The packet's rays, each rounded for the float boxes as FloatRay::set rounds a ray alone
+/// with pad pads[k] (the same arithmetic, lane by lane), made ready for walk_packet on
+/// `bvh`. Every lane must hold a ray (a packet of fewer repeats one). False where they
+/// cannot travel together (a flat axis, different signs, floats too narrow for them, double
+/// nodes): then each ray goes alone. The range is checked lane by lane, and the reach of the
+/// boxes for the packet's extremes, which is at least as strict as checking each ray. Four
+/// lanes to a vector where the processor has AVX2 (`lanes`), else two.
+inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p,
+                       Lanes4 lanes = native_lanes()) {
+    if (bvh.wide.empty()) return false;
+    return lanes == Lanes4::Avx2 ? bvh_detail::set_packet_avx2(bvh, rays, pads, p)
+                                 : bvh_detail::set_packet_sse2(bvh, rays, pads, p);
 }
 
 /// walk_bvh for a packet made by set_packet: calls visit(item, lanes) for the items of each

@@ -88,15 +88,17 @@ PacketMask passes_inside(const FramePacket& f, PacketMask m, std::uint32_t count
     using bvh_detail::Longs2;
     using bvh_detail::load2;
     PacketMask out = 0;
-    for (unsigned g = 0; g < kPacketRays; g += 2) {
-        if ((m >> g & 3) == 0) continue;
+    // The pairs of lanes that hold a ray of m (bit g: lanes g and g + 1); a leaf's test
+    // mostly has one ray (written-out 1M: 1.33 rays a call).
+    for (unsigned pairs = (m | m >> 1) & 0x55; pairs != 0; pairs &= pairs - 1) {
+        const unsigned g = static_cast<unsigned>(__builtin_ctz(pairs));
         const Doubles2 ox = load2(&f.origin[0][g]), oy = load2(&f.origin[1][g]), oz = load2(&f.origin[2][g]);
         const Doubles2 ux = load2(&f.u[0][g]), uy = load2(&f.u[1][g]), uz = load2(&f.u[2][g]);
         const Doubles2 vx = load2(&f.v[0][g]), vy = load2(&f.v[1][g]), vz = load2(&f.v[2][g]);
         const glm::dvec3& last = corner(count - 1);
         Doubles2 qx = last.x - ox, qy = last.y - oy, qz = last.z - oz;
         Doubles2 au = (qx * ux + qy * uy) + qz * uz, av = (qx * vx + qy * vy) + qz * vz;
-        Longs2 inside = Longs2{} + 0;
+        Longs2 inside = Longs2{} + 0, a_up = av > 0.0;  // a_up: the edge's first end's av > 0
         for (std::uint32_t k = 0; k < count; ++k) {
             const glm::dvec3& c = corner(k);
             qx = c.x - ox;
@@ -104,9 +106,11 @@ PacketMask passes_inside(const FramePacket& f, PacketMask m, std::uint32_t count
             qz = c.z - oz;
             const Doubles2 bu = (qx * ux + qy * uy) + qz * uz, bv = (qx * vx + qy * vy) + qz * vz;
             const Doubles2 cross = au * bv - bu * av;
-            inside ^= ((av > 0.0) ^ (bv > 0.0)) & ~((cross > 0.0) ^ (bv > av)) & (cross != 0.0);
+            const Longs2 b_up = bv > 0.0;
+            inside ^= (a_up ^ b_up) & ~((cross > 0.0) ^ (bv > av)) & (cross != 0.0);
             au = bu;
             av = bv;
+            a_up = b_up;
         }
         out |= static_cast<PacketMask>(inside[0] & 1) << g | static_cast<PacketMask>(inside[1] & 1) << (g + 1);
     }
