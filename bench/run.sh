@@ -54,6 +54,28 @@ say() { echo "[bench $(( $(date +%s) - started ))s] $*" >&2; }
 
 bin=$build/bin
 have() { [ -x "$bin/$1" ]; }
+# core_probe: whether the two vCPUs slow each other (a virtual machine's vCPUs may share a
+# core, or its execution units, with each other or a neighbour): the 1k scene's primary rays
+# of embree_rays on the first vCPU alone, then with the same run on the second; prints
+# together / alone (about 1 for cores of their own, 0.6 seen when shared), "-" where it
+# cannot run. Ours and Embree's code lose differently there (docs/performance.md).
+probe_rate() {
+  taskset -c "$1" "$bin/embree_rays" "$work/scenes/1k/scene.obj" "$work/scenes/1k/user.txt" --threads 1 --runs 3 \
+    2> /dev/null | awk '/^primary.ours_mrays_s:/ { print $2 }'
+}
+core_probe() {
+  if ! have embree_rays || ! command -v taskset > /dev/null || [ "$(nproc)" -lt 2 ] ||
+     [ ! -f "$work/scenes/1k/scene.obj" ]; then
+    echo -
+    return
+  fi
+  local alone together
+  alone=$(probe_rate 0)
+  probe_rate 1 > /dev/null &
+  together=$(probe_rate 0)
+  wait
+  awk -v a="$alone" -v t="$together" 'BEGIN { if (a > 0) printf "%.2f", t / a; else print "-" }'
+}
 res=$work/results
 export LP_NUM_THREADS=$threads
 
@@ -76,6 +98,7 @@ if [ "$report_only" = 0 ]; then
 
   say "generating scenes: $sizes"
   "$root/bench/make-scenes.sh" "$build" "$work/scenes" > /dev/null
+  core_probe > "$work/probe-start"
 elif [ ! -d "$work/data" ]; then
   echo "bench/run.sh: --report-only: no measurements in $work" >&2
   exit 2
@@ -304,6 +327,7 @@ if [ "$report_only" = 0 ]; then
   echo "$runs $threads" > "$work/settings"
   echo "$load_start" > "$work/load-start"
   cut -d' ' -f1-3 /proc/loadavg > "$work/load-end"
+  core_probe > "$work/probe-end"
   echo $(( $(date +%s) - started )) > "$work/seconds"
 fi
 
@@ -534,6 +558,7 @@ load_end=$(cat "$work/load-end" 2>/dev/null || echo -)
   echo "| threads (every program) | $threads (\`--threads $threads\`, POV-Ray \`+WT$threads\`, Embree \`threads=$threads\`, \`LP_NUM_THREADS=$threads\`) |"
   echo "| runs | median of $runs, ours and the peer alternating run by run |"
   echo "| load average (1, 5, 15 min) | $load_start at the start, $load_end at the end |"
+  echo "| vCPU probe (one vCPU's ray rate with the other busy / alone) | $(cat "$work/probe-start" 2>/dev/null || echo -) at the start, $(cat "$work/probe-end" 2>/dev/null || echo -) at the end |"
   echo "| POV-Ray | $(povray --version 2>&1 | grep -m1 POV-Ray) |"
   echo "| Embree | $(dpkg-query -W -f='${Version}' libembree-dev 2>/dev/null || echo -) |"
   echo "| Mesa (OSMesa) | $(awk -F': ' '/^renderer:/ { print $2; exit }' "$work"/data/*/osmesa.txt 2>/dev/null || echo -), libosmesa6 $(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null || echo -) |"
