@@ -283,47 +283,85 @@ TEST(RacaBvh, AVisitThatAsksAheadIsToldOfEachLeafBeforeItsItems) {
     EXPECT_GT(told_twice, 0u);  // and the packet walk told of the next one ahead
 }
 
-TEST(RacaBvh, APacketIsSetUpTheSameOnTwoLanesAndOnFour) {
+TEST(RacaBvh, APacketIsSetUpAsEachOfItsRaysAloneOnTwoLanesAndOnFour) {
     // set_packet's SSE2 body (two doubles to a vector) and its AVX2 body (four) take the
-    // same operations lane by lane: the same verdict, and the same floats, bit for bit.
-    if (sr::raca::native_lanes() != Lanes4::Avx2) GTEST_SKIP() << "no AVX2 on this processor";
+    // same operations lane by lane: the same verdict, and the same floats, bit for bit; a
+    // packet set up holds in each lane the floats FloatRay::set gives its ray alone.
     std::mt19937 rng(41);
     const Bvh bvh = build(random_boxes(500, rng), BvhBoxes::Float);
+    const bool avx2 = sr::raca::native_lanes() == Lanes4::Avx2;
     std::uniform_real_distribution<double> pos(-30, 30), dir(0.05, 1), pad(0, 1e-3), coin(0, 1);
-    int set = 0, refused = 0;
+    const double inf = std::numeric_limits<double>::infinity();
+    int set = 0, refused = 0, tight = 0;
     for (int r = 0; r < 4000; ++r) {
         sr::raca::PacketRays rays;
         double pads[sr::raca::kPacketRays];
         const dvec3 sign(coin(rng) < 0.5 ? -1 : 1, coin(rng) < 0.5 ? -1 : 1, coin(rng) < 0.5 ? -1 : 1);
+        const bool one_origin = r % 5 == 0;  // rays from one point, one pad: not a spread packet
+        const dvec3 eye(pos(rng), pos(rng), pos(rng));
+        const double eye_pad = pad(rng);
         for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) {
-            dvec3 o(pos(rng), pos(rng), pos(rng)), d = sign * dvec3(dir(rng), dir(rng), dir(rng));
-            // Now and then a lane that must refuse the packet: a sign turned, a flat axis,
-            // a direction or an origin out of the float boxes' range, a NaN.
+            dvec3 o = one_origin ? eye : dvec3(pos(rng), pos(rng), pos(rng));
+            dvec3 d = sign * dvec3(dir(rng), dir(rng), dir(rng));
+            // Now and then a lane at or past a limit: a sign turned, a flat axis, a zero of
+            // the other sign, |d| at the least and beyond, an origin far out that the range
+            // check or only the reach of the boxes refuses, an infinity, a NaN.
             const double odd = coin(rng);
-            if (odd < 0.02) d.y = -d.y;
-            else if (odd < 0.04) d.z = 0;
+            if (odd < 0.01) d.y = -d.y;
+            else if (odd < 0.02) d.z = 0;
+            else if (odd < 0.03) d.z = -0.0;
+            else if (odd < 0.04) d.x = std::copysign(0x1p-100, d.x);
             else if (odd < 0.05) d.x *= 0x1p-110;
             else if (odd < 0.06) o.y = 0x1p101;
-            else if (odd < 0.07) d.x = std::numeric_limits<double>::quiet_NaN();
+            else if (odd < 0.07) {
+                o.x = std::copysign(0x1p99, -d.x);
+                d.x = std::copysign(0x1p-99, d.x);
+            } else if (odd < 0.08) o.z = -inf;
+            else if (odd < 0.09) d.x = std::numeric_limits<double>::quiet_NaN();
             rays.set(k, o, d);
-            pads[k] = pad(rng);
+            pads[k] = one_origin ? eye_pad : pad(rng);
         }
         sr::raca::bvh_detail::FloatPacket two{}, four{};
         const bool a = sr::raca::set_packet(bvh, rays, pads, two, Lanes4::Sse2);
-        const bool b = sr::raca::set_packet(bvh, rays, pads, four, Lanes4::Avx2);
-        ASSERT_EQ(a, b) << "packet " << r;
         (a ? set : refused) += 1;
+        if (avx2) {
+            const bool b = sr::raca::set_packet(bvh, rays, pads, four, Lanes4::Avx2);
+            ASSERT_EQ(a, b) << "packet " << r;
+        }
         if (!a) continue;
+        tight += !two.spread;
         auto same = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-        EXPECT_TRUE(same(two.near_origin, four.near_origin) && same(two.far_origin, four.far_origin) &&
-                    same(two.inv, four.inv) && same(two.near_face, four.near_face) &&
-                    same(two.far_face, four.far_face) && same(two.lower_origin, four.lower_origin) &&
-                    same(two.upper_origin, four.upper_origin) && same(two.inv_lo, four.inv_lo) &&
-                    same(two.inv_hi, four.inv_hi) && two.spread == four.spread)
-            << "packet " << r;
+        if (avx2) {
+            EXPECT_TRUE(same(two.near_origin, four.near_origin)) << "packet " << r;
+            EXPECT_TRUE(same(two.far_origin, four.far_origin)) << "packet " << r;
+            EXPECT_TRUE(same(two.inv, four.inv)) << "packet " << r;
+            EXPECT_TRUE(same(two.near_face, four.near_face)) << "packet " << r;
+            EXPECT_TRUE(same(two.far_face, four.far_face)) << "packet " << r;
+            EXPECT_TRUE(same(two.lower_origin, four.lower_origin)) << "packet " << r;
+            EXPECT_TRUE(same(two.upper_origin, four.upper_origin)) << "packet " << r;
+            EXPECT_TRUE(same(two.inv_lo, four.inv_lo)) << "packet " << r;
+            EXPECT_TRUE(same(two.inv_hi, four.inv_hi)) << "packet " << r;
+            EXPECT_EQ(two.spread, four.spread) << "packet " << r;
+        }
+        for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) {  // each lane as its ray alone
+            const dvec3 o(rays.origin[0][k], rays.origin[1][k], rays.origin[2][k]);
+            const dvec3 d(rays.direction[0][k], rays.direction[1][k], rays.direction[2][k]);
+            sr::raca::bvh_detail::FloatRay alone;
+            ASSERT_TRUE(alone.set(SlabRay(o, d), pads[k], bvh.bound)) << "packet " << r << ", ray " << k;
+            const float* near = reinterpret_cast<const float*>(two.near_origin);
+            const float* far = reinterpret_cast<const float*>(two.far_origin);
+            const float* inv = reinterpret_cast<const float*>(two.inv);
+            for (int ax = 0; ax < 3; ++ax) {
+                ASSERT_TRUE(same(near[ax * 8 + k], alone.near_origin[ax])) << "packet " << r << ", ray " << k;
+                ASSERT_TRUE(same(far[ax * 8 + k], alone.far_origin[ax])) << "packet " << r << ", ray " << k;
+                ASSERT_TRUE(same(inv[ax * 8 + k], alone.inv[ax])) << "packet " << r << ", ray " << k;
+                ASSERT_EQ(two.near_face[ax], alone.near_face[ax]) << "packet " << r << ", ray " << k;
+            }
+        }
     }
-    EXPECT_GT(set, 500);      // both kinds were met
+    EXPECT_GT(set, 500);  // every kind was met
     EXPECT_GT(refused, 500);
+    EXPECT_GT(tight, 100);
 }
 
 TEST(RacaBvh, TheSameHierarchyOnAnyThreadCount) {

@@ -59,6 +59,38 @@ TEST(RacaExactTest, TheCrossingNumberDecidesAsTheRuleDoes) {
     EXPECT_GT(outside, 3000);
 }
 
+TEST(RacaExactTest, APacketAnswersEveryRayOfItsMaskAsTheRayAlone) {
+    // The packet test takes the lane pairs that hold a ray of the mask: for every mask of
+    // eight rays, each ray's bit is the one-ray test's, and no bit outside the mask is set.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    std::uniform_int_distribution<int> corners(3, 9), small(-2, 2);
+    int inside = 0;
+    for (int r = 0; r < 300; ++r) {
+        std::vector<dvec3> c(static_cast<std::size_t>(corners(rng)));
+        for (dvec3& p : c) p = r % 2 ? dvec3(small(rng), small(rng), 3) : dvec3(unit(rng), unit(rng), unit(rng) + 3);
+        sr::raca::RayFrame frames[sr::raca::kPacketRays];
+        sr::raca::PacketMask alone = 0;
+        for (unsigned k = 0; k < sr::raca::kPacketRays; ++k) {
+            const dvec3 o = r % 2 ? dvec3(small(rng) * 0.5, small(rng) * 0.5, 0) : dvec3(unit(rng), unit(rng), 0) * 0.5;
+            const dvec3 d = r % 3 ? dvec3(0, 0, 1) : dvec3(unit(rng) * 0.3, unit(rng) * 0.3, 1);
+            frames[k] = sr::raca::RayFrame(sr::Ray{o, d});
+            if (sr::raca::passes_inside(frames[k], static_cast<std::uint32_t>(c.size()),
+                                        [&](std::uint32_t j) -> const dvec3& { return c[j]; }))
+                alone |= 1u << k;
+        }
+        sr::raca::FramePacket packet;
+        packet.set(frames, sr::raca::kPacketRays);
+        for (sr::raca::PacketMask m = 0; m < 256; ++m) {
+            const sr::raca::PacketMask got = sr::raca::passes_inside(
+                packet, m, static_cast<std::uint32_t>(c.size()), [&](std::uint32_t j) -> const dvec3& { return c[j]; });
+            ASSERT_EQ(got, alone & m) << "polygon " << r << ", mask " << m;
+        }
+        inside += __builtin_popcount(alone);
+    }
+    EXPECT_GT(inside, 300);  // the rays pass inside often enough for the bits to matter
+}
+
 TEST(RacaExactTest, TheLargestCoordinatesMakeNoInfinityOrNaN) {
     // Every edge's cross product is made, those that do not cross v = 0 too: at the
     // coordinate limit, seen from an origin at the opposite corner, none overflows.

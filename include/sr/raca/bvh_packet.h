@@ -30,8 +30,8 @@ inline unsigned ray_count(PacketMask m) {
 
 namespace bvh_detail {
 
-/// Two-lane vectors (SSE2, everywhere) for the packet's set-up and the inside test; four
-/// lanes of doubles for the set-up where the processor has AVX2.
+/// Vectors of two doubles (SSE2, everywhere) for the packet's set-up and the inside test,
+/// of four for the set-up where the processor has AVX2, and their floats.
 using Doubles2 = double __attribute__((vector_size(16)));
 using Longs2 = std::int64_t __attribute__((vector_size(16)));
 using Floats2 = float __attribute__((vector_size(8)));
@@ -270,8 +270,9 @@ struct PacketRays {
 namespace bvh_detail {
 
 /// set_packet's vectors, `D` of doubles (its lanes' masks `L`, their floats `F`): two lanes
-/// (SSE2) or four (AVX2), the same operations on every lane either way. The helpers take
-/// their vectors by reference: inlined into the AVX2 body, they pass none in registers.
+/// (SSE2) or four (AVX2), the same operations on every lane either way. The helpers carry
+/// no target attribute (so that they inline into either body) and take their vectors by
+/// reference: no function built without AVX takes or returns a 32-byte vector by value.
 template <class D>
 [[gnu::always_inline]] inline void load_lanes(D& v, const double* p) {
     std::memcpy(&v, p, sizeof v);
@@ -301,6 +302,7 @@ template <class D, class L, class F>
 [[gnu::always_inline]] inline bool set_packet_lanes(const Bvh& bvh, const PacketRays& rays, const double* pads,
                                                     FloatPacket& p) {
     constexpr unsigned kLanes = sizeof(D) / sizeof(double);
+    if (bvh.wide.empty()) return false;  // double nodes: no float walk
     // No flat axis, one sign per axis, and origins and directions within the range of the
     // float boxes (see below), before any division or rounding to float: neither then
     // overflows (a flag raised would be a false alarm of the run's exception watch).
@@ -372,10 +374,10 @@ inline bool set_packet_sse2(const Bvh& bvh, const PacketRays& rays, const double
 /// cannot travel together (a flat axis, different signs, floats too narrow for them, double
 /// nodes): then each ray goes alone. The range is checked lane by lane, and the reach of the
 /// boxes for the packet's extremes, which is at least as strict as checking each ray. Four
-/// lanes to a vector where the processor has AVX2 (`lanes`), else two.
+/// lanes to a vector with `lanes` Avx2 (only where the processor has AVX2: native_lanes()),
+/// else two.
 inline bool set_packet(const Bvh& bvh, const PacketRays& rays, const double* pads, bvh_detail::FloatPacket& p,
                        Lanes4 lanes = native_lanes()) {
-    if (bvh.wide.empty()) return false;
     return lanes == Lanes4::Avx2 ? bvh_detail::set_packet_avx2(bvh, rays, pads, p)
                                  : bvh_detail::set_packet_sse2(bvh, rays, pads, p);
 }
