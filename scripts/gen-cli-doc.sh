@@ -26,9 +26,10 @@ out=${2:-docs/cli.md}
 - Every argument is checked before any work: numbers are decimal and finite (no `nan`,
   `inf`, `0x10`) and in their range; enumerations take only their names (in any case);
   every output that any option names is checked like `-o`.
-- A misspelled or cut-short option, enumeration value, input-file key or keyword, or
-  colour name gets a "did you mean" (`--wire`: `--wireframe`; `purpel`: `purple`); an
-  option that does nothing in the chosen mode gives one `PROGRAM: warning: WHAT` line.
+- A misspelled, cut-short or abbreviated option, enumeration value, input-file key or
+  keyword, or colour name gets a "did you mean" (`--wire`: `--wireframe`; `lit`: `light`;
+  `purpel`: `purple`); an option that does nothing in the chosen mode gives one
+  `PROGRAM: warning: WHAT` line.
 - `-` as an input file name reads standard input; inputs are read once, so pipes and
   FIFOs work like files.
 DOC

@@ -38,6 +38,28 @@ std::string only_one_beginning(std::string_view stem, const std::vector<std::str
     return found;
 }
 
+/// The one candidate that holds every character of `word` in order, with at most as many
+/// more as `word` has letters (a word with letters left out: "lit" for "light"), if `word`
+/// has at least 3 letters after its leading dashes; empty if none or several do.
+std::string only_one_holding(std::string_view word, const std::vector<std::string>& candidates) {
+    const std::size_t letters = word.size() - std::min(word.find_first_not_of('-'), word.size());
+    if (letters < 3) return {};
+    auto holds = [&](std::string_view c) {
+        if (c.size() <= word.size() || c.size() > word.size() + letters) return false;
+        std::size_t i = 0;
+        for (std::size_t j = 0; j < c.size() && i < word.size(); ++j)
+            if (distance(word.substr(i, 1), c.substr(j, 1)) == 0) ++i;
+        return i == word.size();
+    };
+    std::string found;
+    for (const std::string& c : candidates) {
+        if (!holds(c)) continue;
+        if (!found.empty() && found != c) return {};
+        found = c;
+    }
+    return found;
+}
+
 }  // namespace
 
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates) {
@@ -58,6 +80,9 @@ std::string nearest_word(std::string_view word, const std::vector<std::string>& 
     // A short word with the wrong ending ("--shade"): the one candidate that begins with all
     // of it but its last letter.
     if (best.empty() && !word.empty()) best = only_one_beginning(word.substr(0, word.size() - 1), candidates, 4);
+    // Letters left out, more than the allowance ("lit", "--wrfrm"): the one candidate that
+    // holds the word's letters in order.
+    if (best.empty()) best = only_one_holding(word, candidates);
     return best;
 }
 

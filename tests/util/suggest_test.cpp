@@ -43,6 +43,23 @@ TEST(Suggest, AShortWordWithTheWrongEnding) {
     EXPECT_EQ(sr::nearest_word("--shx", kOptions), "");
 }
 
+TEST(Suggest, AWordWithLettersLeftOut) {
+    // Two letters short of "light", beyond a 3-letter word's one edit, and in no other key.
+    EXPECT_EQ(sr::nearest_word("lit", kKeys), "light");
+    EXPECT_EQ(sr::nearest_word("--wrfrm", kOptions), "--wireframe");  // four letters left out
+    EXPECT_EQ(sr::nearest_word("--sttsjn", kOptions), "--stats-json");  // --stats is shorter
+    // Within the edit allowance the distance decides first.
+    EXPECT_EQ(sr::nearest_word("--sts", kOptions), "--stats");
+    // Too few letters to tell ("--sz"), or more left out than the word has letters
+    // ("amt": ambient has 4 more; "--tds": --threads 4 more): no guess.
+    EXPECT_EQ(sr::nearest_word("--sz", kOptions), "");
+    EXPECT_EQ(sr::nearest_word("amt", kKeys), "");
+    EXPECT_EQ(sr::nearest_word("--tds", kOptions), "");
+    // Held by two: no guess.
+    EXPECT_EQ(sr::nearest_word("alp", {"alphab", "alphac"}), "");
+    EXPECT_EQ(sr::nearest_word("alpb", {"alphab", "alphac"}), "alphab");
+}
+
 TEST(Suggest, DidYouMeanWording) {
     EXPECT_EQ(sr::did_you_mean("--wire", kOptions), " (did you mean '--wireframe'?)");
     EXPECT_EQ(sr::did_you_mean("--nothing-like-it", kOptions), "");
