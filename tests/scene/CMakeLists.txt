@@ -10,7 +10,7 @@ sr_test(scene_flatten_test flatten_test.cpp)
 sr_test(scene_crease_test crease_test.cpp)
 sr_test(scene_limits_test limits_test.cpp)
 sr_test(scene_user_file_test user_file_test.cpp)
-sr_test(scene_image_test image_test.cpp)
+sr_test(scene_image_test image_test.cpp program_output_test.cpp)
 sr_test(scene_cli_test cli_test.cpp)
 # Reads the files' metadata and sample types through OpenImageIO itself.
 target_link_libraries(scene_image_test PRIVATE PkgConfig::OIIO)
