@@ -327,6 +327,12 @@ if [ "$report_only" = 0 ]; then
   echo "$runs $threads" > "$work/settings"
   echo "$load_start" > "$work/load-start"
   cut -d' ' -f1-3 /proc/loadavg > "$work/load-end"
+  # The measurements are over: a --busy run's spinner stops before the probe, which would
+  # otherwise measure it.
+  if [ -n "${spinner:-}" ]; then
+    kill "$spinner" 2> /dev/null || true
+    wait "$spinner" 2> /dev/null || true
+  fi
   core_probe > "$work/probe-end"
   echo $(( $(date +%s) - started )) > "$work/seconds"
 fi
