@@ -2,8 +2,6 @@
 // asked, mono and gamma, the formats by extension, and outputs that fail, clash or are
 // folders, without touching an existing file (softgra end to end; the writer itself:
 // image_test.cpp).
-#include <fstream>
-
 #include <gtest/gtest.h>
 
 #include "image_bytes.h"
