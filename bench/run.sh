@@ -69,11 +69,12 @@ core_probe() {
     echo -
     return
   fi
-  local alone together
+  local alone together other
   alone=$(probe_rate 0)
   probe_rate 1 > /dev/null &
+  other=$!
   together=$(probe_rate 0)
-  wait
+  wait "$other"  # that run only (a bare wait would also wait on a --busy run's spinner)
   awk -v a="$alone" -v t="$together" 'BEGIN { if (a > 0) printf "%.2f", t / a; else print "-" }'
 }
 res=$work/results
